@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(odyn VERSION 0.1.0 DESCRIPTION "Full-vehicle multibody and powertrain dynamics" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ODYN_BUILD_TESTS "Build the test suite" ON)
+option(ODYN_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(ODYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(KLU REQUIRED)
+
+add_library(odyn_warnings INTERFACE)
+target_compile_options(odyn_warnings INTERFACE -Wall -Wextra -Werror)
+if(ODYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(ODYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ODYN_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# Installed package: find_package(odyn) gives odyn::odyn.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/odyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/include/odyn/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/odyn)
+install(TARGETS odyn EXPORT odynTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS odyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT odynTargets NAMESPACE odyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
+install(FILES cmake/FindKLU.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
+configure_package_config_file(cmake/odynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/odynConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/odynConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/odynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/odynConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)

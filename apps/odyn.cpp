@@ -1,0 +1,172 @@
+// odyn: the command-line front end.
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "odyn/core/Error.h"
+#include "odyn/io/CsvWriter.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/models/ReferenceModels.h"
+#include "odyn/system/Evaluation.h"
+#include "odyn/system/KinematicAnalysis.h"
+#include "odyn/version.h"
+
+namespace {
+
+using namespace odyn;
+
+// Documented exit codes (docs/cli.md).
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 2;
+constexpr int kExitBadInput = 3;
+constexpr int kExitAnalysisFailed = 4;
+
+const std::map<std::string, std::function<std::unique_ptr<Model>()>>& builtins() {
+  static const std::map<std::string, std::function<std::unique_ptr<Model>()>> b = {
+      {"slider-crank", [] { return models::drivenSliderCrank(); }},
+      {"andrews", [] { return models::andrewsMechanism(); }},
+      {"pendulum", [] { return models::revolutePendulum(); }},
+      {"four-bar", [] { return models::parallelFourBar(); }},
+  };
+  return b;
+}
+
+std::unique_ptr<Model> loadModel(const std::string& name) {
+  auto it = builtins().find(name);
+  if (it == builtins().end()) {
+    std::string list;
+    for (const auto& [k, v] : builtins()) list += " " + k;
+    throw Error("unknown model '" + name + "' (built-in models:" + list + ")");
+  }
+  return it->second();
+}
+
+void usage(std::ostream& os) {
+  os << "usage: odyn <command> [options]\n\n"
+        "commands:\n"
+        "  check MODEL                 assemble MODEL and report its degrees of freedom\n"
+        "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
+        "                              [--t-end T (1)] [--dt DT (0.01)]\n"
+        "  --version                   print the version\n"
+        "  --help                      this text\n\n"
+        "MODEL is a built-in model:";
+  for (const auto& [k, v] : builtins()) os << " " << k;
+  os << "\nexit codes: 0 success, 2 usage error, 3 bad model input, 4 analysis failed\n";
+}
+
+int check(const std::string& name) {
+  auto model = loadModel(name);
+  Workspace ws(*model);
+  State s{0.0, model->initialCoordinates(), model->initialVelocities()};
+  const AssemblyResult r = assemblePositions(*model, s, ws);
+  std::cout << "model: " << name << "\n"
+            << "assembled in " << r.iterations << " iterations, max |Phi| = " << r.residual << "\n"
+            << r.dof.str();
+  return kExitOk;
+}
+
+int kinematics(const std::string& name, const std::string& outDir, double tEnd, double dt) {
+  auto model = loadModel(name);
+  Workspace ws(*model);
+  State s{0.0, model->initialCoordinates(), model->initialVelocities()};
+  AssemblyResult r = assemblePositions(*model, s, ws);
+  if (r.dof.dof != 0)
+    throw AnalysisError("kinematic analysis needs a fully driven model; '" + name + "' has " +
+                        std::to_string(r.dof.dof) + " degrees of freedom");
+  std::filesystem::create_directories(outDir);
+  std::vector<Channel> ch{{"time", "s"}};
+  for (const auto& b : model->bodies()) {
+    if (b->isGround()) continue;
+    for (const char* c : {"x", "y", "z"}) ch.push_back({b->name() + "." + c, "m"});
+    ch.push_back({b->name() + ".yaw", "rad"});
+    for (const char* c : {"vx", "vy", "vz"}) ch.push_back({b->name() + "." + c, "m/s"});
+    for (const char* c : {"ax", "ay", "az"}) ch.push_back({b->name() + "." + c, "m/s^2"});
+  }
+  for (const auto& c : model->constraints())
+    for (const char* k : {"fx", "fy", "fz"}) ch.push_back({c->name() + "." + k, "N"});
+  const std::string path = outDir + "/" + name + "_kinematics.csv";
+  CsvWriter csv(path, ch);
+  auto solver = makeAugmentedSolver(LinearAlgebra::Sparse);
+  Vec vdot, lambda;
+  const auto start = std::chrono::steady_clock::now();
+  const int steps = static_cast<int>(std::llround(tEnd / dt));
+  for (int k = 0; k <= steps; ++k) {
+    s.t = k * dt;
+    assemblePositions(*model, s, ws);
+    solveVelocities(*model, s, ws);
+    solveAccelerations(*model, s, ws, *solver, vdot, lambda);
+    const auto reactions = computeReactions(*model, ws, lambda);
+    std::vector<double> row{s.t};
+    for (const auto& b : model->bodies()) {
+      if (b->isGround()) continue;
+      const int oq = b->coordinateOffset(), ov = b->velocityOffset();
+      for (int i = 0; i < 3; ++i) row.push_back(s.q[oq + i]);
+      const Mat3 A = rotationMatrix(s.q.segment<4>(oq + 3));
+      row.push_back(std::atan2(A(1, 0), A(0, 0)));
+      for (int i = 0; i < 3; ++i) row.push_back(s.v[ov + i]);
+      for (int i = 0; i < 3; ++i) row.push_back(vdot[ov + i]);
+    }
+    for (const auto& rc : reactions)
+      for (int i = 0; i < 3; ++i) row.push_back(rc.forceGlobal[i]);
+    csv.write(row);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "wrote " << csv.rows() << " rows to " << path << " in " << wall << " s\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    usage(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? kExitUsage : kExitOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "odyn " << ODYN_VERSION << "\n";
+    return kExitOk;
+  }
+  try {
+    const std::string cmd = args[0];
+    if (cmd == "check" && args.size() == 2) return check(args[1]);
+    if (cmd == "kinematics" && args.size() >= 2) {
+      std::string out = "out";
+      double tEnd = 1.0, dt = 0.01;
+      for (std::size_t i = 2; i < args.size(); ++i) {
+        const bool hasValue = i + 1 < args.size();
+        if (args[i] == "-o" && hasValue) out = args[++i];
+        else if (args[i] == "--t-end" && hasValue) tEnd = std::stod(args[++i]);
+        else if (args[i] == "--dt" && hasValue) dt = std::stod(args[++i]);
+        else {
+          std::cerr << "odyn: unknown option '" << args[i] << "'\n";
+          return kExitUsage;
+        }
+      }
+      if (!(dt > 0) || !(tEnd >= 0)) {
+        std::cerr << "odyn: --dt must be > 0 and --t-end >= 0\n";
+        return kExitUsage;
+      }
+      return kinematics(args[1], out, tEnd, dt);
+    }
+    std::cerr << "odyn: bad command line\n";
+    usage(std::cerr);
+    return kExitUsage;
+  } catch (const ModelError& e) {
+    std::cerr << "odyn: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const AnalysisError& e) {
+    std::cerr << "odyn: analysis failed: " << e.what() << "\n";
+    return kExitAnalysisFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "odyn: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}

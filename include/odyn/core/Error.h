@@ -1,0 +1,34 @@
+#pragma once
+// One exception hierarchy for everything a user can get wrong or a solver can fail at.
+#include <stdexcept>
+#include <string>
+
+namespace odyn {
+
+/// Base of every exception odyn throws on purpose.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An element's data is invalid or refers to something that does not exist.
+/// The message names the element's kind and name.
+class ModelError : public Error {
+ public:
+  ModelError(const std::string& kind, const std::string& name, const std::string& what)
+      : Error(kind + " '" + name + "': " + what), kind_(kind), element_(name) {}
+  const std::string& kind() const { return kind_; }
+  const std::string& element() const { return element_; }
+
+ private:
+  std::string kind_;
+  std::string element_;
+};
+
+/// An analysis could not reach its answer: no convergence, a singular matrix.
+class AnalysisError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace odyn

@@ -1,0 +1,38 @@
+#pragma once
+// PObject: the root of the element hierarchy (the paper's top class, section 3).
+#include <string>
+#include <string_view>
+
+namespace odyn {
+
+class Model;
+
+/// Every model element is a PObject with a unique name and a kind.
+/// The model drives each element through the lifecycle of the paper's Fig. 2:
+/// indexing (by the model), resolveReferences() (Resolve_Ref: find the bodies and markers
+/// it refers to) and initialize() (check its own data). After that it is immutable.
+class PObject {
+ public:
+  explicit PObject(std::string name);
+  virtual ~PObject() = default;
+  PObject(const PObject&) = delete;
+  PObject& operator=(const PObject&) = delete;
+
+  const std::string& name() const { return name_; }
+  /// The element's kind as a user writes it ("revolute", "body", "spring_damper").
+  virtual std::string_view kind() const = 0;
+
+  /// Resolve_Ref: look up referenced objects. Throws ModelError naming this element.
+  virtual void resolveReferences(const Model& /*model*/) {}
+  /// Initialize: validate parameters. Throws ModelError naming this element.
+  virtual void initialize() {}
+
+ protected:
+  /// Throws ModelError("<kind> '<name>': <what>").
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  std::string name_;
+};
+
+}  // namespace odyn

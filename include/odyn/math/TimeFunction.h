@@ -1,0 +1,62 @@
+#pragma once
+// Scalar functions of time for drivers and applied loads, with exact first and second
+// derivatives (drivers need them for nu and gamma).
+#include <memory>
+#include <vector>
+
+namespace odyn {
+
+class TimeFunction {
+ public:
+  virtual ~TimeFunction() = default;
+  virtual double value(double t) const = 0;
+  virtual double derivative(double t) const = 0;
+  virtual double secondDerivative(double t) const = 0;
+};
+using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;
+
+/// f(t) = c0 + c1 t + c2 t^2 + ... (a constant, a constant rate, a constant acceleration).
+class Polynomial final : public TimeFunction {
+ public:
+  explicit Polynomial(std::vector<double> coefficients);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  double secondDerivative(double t) const override;
+
+ private:
+  std::vector<double> c_;
+};
+
+/// Natural cubic spline through (t_k, f_k), C2-smooth inside the table; outside it the
+/// function continues linearly with the end slope (natural spline: zero curvature there).
+/// Throws std::invalid_argument unless there are >= 2 points with strictly increasing t.
+class CubicSpline final : public TimeFunction {
+ public:
+  CubicSpline(std::vector<double> t, std::vector<double> f);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  double secondDerivative(double t) const override;
+
+ private:
+  std::size_t segment(double t) const;
+  std::vector<double> t_, f_, m_;  // m_: second derivatives at the knots
+};
+
+/// Smooth step (ADAMS STEP, cubic): f0 for t <= t0, f1 for t >= t1, C1 in between.
+class SmoothStep final : public TimeFunction {
+ public:
+  SmoothStep(double t0, double f0, double t1, double f1);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  double secondDerivative(double t) const override;
+
+ private:
+  double t0_, f0_, t1_, f1_;
+};
+
+/// Convenience: a constant function.
+TimeFunctionPtr constant(double value);
+/// Convenience: value0 + rate * t.
+TimeFunctionPtr linear(double value0, double rate);
+
+}  // namespace odyn

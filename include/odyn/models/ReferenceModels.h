@@ -1,0 +1,40 @@
+#pragma once
+// Published and analytic reference mechanisms, built in code. Tests use them as oracles,
+// the benchmarks as workloads, the CLI as built-in demonstrations.
+#include <array>
+#include <memory>
+
+#include "odyn/system/Model.h"
+
+namespace odyn::models {
+
+/// Planar slider-crank in 3-D absolute coordinates, crank driven at a constant rate:
+/// crank angle theta(t) = theta0 + omega t about global z, crank length a, rod length L,
+/// slider on a translational joint along global x. Redundant by construction (planar
+/// revolutes): 21 equations, rank 18, 0 DOF. Bodies "crank", "rod", "slider".
+struct SliderCrankData {
+  double crank = 0.3, rod = 1.0, theta0 = 0.3, omega = 2.0;
+};
+std::unique_ptr<Model> drivenSliderCrank(const SliderCrankData& data = {});
+
+/// Andrews' squeezing mechanism (Hairer & Wanner; Mazzia & Magherini test set) modelled in
+/// absolute coordinates: 7 bodies "b1".."b7", 10 planar revolutes (the three loop joints at
+/// E, "E23", "E24", "E26", are written so their x, y multipliers equal the test set's
+/// lambda_1..6), the spring and the driving torque. Poses from the published q(0).
+std::unique_ptr<Model> andrewsMechanism();
+/// The test set's consistent initial angles q(0) (beta, Theta, gamma, Phi, delta, Omega, eps).
+std::array<double, 7> andrewsInitialAngles();
+
+/// ADAMS/Chrono Revolute_Case01: a 1 kg pendulum, CoM 2 m from a revolute about global y,
+/// centroidal inertia (0.04, 0.1, 0.1), gravity 9.80665 m/s^2 along -z, at rest. Joint "rev"
+/// has marker I on the pendulum and marker J on ground.
+std::unique_ptr<Model> revolutePendulum();
+
+/// Spatial four-bar with all four revolute axes parallel to z (joints "rA".."rD"): Gruebler
+/// count -2, mobility 1, 3 redundant equations. Gravity along -y.
+std::unique_ptr<Model> parallelFourBar();
+
+/// A chain of n bodies hanging from ground by spherical joints (n >= 1), under gravity.
+std::unique_ptr<Model> sphericalChain(int n);
+
+}  // namespace odyn::models

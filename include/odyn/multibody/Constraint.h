@@ -1,0 +1,66 @@
+#pragma once
+// Constraint: holonomic equations Phi(q, t) = 0 between the markers of two bodies.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "odyn/core/PObject.h"
+#include "odyn/core/Types.h"
+#include "odyn/multibody/BodyKinematics.h"
+#include "odyn/multibody/Marker.h"
+
+namespace odyn {
+
+/// The most equations one constraint element contributes (a fixed joint).
+inline constexpr int kMaxConstraintEquations = 6;
+
+/// One constraint element's equations, written locally: Jacobian blocks with respect to
+/// its own two bodies' virtual displacements (delta r, delta pi'). Fixed-capacity storage,
+/// so evaluating never allocates.
+struct ConstraintEquations {
+  using ColVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraintEquations, 1>;
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor, kMaxConstraintEquations, 6>;
+  ColVec phi;    ///< Phi
+  ColVec nu;     ///< right side of Phi_q v = nu  (= -Phi_t)
+  ColVec gamma;  ///< right side of Phi_q vdot = gamma
+  Block jacI;    ///< dPhi / d(delta r_i, delta pi'_i)
+  Block jacJ;    ///< dPhi / d(delta r_j, delta pi'_j)
+
+  void resize(int m) {
+    phi.resize(m); nu.resize(m); gamma.resize(m); jacI.resize(m, 6); jacJ.resize(m, 6);
+  }
+};
+
+/// A constraint between marker I (on body i) and marker J (on body j). Subclasses write
+/// their equations through evaluate(); the system maps them to global rows and columns.
+class Constraint : public PObject {
+ public:
+  Constraint(std::string name, MarkerRef markerI, MarkerRef markerJ);
+
+  /// Number of scalar equations.
+  virtual int numEquations() const = 0;
+  /// Evaluates Phi, its Jacobian blocks, nu and gamma at time t. The out argument is
+  /// already sized to numEquations().
+  virtual void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                        ConstraintEquations& out) const = 0;
+  /// Human-readable name of equation k, used in DOF and redundancy reports.
+  virtual std::string equationName(int k) const = 0;
+  /// True for drivers (rheonomic equations that prescribe motion).
+  virtual bool isDriver() const { return false; }
+
+  const Marker& markerI() const { return *markerI_; }
+  const Marker& markerJ() const { return *markerJ_; }
+  const Body& bodyI() const;
+  const Body& bodyJ() const;
+  const MarkerRef& markerRefI() const { return refI_; }
+  const MarkerRef& markerRefJ() const { return refJ_; }
+
+  void resolveReferences(const Model& model) override;
+
+ private:
+  MarkerRef refI_, refJ_;
+  const Marker* markerI_ = nullptr;
+  const Marker* markerJ_ = nullptr;
+};
+
+}  // namespace odyn

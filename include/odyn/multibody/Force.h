@@ -1,0 +1,64 @@
+#pragma once
+// Force: an element that applies generalized forces Q to bodies.
+#include <vector>
+
+#include "odyn/core/PObject.h"
+#include "odyn/core/Types.h"
+#include "odyn/multibody/BodyKinematics.h"
+#include "odyn/multibody/Marker.h"
+
+namespace odyn {
+
+class Body;
+
+/// Collects the generalized forces Q = [F (global); n' (body frame)] per body. Loads on
+/// ground are dropped (ground has no coordinates). Forces see bodies, never offsets.
+class ForceAccumulator {
+ public:
+  explicit ForceAccumulator(Vec& Q) : Q_(Q) {}
+  /// A force F (global) at body-frame point s of body b (with the moment s x A^T F).
+  void addForceAtPoint(const BodyKinematics& b, const Vec3& s, const Vec3& F);
+  /// A pure torque, global components.
+  void addTorqueGlobal(const BodyKinematics& b, const Vec3& T);
+  /// A pure torque, body-frame components.
+  void addTorqueBody(const BodyKinematics& b, const Vec3& T_body);
+
+ private:
+  Vec& Q_;
+};
+
+/// Read access to the kinematics of every body, for force elements.
+class KinematicsView {
+ public:
+  explicit KinematicsView(const std::vector<BodyKinematics>& k) : k_(k) {}
+  const BodyKinematics& of(const Body& b) const;
+  const std::vector<BodyKinematics>& all() const { return k_; }
+
+ private:
+  const std::vector<BodyKinematics>& k_;
+};
+
+class Force : public PObject {
+ public:
+  using PObject::PObject;
+  /// Adds this element's loads at time t.
+  virtual void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const = 0;
+  /// Potential energy stored by the element (J); 0 for non-conservative elements.
+  virtual double potentialEnergy(const KinematicsView& /*kin*/, double /*t*/) const { return 0.0; }
+};
+
+/// A force element acting between two markers (spring-dampers, bushings, joint torques).
+class MarkerPairForce : public Force {
+ public:
+  MarkerPairForce(std::string name, MarkerRef markerI, MarkerRef markerJ);
+  const Marker& markerI() const { return *mI_; }
+  const Marker& markerJ() const { return *mJ_; }
+  void resolveReferences(const Model& model) override;
+
+ private:
+  MarkerRef refI_, refJ_;
+  const Marker* mI_ = nullptr;
+  const Marker* mJ_ = nullptr;
+};
+
+}  // namespace odyn

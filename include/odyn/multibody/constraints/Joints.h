@@ -1,0 +1,91 @@
+#pragma once
+// The joint library (Haug 1989 ch. 9): compositions of the spherical, dot-1 and dot-2
+// primitives. Conventions: marker I on body i, marker J on body j; the joint axis is
+// each marker's h (third) axis. Joint reactions are reported on marker I (docs/formulation.md).
+#include "odyn/multibody/Constraint.h"
+
+namespace odyn {
+
+/// Marker origins coincide (3 equations).
+class SphericalJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "spherical"; }
+  int numEquations() const override { return 3; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// Spherical + h_J perpendicular to f_I and g_I: rotation about the common h axis (5).
+class RevoluteJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "revolute"; }
+  int numEquations() const override { return 5; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// Rotation about and translation along the common h axis (4): two dot-1, two dot-2.
+class CylindricalJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "cylindrical"; }
+  int numEquations() const override { return 4; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// Translation along the common h axis (5): cylindrical + f_I perpendicular to g_J.
+class TranslationalJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "translational"; }
+  int numEquations() const override { return 5; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// Spherical + h_I perpendicular to h_J (the cross axes) (4).
+class UniversalJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "universal"; }
+  int numEquations() const override { return 4; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// Marker frames stay coincident (6): spherical + three dot-1.
+class FixedJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "fixed"; }
+  int numEquations() const override { return 6; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
+/// |P_J - P_I| = length (1), written as d.d - length^2 = 0. length > 0.
+class DistanceConstraint final : public Constraint {
+ public:
+  DistanceConstraint(std::string name, MarkerRef markerI, MarkerRef markerJ, double length);
+  std::string_view kind() const override { return "distance"; }
+  int numEquations() const override { return 1; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+  void initialize() override;
+  double length() const { return length_; }
+
+ private:
+  double length_;
+};
+
+}  // namespace odyn

@@ -1,0 +1,59 @@
+#pragma once
+#include "odyn/math/TimeFunction.h"
+#include "odyn/multibody/Force.h"
+
+namespace odyn {
+
+/// Frame in which a load's direction is fixed.
+enum class LoadFrame { Global, Marker };
+
+/// A force f(t) * direction at a marker's origin; direction fixed in the global frame or in
+/// the marker's frame (a follower force).
+class PointForce final : public Force {
+ public:
+  PointForce(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
+             LoadFrame frame = LoadFrame::Global);
+  std::string_view kind() const override { return "point_force"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+
+ private:
+  MarkerRef ref_;
+  const Marker* marker_ = nullptr;
+  Vec3 direction_;
+  TimeFunctionPtr magnitude_;
+  LoadFrame frame_;
+};
+
+/// A torque f(t) * direction on a marker's body, direction global or in the marker's frame.
+class PointTorque final : public Force {
+ public:
+  PointTorque(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
+              LoadFrame frame = LoadFrame::Global);
+  std::string_view kind() const override { return "point_torque"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+
+ private:
+  MarkerRef ref_;
+  const Marker* marker_ = nullptr;
+  Vec3 direction_;
+  TimeFunctionPtr magnitude_;
+  LoadFrame frame_;
+};
+
+/// A torque T(t) about marker I's h axis (a revolute's axis): +T on body j, -T on body i.
+class JointTorque final : public MarkerPairForce {
+ public:
+  JointTorque(std::string name, MarkerRef markerI, MarkerRef markerJ, TimeFunctionPtr torque);
+  std::string_view kind() const override { return "joint_torque"; }
+  void initialize() override;
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+
+ private:
+  TimeFunctionPtr torque_;
+};
+
+}  // namespace odyn

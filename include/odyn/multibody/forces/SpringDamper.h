@@ -1,0 +1,37 @@
+#pragma once
+#include "odyn/math/TimeFunction.h"
+#include "odyn/multibody/Force.h"
+
+namespace odyn {
+
+/// Translational spring-damper-actuator between the origins of markers I and J
+/// (ADAMS SPRINGDAMPER / Haug's TSDA). With L = |P_J - P_I| and Ldot its rate, the tension
+///   f = k (L - L0) + c Ldot + F_spring(L) + F_damper(Ldot) + F_act(t)
+/// pulls the markers together when positive. The tables are optional.
+struct SpringDamperParameters {
+  double stiffness = 0.0;       ///< k, N/m
+  double freeLength = 0.0;      ///< L0, m
+  double damping = 0.0;         ///< c, N s/m
+  TimeFunctionPtr springTable;  ///< F_spring(L) in N versus length in m (a CubicSpline), optional
+  TimeFunctionPtr damperTable;  ///< F_damper(Ldot) in N versus velocity in m/s, optional
+  TimeFunctionPtr actuator;     ///< F_act(t) in N, optional
+};
+
+class SpringDamper final : public MarkerPairForce {
+ public:
+  SpringDamper(std::string name, MarkerRef markerI, MarkerRef markerJ,
+               SpringDamperParameters parameters);
+  std::string_view kind() const override { return "spring_damper"; }
+  void initialize() override;
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+  /// 1/2 k (L - L0)^2 (table springs are not counted).
+  double potentialEnergy(const KinematicsView& kin, double t) const override;
+  /// Length, rate and tension at the current state.
+  struct Values { double length, rate, tension; };
+  Values values(const KinematicsView& kin, double t) const;
+
+ private:
+  SpringDamperParameters p_;
+};
+
+}  // namespace odyn

@@ -1,0 +1,37 @@
+#pragma once
+// Degrees of freedom and redundant constraints, by a rank-revealing QR of Phi_q^T.
+#include <string>
+#include <vector>
+
+#include "odyn/system/Model.h"
+#include "odyn/system/Workspace.h"
+
+namespace odyn {
+
+struct RedundantEquation {
+  std::string element;   ///< the constraint's name
+  std::string kind;      ///< its kind
+  std::string equation;  ///< the equation's own name (for example "spherical x")
+  int row = -1;          ///< global row
+};
+
+struct DofReport {
+  int movingBodies = 0;
+  int coordinates = 0;    ///< 7 per body
+  int velocities = 0;     ///< 6 per body
+  int equations = 0;      ///< constraint equations, drivers included
+  int gruebler = 0;       ///< 6 n - equations
+  int rank = 0;           ///< numerical rank of Phi_q
+  int dof = 0;            ///< 6 n - rank
+  std::vector<RedundantEquation> redundant;
+  /// A multi-line human-readable report.
+  std::string str() const;
+};
+
+/// Analyses Phi_q in ws.eqs (evaluate the constraints first) and makes the independent rows
+/// the active set of ws. Rows are kept in model order as long as they add rank, so the
+/// equations named redundant are the later members of each dependent group. tolerance is
+/// relative to the largest pivot.
+DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance = 1e-9);
+
+}  // namespace odyn

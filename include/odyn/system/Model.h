@@ -1,0 +1,78 @@
+#pragma once
+// Model: owns the elements, gives each its index and offsets once (the paper's Fig. 2
+// lifecycle), and is immutable afterwards. Mutable numbers live in State and Workspace.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "odyn/core/Types.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Constraint.h"
+#include "odyn/multibody/Force.h"
+
+namespace odyn {
+
+class Model {
+ public:
+  /// An empty model holding only the ground body, named "ground".
+  Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  Body& ground() { return *bodies_.front(); }
+  /// Adds a moving body. Names must be unique across all elements and contain no '.'.
+  Body& addBody(const std::string& name, const BodyProperties& properties);
+  /// Adds an element (takes ownership); returns a reference to it.
+  template <class T, class... Args>
+  T& add(Args&&... args) {
+    auto owned = std::make_unique<T>(std::forward<Args>(args)...);
+    T& ref = *owned;
+    adopt(std::move(owned));
+    return ref;
+  }
+  void adopt(std::unique_ptr<Constraint> c);
+  void adopt(std::unique_ptr<Force> f);
+
+  /// Runs the lifecycle: Index_initialize (bodies and constraint rows get offsets),
+  /// Resolve_Ref (elements find their markers), Initialize (elements check their data).
+  /// Throws ModelError naming the first offending element. Call once, before analysis.
+  void finalize();
+  bool finalized() const { return finalized_; }
+
+  /// Moving bodies (ground excluded).
+  int numBodies() const { return static_cast<int>(bodies_.size()) - 1; }
+  int numCoordinates() const { return kCoordsPerBody * numBodies(); }
+  int numVelocities() const { return kVelsPerBody * numBodies(); }
+  /// All constraint equations, redundant ones included.
+  int numEquations() const { return numEquations_; }
+
+  /// bodies()[0] is ground; body k has index() == k.
+  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+  const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
+  const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
+  /// First global row of constraint c's equations.
+  int rowOffset(std::size_t c) const { return rowOffsets_[c]; }
+  /// The constraint and local equation owning global row r.
+  std::pair<const Constraint*, int> rowOwner(int r) const;
+
+  const Body* findBody(const std::string& name) const;
+  Body* findBody(const std::string& name);
+  /// The marker a reference names; throws ModelError naming `referrer` when it is missing.
+  const Marker& resolveMarker(const MarkerRef& ref, const PObject& referrer) const;
+
+  /// q and v from the bodies' initial data (q: [r, p] per body; v: [rdot, omega']).
+  Vec initialCoordinates() const;
+  Vec initialVelocities() const;
+
+ private:
+  void checkName(const std::string& name) const;
+  void requireOpen() const;
+  std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<std::unique_ptr<Constraint>> constraints_;
+  std::vector<std::unique_ptr<Force>> forces_;
+  std::vector<int> rowOffsets_;
+  int numEquations_ = 0;
+  bool finalized_ = false;
+};
+
+}  // namespace odyn

@@ -1,0 +1,14 @@
+#pragma once
+#include "odyn/core/Types.h"
+
+namespace odyn {
+
+/// The multibody state: time, coordinates q (7 per body: r, p) and velocities v (6 per
+/// body: rdot global, omega' body frame).
+struct State {
+  double t = 0.0;
+  Vec q;
+  Vec v;
+};
+
+}  // namespace odyn

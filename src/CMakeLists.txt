@@ -1,0 +1,29 @@
+add_library(odyn
+  core/PObject.cpp
+  math/Rotation.cpp
+  math/TimeFunction.cpp
+  multibody/Body.cpp
+  multibody/Constraint.cpp
+  multibody/Force.cpp
+  multibody/constraints/Joints.cpp
+  multibody/constraints/Drivers.cpp
+  multibody/forces/Forces.cpp
+  system/Model.cpp
+  system/Workspace.cpp
+  system/Evaluation.cpp
+  system/DofAnalysis.cpp
+  system/AugmentedSystem.cpp
+  system/KinematicAnalysis.cpp
+  system/StaticEquilibrium.cpp
+  models/ReferenceModels.cpp
+  io/CsvWriter.cpp
+)
+add_library(odyn::odyn ALIAS odyn)
+configure_file(${PROJECT_SOURCE_DIR}/include/odyn/version.h.in ${PROJECT_BINARY_DIR}/include/odyn/version.h @ONLY)
+target_include_directories(odyn PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(odyn PUBLIC cxx_std_20)
+target_link_libraries(odyn PUBLIC Eigen3::Eigen PRIVATE KLU::KLU $<BUILD_INTERFACE:odyn_warnings>)
+set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,115 @@
+#include "odyn/math/TimeFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace odyn {
+
+Polynomial::Polynomial(std::vector<double> coefficients) : c_(std::move(coefficients)) {
+  if (c_.empty()) c_.push_back(0.0);
+}
+
+double Polynomial::value(double t) const {
+  double v = 0;
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) v = v * t + *it;
+  return v;
+}
+
+double Polynomial::derivative(double t) const {
+  double v = 0;
+  for (std::size_t k = c_.size() - 1; k >= 1; --k) v = v * t + static_cast<double>(k) * c_[k];
+  return v;
+}
+
+double Polynomial::secondDerivative(double t) const {
+  double v = 0;
+  for (std::size_t k = c_.size() - 1; k >= 2; --k)
+    v = v * t + static_cast<double>(k * (k - 1)) * c_[k];
+  return v;
+}
+
+CubicSpline::CubicSpline(std::vector<double> t, std::vector<double> f)
+    : t_(std::move(t)), f_(std::move(f)) {
+  const std::size_t n = t_.size();
+  if (n < 2 || f_.size() != n)
+    throw std::invalid_argument("table needs at least 2 points and as many values as abscissae");
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(t_[k] > t_[k - 1]))
+      throw std::invalid_argument("table abscissae must increase strictly (point " +
+                                  std::to_string(k + 1) + ")");
+  // Natural spline: tridiagonal system for the knot curvatures, m_0 = m_{n-1} = 0.
+  m_.assign(n, 0.0);
+  if (n > 2) {
+    std::vector<double> c(n, 0.0), d(n, 0.0);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      const double h0 = t_[k] - t_[k - 1], h1 = t_[k + 1] - t_[k];
+      const double a = h0, b = 2 * (h0 + h1), cc = h1;
+      const double r = 6 * ((f_[k + 1] - f_[k]) / h1 - (f_[k] - f_[k - 1]) / h0);
+      const double denom = b - a * c[k - 1];
+      c[k] = cc / denom;
+      d[k] = (r - a * d[k - 1]) / denom;
+    }
+    for (std::size_t k = n - 2; k >= 1; --k) m_[k] = d[k] - c[k] * m_[k + 1];
+  }
+}
+
+std::size_t CubicSpline::segment(double t) const {
+  auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - t_.begin(), 1)) - 1;
+  return std::min(k, t_.size() - 2);
+}
+
+double CubicSpline::value(double t) const {
+  if (t < t_.front()) return f_.front() + derivative(t_.front()) * (t - t_.front());
+  if (t > t_.back()) return f_.back() + derivative(t_.back()) * (t - t_.back());
+  const std::size_t k = segment(t);
+  const double h = t_[k + 1] - t_[k], a = (t_[k + 1] - t) / h, b = (t - t_[k]) / h;
+  return a * f_[k] + b * f_[k + 1] + ((a * a * a - a) * m_[k] + (b * b * b - b) * m_[k + 1]) * h * h / 6;
+}
+
+double CubicSpline::derivative(double t) const {
+  const double tc = std::clamp(t, t_.front(), t_.back());
+  const std::size_t k = segment(tc);
+  const double h = t_[k + 1] - t_[k], a = (t_[k + 1] - tc) / h, b = (tc - t_[k]) / h;
+  return (f_[k + 1] - f_[k]) / h + ((1 - 3 * a * a) * m_[k] + (3 * b * b - 1) * m_[k + 1]) * h / 6;
+}
+
+double CubicSpline::secondDerivative(double t) const {
+  if (t < t_.front() || t > t_.back()) return 0.0;
+  const std::size_t k = segment(t);
+  const double h = t_[k + 1] - t_[k], a = (t_[k + 1] - t) / h, b = (t - t_[k]) / h;
+  return a * m_[k] + b * m_[k + 1];
+}
+
+SmoothStep::SmoothStep(double t0, double f0, double t1, double f1)
+    : t0_(t0), f0_(f0), t1_(t1), f1_(f1) {
+  if (!(t1 > t0)) throw std::invalid_argument("smooth step needs t1 > t0");
+}
+
+double SmoothStep::value(double t) const {
+  if (t <= t0_) return f0_;
+  if (t >= t1_) return f1_;
+  const double s = (t - t0_) / (t1_ - t0_);
+  return f0_ + (f1_ - f0_) * s * s * (3 - 2 * s);
+}
+
+double SmoothStep::derivative(double t) const {
+  if (t <= t0_ || t >= t1_) return 0.0;
+  const double h = t1_ - t0_, s = (t - t0_) / h;
+  return (f1_ - f0_) * 6 * s * (1 - s) / h;
+}
+
+double SmoothStep::secondDerivative(double t) const {
+  if (t <= t0_ || t >= t1_) return 0.0;
+  const double h = t1_ - t0_, s = (t - t0_) / h;
+  return (f1_ - f0_) * 6 * (1 - 2 * s) / (h * h);
+}
+
+TimeFunctionPtr constant(double value) { return std::make_shared<Polynomial>(std::vector{value}); }
+TimeFunctionPtr linear(double value0, double rate) {
+  return std::make_shared<Polynomial>(std::vector{value0, rate});
+}
+
+}  // namespace odyn

@@ -1,0 +1,38 @@
+#include "odyn/multibody/Force.h"
+
+#include "odyn/multibody/Body.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+void ForceAccumulator::addForceAtPoint(const BodyKinematics& b, const Vec3& s, const Vec3& F) {
+  if (b.ground) return;
+  const int o = b.body->velocityOffset();
+  Q_.segment<3>(o) += F;
+  Q_.segment<3>(o + 3) += s.cross(b.A.transpose() * F);
+}
+
+void ForceAccumulator::addTorqueGlobal(const BodyKinematics& b, const Vec3& T) {
+  if (b.ground) return;
+  Q_.segment<3>(b.body->velocityOffset() + 3) += b.A.transpose() * T;
+}
+
+void ForceAccumulator::addTorqueBody(const BodyKinematics& b, const Vec3& T_body) {
+  if (b.ground) return;
+  Q_.segment<3>(b.body->velocityOffset() + 3) += T_body;
+}
+
+const BodyKinematics& KinematicsView::of(const Body& b) const {
+  return k_[static_cast<std::size_t>(b.index())];
+}
+
+MarkerPairForce::MarkerPairForce(std::string name, MarkerRef markerI, MarkerRef markerJ)
+    : Force(std::move(name)), refI_(std::move(markerI)), refJ_(std::move(markerJ)) {}
+
+void MarkerPairForce::resolveReferences(const Model& model) {
+  mI_ = &model.resolveMarker(refI_, *this);
+  mJ_ = &model.resolveMarker(refJ_, *this);
+  if (mI_->body == mJ_->body) fail("both markers are on body '" + mI_->body->name() + "'");
+}
+
+}  // namespace odyn

@@ -1,0 +1,119 @@
+#include "odyn/multibody/constraints/Joints.h"
+
+#include <cmath>
+
+#include "Primitives.h"
+
+namespace odyn {
+
+using namespace detail;
+
+namespace {
+const char* const kSphericalNames[3] = {"spherical x", "spherical y", "spherical z"};
+
+// Two dot-1 rows keeping h_J perpendicular to f_I and g_I (axes parallel).
+void writeParallelAxes(const BodyKinematics& ki, const Marker& mi, const BodyKinematics& kj,
+                       const Marker& mj, ConstraintEquations& out, int row) {
+  const VectorKin hJ = bodyVector(kj, mj.axisH(), false);
+  writeRow(dot(bodyVector(ki, mi.axisF(), true), hJ), out, row);
+  writeRow(dot(bodyVector(ki, mi.axisG(), true), hJ), out, row + 1);
+}
+
+// Two dot-2 rows keeping P_J on marker I's h axis.
+void writePointOnAxis(const BodyKinematics& ki, const Marker& mi, const BodyKinematics& kj,
+                      const Marker& mj, ConstraintEquations& out, int row) {
+  const VectorKin d = separation(ki, mi.point, kj, mj.point);
+  writeRow(dot(bodyVector(ki, mi.axisF(), true), d), out, row);
+  writeRow(dot(bodyVector(ki, mi.axisG(), true), d), out, row + 1);
+}
+
+// One dot-1 row f_I . g_J = 0 that locks the relative rotation about h.
+void writeNoTwist(const BodyKinematics& ki, const Marker& mi, const BodyKinematics& kj,
+                  const Marker& mj, ConstraintEquations& out, int row) {
+  writeRow(dot(bodyVector(ki, mi.axisF(), true), bodyVector(kj, mj.axisG(), false)), out, row);
+}
+}  // namespace
+
+void SphericalJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                              ConstraintEquations& out) const {
+  writeSpherical(ki, markerI(), kj, markerJ(), out, 0);
+}
+std::string SphericalJoint::equationName(int k) const { return kSphericalNames[k]; }
+
+void RevoluteJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                             ConstraintEquations& out) const {
+  writeSpherical(ki, markerI(), kj, markerJ(), out, 0);
+  writeParallelAxes(ki, markerI(), kj, markerJ(), out, 3);
+}
+std::string RevoluteJoint::equationName(int k) const {
+  static const char* const names[5] = {"spherical x", "spherical y", "spherical z",
+                                       "dot1(f_I,h_J)", "dot1(g_I,h_J)"};
+  return names[k];
+}
+
+void CylindricalJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                                ConstraintEquations& out) const {
+  writeParallelAxes(ki, markerI(), kj, markerJ(), out, 0);
+  writePointOnAxis(ki, markerI(), kj, markerJ(), out, 2);
+}
+std::string CylindricalJoint::equationName(int k) const {
+  static const char* const names[4] = {"dot1(f_I,h_J)", "dot1(g_I,h_J)", "dot2(f_I,d)",
+                                       "dot2(g_I,d)"};
+  return names[k];
+}
+
+void TranslationalJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                                  ConstraintEquations& out) const {
+  writeParallelAxes(ki, markerI(), kj, markerJ(), out, 0);
+  writePointOnAxis(ki, markerI(), kj, markerJ(), out, 2);
+  writeNoTwist(ki, markerI(), kj, markerJ(), out, 4);
+}
+std::string TranslationalJoint::equationName(int k) const {
+  static const char* const names[5] = {"dot1(f_I,h_J)", "dot1(g_I,h_J)", "dot2(f_I,d)",
+                                       "dot2(g_I,d)", "dot1(f_I,g_J)"};
+  return names[k];
+}
+
+void UniversalJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                              ConstraintEquations& out) const {
+  writeSpherical(ki, markerI(), kj, markerJ(), out, 0);
+  writeRow(dot(bodyVector(ki, markerI().axisH(), true), bodyVector(kj, markerJ().axisH(), false)),
+           out, 3);
+}
+std::string UniversalJoint::equationName(int k) const {
+  static const char* const names[4] = {"spherical x", "spherical y", "spherical z",
+                                       "dot1(h_I,h_J)"};
+  return names[k];
+}
+
+void FixedJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                          ConstraintEquations& out) const {
+  writeSpherical(ki, markerI(), kj, markerJ(), out, 0);
+  writeParallelAxes(ki, markerI(), kj, markerJ(), out, 3);
+  writeNoTwist(ki, markerI(), kj, markerJ(), out, 5);
+}
+std::string FixedJoint::equationName(int k) const {
+  static const char* const names[6] = {"spherical x",   "spherical y",   "spherical z",
+                                       "dot1(f_I,h_J)", "dot1(g_I,h_J)", "dot1(f_I,g_J)"};
+  return names[k];
+}
+
+DistanceConstraint::DistanceConstraint(std::string name, MarkerRef markerI, MarkerRef markerJ,
+                                       double length)
+    : Constraint(std::move(name), std::move(markerI), std::move(markerJ)), length_(length) {}
+
+void DistanceConstraint::initialize() {
+  if (!(length_ > 0) || !std::isfinite(length_))
+    fail("length must be positive, got " + std::to_string(length_) + " m");
+}
+
+void DistanceConstraint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                                  ConstraintEquations& out) const {
+  const VectorKin d = separation(ki, markerI().point, kj, markerJ().point);
+  ScalarKin s = dot(d, d);
+  s.val -= length_ * length_;
+  writeRow(s, out, 0);
+}
+std::string DistanceConstraint::equationName(int) const { return "distance"; }
+
+}  // namespace odyn

@@ -1,0 +1,219 @@
+// The force element library: each element computes its own loads from its markers.
+#include <cmath>
+#include <sstream>
+
+#include "odyn/math/Rotation.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/forces/Bushing.h"
+#include "odyn/multibody/forces/Gravity.h"
+#include "odyn/multibody/forces/PointLoads.h"
+#include "odyn/multibody/forces/RotationalSpringDamper.h"
+#include "odyn/multibody/forces/SpringDamper.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+namespace {
+bool nonNegativeFinite(const Vec3& v) { return v.allFinite() && (v.array() >= 0).all(); }
+}  // namespace
+
+// ---- Gravity -------------------------------------------------------------------------------
+
+Gravity::Gravity(std::string name, const Vec3& g) : Force(std::move(name)), g_(g) {}
+
+void Gravity::resolveReferences(const Model& model) {
+  if (!g_.allFinite()) fail("gravity vector is not finite");
+  bodies_.clear();
+  for (const auto& b : model.bodies())
+    if (!b->isGround()) bodies_.push_back(b.get());
+}
+
+void Gravity::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) const {
+  for (const Body* b : bodies_) {
+    const BodyKinematics& k = kin.of(*b);
+    acc.addForceAtPoint(k, Vec3::Zero(), b->mass() * g_);
+  }
+}
+
+double Gravity::potentialEnergy(const KinematicsView& kin, double) const {
+  double V = 0;
+  for (const Body* b : bodies_) V -= b->mass() * g_.dot(kin.of(*b).r);
+  return V;
+}
+
+// ---- SpringDamper --------------------------------------------------------------------------
+
+SpringDamper::SpringDamper(std::string name, MarkerRef markerI, MarkerRef markerJ,
+                           SpringDamperParameters parameters)
+    : MarkerPairForce(std::move(name), std::move(markerI), std::move(markerJ)),
+      p_(std::move(parameters)) {}
+
+void SpringDamper::initialize() {
+  if (!std::isfinite(p_.stiffness) || p_.stiffness < 0) fail("stiffness must be >= 0 N/m");
+  if (!std::isfinite(p_.damping) || p_.damping < 0) fail("damping must be >= 0 N s/m");
+  if (!std::isfinite(p_.freeLength) || p_.freeLength < 0) fail("free length must be >= 0 m");
+}
+
+SpringDamper::Values SpringDamper::values(const KinematicsView& kin, double t) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Vec3 d = kj.pointPosition(markerJ().point) - ki.pointPosition(markerI().point);
+  const Vec3 dd = kj.pointVelocity(markerJ().point) - ki.pointVelocity(markerI().point);
+  Values v;
+  v.length = d.norm();
+  v.rate = v.length > 0 ? d.dot(dd) / v.length : 0.0;
+  v.tension = p_.stiffness * (v.length - p_.freeLength) + p_.damping * v.rate;
+  if (p_.springTable) v.tension += p_.springTable->value(v.length);
+  if (p_.damperTable) v.tension += p_.damperTable->value(v.rate);
+  if (p_.actuator) v.tension += p_.actuator->value(t);
+  return v;
+}
+
+void SpringDamper::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Vec3 d = kj.pointPosition(markerJ().point) - ki.pointPosition(markerI().point);
+  const double L = d.norm();
+  // Coincident points have no line of action; the element then carries no load.
+  if (!(L > 1e-12)) return;
+  const Vec3 u = d / L;
+  const double f = values(kin, t).tension;
+  acc.addForceAtPoint(ki, markerI().point, f * u);
+  acc.addForceAtPoint(kj, markerJ().point, -f * u);
+}
+
+double SpringDamper::potentialEnergy(const KinematicsView& kin, double t) const {
+  const double e = values(kin, t).length - p_.freeLength;
+  return 0.5 * p_.stiffness * e * e;
+}
+
+// ---- RotationalSpringDamper ----------------------------------------------------------------
+
+RotationalSpringDamper::RotationalSpringDamper(std::string name, MarkerRef markerI,
+                                               MarkerRef markerJ, double stiffness,
+                                               double damping, double freeAngle)
+    : MarkerPairForce(std::move(name), std::move(markerI), std::move(markerJ)),
+      k_(stiffness), c_(damping), theta0_(freeAngle) {}
+
+void RotationalSpringDamper::initialize() {
+  if (!std::isfinite(k_) || k_ < 0) fail("stiffness must be >= 0 N m/rad");
+  if (!std::isfinite(c_) || c_ < 0) fail("damping must be >= 0 N m s/rad");
+}
+
+double RotationalSpringDamper::deflection(const KinematicsView& kin) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Vec3 fI = ki.A * markerI().axisF(), gI = ki.A * markerI().axisG();
+  const Vec3 fJ = kj.A * markerJ().axisF();
+  return wrapToPi(std::atan2(gI.dot(fJ), fI.dot(fJ)) - theta0_);
+}
+
+void RotationalSpringDamper::addForces(const KinematicsView& kin, double,
+                                       ForceAccumulator& acc) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Vec3 h = ki.A * markerI().axisH();
+  const double rate = h.dot(kj.omegaGlobal() - ki.omegaGlobal());
+  const double T = -k_ * deflection(kin) - c_ * rate;
+  acc.addTorqueGlobal(kj, T * h);
+  acc.addTorqueGlobal(ki, -T * h);
+}
+
+double RotationalSpringDamper::potentialEnergy(const KinematicsView& kin, double) const {
+  const double e = deflection(kin);
+  return 0.5 * k_ * e * e;
+}
+
+// ---- Bushing -------------------------------------------------------------------------------
+
+Bushing::Bushing(std::string name, MarkerRef markerI, MarkerRef markerJ,
+                 BushingParameters parameters)
+    : MarkerPairForce(std::move(name), std::move(markerI), std::move(markerJ)), p_(parameters) {}
+
+void Bushing::initialize() {
+  if (!nonNegativeFinite(p_.translationalStiffness) || !nonNegativeFinite(p_.translationalDamping) ||
+      !nonNegativeFinite(p_.rotationalStiffness) || !nonNegativeFinite(p_.rotationalDamping))
+    fail("stiffness and damping components must be finite and >= 0");
+}
+
+void Bushing::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Mat3 Fi = ki.A * markerI().frame, Fj = kj.A * markerJ().frame;  // marker -> global
+  const Vec3 d = Fi.transpose() * (kj.pointPosition(markerJ().point) - ki.pointPosition(markerI().point));
+  const Vec3 dd = Fi.transpose() * (kj.pointVelocity(markerJ().point) - ki.pointVelocity(markerI().point));
+  const Vec3 theta = rotationVectorFromMatrix(Fi.transpose() * Fj);
+  const Vec3 w = Fi.transpose() * (kj.omegaGlobal() - ki.omegaGlobal());
+  const Vec3 F = -(p_.translationalStiffness.cwiseProduct(d) + p_.translationalDamping.cwiseProduct(dd));
+  const Vec3 T = -(p_.rotationalStiffness.cwiseProduct(theta) + p_.rotationalDamping.cwiseProduct(w));
+  const Vec3 Fg = Fi * F, Tg = Fi * T;
+  acc.addForceAtPoint(kj, markerJ().point, Fg);
+  acc.addTorqueGlobal(kj, Tg);
+  // Reaction on body i acts at the same point P_J, so the pair is moment-balanced.
+  const Vec3 PJ_in_i = ki.A.transpose() * (kj.pointPosition(markerJ().point) - ki.r);
+  acc.addForceAtPoint(ki, PJ_in_i, -Fg);
+  acc.addTorqueGlobal(ki, -Tg);
+}
+
+double Bushing::potentialEnergy(const KinematicsView& kin, double) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Mat3 Fi = ki.A * markerI().frame, Fj = kj.A * markerJ().frame;
+  const Vec3 d = Fi.transpose() * (kj.pointPosition(markerJ().point) - ki.pointPosition(markerI().point));
+  const Vec3 theta = rotationVectorFromMatrix(Fi.transpose() * Fj);
+  return 0.5 * (d.dot(p_.translationalStiffness.cwiseProduct(d)) +
+                theta.dot(p_.rotationalStiffness.cwiseProduct(theta)));
+}
+
+// ---- Point loads ---------------------------------------------------------------------------
+
+PointForce::PointForce(std::string name, MarkerRef marker, Vec3 direction,
+                       TimeFunctionPtr magnitude, LoadFrame frame)
+    : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
+      magnitude_(std::move(magnitude)), frame_(frame) {}
+
+void PointForce::resolveReferences(const Model& model) { marker_ = &model.resolveMarker(ref_, *this); }
+
+void PointForce::initialize() {
+  if (!direction_.allFinite()) fail("direction is not finite");
+  if (!magnitude_) fail("no magnitude function given");
+}
+
+void PointForce::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {
+  const BodyKinematics& k = kin.of(*marker_->body);
+  const Vec3 dir = frame_ == LoadFrame::Global ? direction_ : Vec3(k.A * marker_->frame * direction_);
+  acc.addForceAtPoint(k, marker_->point, magnitude_->value(t) * dir);
+}
+
+PointTorque::PointTorque(std::string name, MarkerRef marker, Vec3 direction,
+                         TimeFunctionPtr magnitude, LoadFrame frame)
+    : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
+      magnitude_(std::move(magnitude)), frame_(frame) {}
+
+void PointTorque::resolveReferences(const Model& model) { marker_ = &model.resolveMarker(ref_, *this); }
+
+void PointTorque::initialize() {
+  if (!direction_.allFinite()) fail("direction is not finite");
+  if (!magnitude_) fail("no magnitude function given");
+}
+
+void PointTorque::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {
+  const BodyKinematics& k = kin.of(*marker_->body);
+  const double m = magnitude_->value(t);
+  if (frame_ == LoadFrame::Global)
+    acc.addTorqueGlobal(k, m * direction_);
+  else
+    acc.addTorqueBody(k, m * (marker_->frame * direction_));
+}
+
+JointTorque::JointTorque(std::string name, MarkerRef markerI, MarkerRef markerJ,
+                         TimeFunctionPtr torque)
+    : MarkerPairForce(std::move(name), std::move(markerI), std::move(markerJ)),
+      torque_(std::move(torque)) {}
+
+void JointTorque::initialize() {
+  if (!torque_) fail("no torque function given");
+}
+
+void JointTorque::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  const Vec3 T = torque_->value(t) * (ki.A * markerI().axisH());
+  acc.addTorqueGlobal(kj, T);
+  acc.addTorqueGlobal(ki, -T);
+}
+
+}  // namespace odyn

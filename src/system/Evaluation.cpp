@@ -1,0 +1,120 @@
+#include "odyn/system/Evaluation.h"
+
+#include <vector>
+
+#include "odyn/math/Rotation.h"
+
+namespace odyn {
+
+void updateKinematics(const Model& model, const Vec& q, const Vec& v, Workspace& ws) {
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    BodyKinematics& k = ws.kin[static_cast<std::size_t>(b->index())];
+    const int oq = b->coordinateOffset(), ov = b->velocityOffset();
+    k.r = q.segment<3>(oq);
+    k.A = rotationMatrix(q.segment<4>(oq + 3));
+    k.rdot = v.segment<3>(ov);
+    k.omega = v.segment<3>(ov + 3);
+  }
+}
+
+void evaluateConstraints(const Model& model, double t, Workspace& ws) {
+  const auto& cs = model.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    ConstraintEquations& e = ws.eqs[c];
+    con.evaluate(ws.kin[static_cast<std::size_t>(con.bodyI().index())],
+                 ws.kin[static_cast<std::size_t>(con.bodyJ().index())], t, e);
+    const int r0 = model.rowOffset(c), m = con.numEquations();
+    ws.phi.segment(r0, m) = e.phi;
+    ws.nu.segment(r0, m) = e.nu;
+    ws.gamma.segment(r0, m) = e.gamma;
+  }
+}
+
+void evaluateForces(const Model& model, double t, Workspace& ws) {
+  ws.Q.setZero();
+  ForceAccumulator acc(ws.Q);
+  const KinematicsView view(ws.kin);
+  for (const auto& f : model.forces()) f->addForces(view, t, acc);
+  // Gyroscopic term of the Newton-Euler equations in body axes.
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    const Vec3& w = ws.kin[static_cast<std::size_t>(b->index())].omega;
+    ws.Q.segment<3>(b->velocityOffset() + 3) -= w.cross(b->inertia() * w);
+  }
+}
+
+void evaluateAll(const Model& model, const State& state, Workspace& ws) {
+  updateKinematics(model, state.q, state.v, ws);
+  evaluateConstraints(model, state.t, ws);
+  evaluateForces(model, state.t, ws);
+}
+
+Eigen::SparseMatrix<double> sparseConstraintJacobian(const Model& model, const Workspace& ws,
+                                                     bool activeOnly) {
+  std::vector<Eigen::Triplet<double>> trip;
+  const auto& cs = model.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const ConstraintEquations& e = ws.eqs[c];
+    for (int k = 0; k < con.numEquations(); ++k) {
+      const int g = model.rowOffset(c) + k;
+      const int row = activeOnly ? ws.reducedRow[static_cast<std::size_t>(g)] : g;
+      if (row < 0) continue;
+      const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
+      for (int j = 0; j < 6; ++j) {
+        if (oi >= 0) trip.emplace_back(row, oi + j, e.jacI(k, j));
+        if (oj >= 0) trip.emplace_back(row, oj + j, e.jacJ(k, j));
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> J(activeOnly ? ws.numActive : model.numEquations(),
+                                model.numVelocities());
+  J.setFromTriplets(trip.begin(), trip.end());
+  return J;
+}
+
+Mat denseConstraintJacobian(const Model& model, const Workspace& ws, bool activeOnly) {
+  return Mat(sparseConstraintJacobian(model, ws, activeOnly));
+}
+
+Mat denseMassMatrix(const Model& model) {
+  Mat M = Mat::Zero(model.numVelocities(), model.numVelocities());
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    const int o = b->velocityOffset();
+    M.block<3, 3>(o, o) = b->mass() * Mat3::Identity();
+    M.block<3, 3>(o + 3, o + 3) = b->inertia();
+  }
+  return M;
+}
+
+double kineticEnergy(const Model& model, const Vec& v) {
+  double T = 0;
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    const int o = b->velocityOffset();
+    const Vec3 rd = v.segment<3>(o), w = v.segment<3>(o + 3);
+    T += 0.5 * (b->mass() * rd.squaredNorm() + w.dot(b->inertia() * w));
+  }
+  return T;
+}
+
+double potentialEnergy(const Model& model, const Workspace& ws, double t) {
+  const KinematicsView view(ws.kin);
+  double V = 0;
+  for (const auto& f : model.forces()) V += f->potentialEnergy(view, t);
+  return V;
+}
+
+void incrementCoordinates(const Model& model, Vec& q, const Vec& dx) {
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    const int oq = b->coordinateOffset(), ov = b->velocityOffset();
+    q.segment<3>(oq) += dx.segment<3>(ov);
+    q.segment<4>(oq + 3) = applyBodyRotation(q.segment<4>(oq + 3), dx.segment<3>(ov + 3));
+  }
+}
+
+}  // namespace odyn

@@ -1,0 +1,171 @@
+#include "odyn/system/KinematicAnalysis.h"
+
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <sstream>
+
+#include "odyn/core/Error.h"
+#include "odyn/system/Evaluation.h"
+
+namespace odyn {
+
+namespace {
+
+// Largest |phi| over the active rows, and the row where it occurs.
+double worstActive(const Workspace& ws, int* where) {
+  double worst = 0;
+  *where = -1;
+  for (int r = 0; r < ws.phi.size(); ++r)
+    if (ws.activeRow[static_cast<std::size_t>(r)] && std::abs(ws.phi[r]) >= worst) {
+      worst = std::abs(ws.phi[r]);
+      *where = r;
+    }
+  return worst;
+}
+
+std::string describeRow(const Model& model, int row) {
+  if (row < 0) return "(none)";
+  const auto [c, k] = model.rowOwner(row);
+  return "equation '" + c->equationName(k) + "' of " + std::string(c->kind()) + " '" + c->name() + "'";
+}
+
+Vec activePart(const Workspace& ws, const Vec& full) {
+  Vec a(ws.numActive);
+  for (int r = 0; r < full.size(); ++r)
+    if (ws.reducedRow[static_cast<std::size_t>(r)] >= 0) a[ws.reducedRow[static_cast<std::size_t>(r)]] = full[r];
+  return a;
+}
+
+// Minimum-norm solution dx of J dx = b (J full row rank): dx = J^T (J J^T)^{-1} b.
+Vec minimumNorm(const Eigen::SparseMatrix<double>& J, const Vec& b, const char* what) {
+  if (J.rows() == 0) return Vec::Zero(J.cols());
+  Eigen::SparseMatrix<double> JJt = J * J.transpose();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(JJt);
+  if (ldlt.info() != Eigen::Success)
+    throw AnalysisError(std::string(what) + ": constraint Jacobian is rank deficient");
+  return J.transpose() * ldlt.solve(b);
+}
+
+}  // namespace
+
+AssemblyResult assemblePositions(const Model& model, State& state, Workspace& ws,
+                                 const AssemblyOptions& options) {
+  AssemblyResult res;
+  const Vec v0 = Vec::Zero(model.numVelocities());
+  int where = -1;
+  double residual = INFINITY;
+  // The independent set can differ between the user's approximate pose and the assembled
+  // one (dependencies that hold only on the constraint manifold), so Newton runs with the
+  // set found at its start, and is repeated if the assembled pose selects another set.
+  for (int pass = 0; pass < 4; ++pass) {
+    updateKinematics(model, state.q, v0, ws);
+    evaluateConstraints(model, state.t, ws);
+    analyzeDof(model, ws);
+    residual = worstActive(ws, &where);
+    double lastStep = INFINITY;
+    for (int it = 0;; ++it) {
+      if (residual < options.tolerance && lastStep < std::sqrt(options.tolerance)) break;
+      if (residual < options.tolerance * 1e-3) break;
+      if (it == options.maxIterations) {
+        std::ostringstream os;
+        os << "assembly did not converge in " << options.maxIterations
+           << " iterations: max |Phi| = " << residual << " at " << describeRow(model, where);
+        throw AnalysisError(os.str());
+      }
+      ++res.iterations;
+      const auto J = sparseConstraintJacobian(model, ws, true);
+      const Vec dx = minimumNorm(J, -activePart(ws, ws.phi), "assembly");
+      // Backtracking keeps Newton from running away from a poor initial guess.
+      double alpha = 1.0;
+      const Vec q0 = state.q;
+      for (int ls = 0; ls < 12; ++ls) {
+        state.q = q0;
+        incrementCoordinates(model, state.q, alpha * dx);
+        updateKinematics(model, state.q, v0, ws);
+        evaluateConstraints(model, state.t, ws);
+        const double r = worstActive(ws, &where);
+        if (r < residual || r < options.tolerance || ls == 11) {
+          residual = r;
+          break;
+        }
+        alpha *= 0.5;
+      }
+      lastStep = alpha * dx.cwiseAbs().maxCoeff();
+    }
+    // Rank and the independent set at the assembled pose; every row must hold there.
+    res.dof = analyzeDof(model, ws);
+    const double all = ws.phi.size() ? ws.phi.cwiseAbs().maxCoeff() : 0.0;
+    if (all < 1e3 * options.tolerance) {
+      res.residual = all;
+      return res;
+    }
+  }
+  int worst = 0;
+  ws.phi.cwiseAbs().maxCoeff(&worst);
+  std::ostringstream os;
+  os << "redundant " << describeRow(model, worst) << " is inconsistent with the others: |Phi| = "
+     << std::abs(ws.phi[worst]) << " after assembly";
+  throw AnalysisError(os.str());
+}
+
+void solveVelocities(const Model& model, State& state, Workspace& ws) {
+  updateKinematics(model, state.q, state.v, ws);
+  evaluateConstraints(model, state.t, ws);
+  const auto J = sparseConstraintJacobian(model, ws, true);
+  const Vec b = activePart(ws, ws.nu) - J * state.v;
+  state.v += minimumNorm(J, b, "velocity analysis");
+  updateKinematics(model, state.q, state.v, ws);
+}
+
+void solveAccelerations(const Model& model, const State& state, Workspace& ws,
+                        AugmentedSolver& solver, Vec& vdot, Vec& lambda) {
+  evaluateAll(model, state, ws);
+  const int nv = model.numVelocities();
+  if (solver.size() != nv + ws.numActive) solver.analyzePattern(model, ws);
+  solver.factorize(model, ws);
+  Vec rhs(nv + ws.numActive);
+  rhs.head(nv) = ws.Q;
+  rhs.tail(ws.numActive) = activePart(ws, ws.gamma);
+  solver.solve(rhs);
+  vdot = rhs.head(nv);
+  lambda = Vec::Zero(model.numEquations());
+  for (int r = 0; r < model.numEquations(); ++r)
+    if (ws.reducedRow[static_cast<std::size_t>(r)] >= 0)
+      lambda[r] = rhs[nv + ws.reducedRow[static_cast<std::size_t>(r)]];
+}
+
+std::vector<JointReaction> computeReactions(const Model& model, const Workspace& ws,
+                                            const Vec& lambda) {
+  std::vector<JointReaction> out;
+  const auto& cs = model.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const ConstraintEquations& e = ws.eqs[c];
+    const auto lam = lambda.segment(model.rowOffset(c), con.numEquations());
+    const Marker& mi = con.markerI();
+    const BodyKinematics& ki = ws.kin[static_cast<std::size_t>(con.bodyI().index())];
+    const BodyKinematics& kj = ws.kin[static_cast<std::size_t>(con.bodyJ().index())];
+    const Vec3 PI = ki.pointPosition(mi.point);
+    JointReaction r;
+    r.name = con.name();
+    r.kind = std::string(con.kind());
+    if (!ki.ground) {
+      // Constraint load on body i: -Phi_qi^T lambda = [F global; torque about CoM, body frame].
+      const Vec6 g = -(e.jacI.transpose() * lam);
+      r.forceGlobal = g.head<3>();
+      r.torqueGlobal = ki.A * g.tail<3>() - (PI - ki.r).cross(r.forceGlobal);
+    } else {
+      // Ground carries no coordinates: take the opposite of the load on body j.
+      const Vec6 g = -(e.jacJ.transpose() * lam);
+      r.forceGlobal = -g.head<3>();
+      r.torqueGlobal = -(kj.A * g.tail<3>() + (kj.r - PI).cross(Vec3(g.head<3>())));
+    }
+    const Mat3 C = ki.A * mi.frame;
+    r.forceMarker = C.transpose() * r.forceGlobal;
+    r.torqueMarker = C.transpose() * r.torqueGlobal;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace odyn

@@ -1,0 +1,113 @@
+#include "odyn/system/Model.h"
+
+#include "odyn/core/Error.h"
+
+namespace odyn {
+
+Model::Model() { bodies_.push_back(std::unique_ptr<Body>(new Body(Body::GroundTag{}))); }
+
+void Model::requireOpen() const {
+  if (finalized_) throw Error("model is finalized; elements cannot be added any more");
+}
+
+void Model::checkName(const std::string& name) const {
+  auto clash = [&](const PObject& o) { return o.name() == name; };
+  if (name.empty()) throw ModelError("element", name, "name must not be empty");
+  for (const auto& b : bodies_)
+    if (clash(*b)) throw ModelError(std::string(b->kind()), name, "duplicate element name");
+  for (const auto& c : constraints_)
+    if (clash(*c)) throw ModelError(std::string(c->kind()), name, "duplicate element name");
+  for (const auto& f : forces_)
+    if (clash(*f)) throw ModelError(std::string(f->kind()), name, "duplicate element name");
+}
+
+Body& Model::addBody(const std::string& name, const BodyProperties& properties) {
+  requireOpen();
+  checkName(name);
+  if (name.find('.') != std::string::npos)
+    throw ModelError("body", name, "body names must not contain '.'");
+  bodies_.push_back(std::make_unique<Body>(name, properties));
+  bodies_.back()->index_ = static_cast<int>(bodies_.size()) - 1;
+  return *bodies_.back();
+}
+
+void Model::adopt(std::unique_ptr<Constraint> c) {
+  requireOpen();
+  checkName(c->name());
+  constraints_.push_back(std::move(c));
+}
+
+void Model::adopt(std::unique_ptr<Force> f) {
+  requireOpen();
+  checkName(f->name());
+  forces_.push_back(std::move(f));
+}
+
+void Model::finalize() {
+  requireOpen();
+  // Index_initialize: rows of every constraint, in model order.
+  rowOffsets_.clear();
+  numEquations_ = 0;
+  for (const auto& c : constraints_) {
+    rowOffsets_.push_back(numEquations_);
+    numEquations_ += c->numEquations();
+  }
+  // Resolve_Ref, then Initialize, each element in turn.
+  for (const auto& c : constraints_) c->resolveReferences(*this);
+  for (const auto& f : forces_) f->resolveReferences(*this);
+  for (const auto& b : bodies_) b->initialize();
+  for (const auto& c : constraints_) c->initialize();
+  for (const auto& f : forces_) f->initialize();
+  finalized_ = true;
+}
+
+std::pair<const Constraint*, int> Model::rowOwner(int r) const {
+  for (std::size_t c = constraints_.size(); c-- > 0;)
+    if (rowOffsets_[c] <= r) return {constraints_[c].get(), r - rowOffsets_[c]};
+  return {nullptr, -1};
+}
+
+const Body* Model::findBody(const std::string& name) const {
+  for (const auto& b : bodies_)
+    if (b->name() == name) return b.get();
+  return nullptr;
+}
+
+Body* Model::findBody(const std::string& name) {
+  return const_cast<Body*>(static_cast<const Model&>(*this).findBody(name));
+}
+
+const Marker& Model::resolveMarker(const MarkerRef& ref, const PObject& referrer) const {
+  const Body* b = findBody(ref.body);
+  if (!b)
+    throw ModelError(std::string(referrer.kind()), referrer.name(),
+                     "refers to body '" + ref.body + "', which does not exist");
+  const Marker* m = b->findMarker(ref.marker);
+  if (!m)
+    throw ModelError(std::string(referrer.kind()), referrer.name(),
+                     "refers to marker '" + ref.str() + "', but body '" + ref.body +
+                         "' has no marker '" + ref.marker + "'");
+  return *m;
+}
+
+Vec Model::initialCoordinates() const {
+  Vec q(numCoordinates());
+  for (const auto& b : bodies_) {
+    if (b->isGround()) continue;
+    q.segment<3>(b->coordinateOffset()) = b->properties().position;
+    q.segment<4>(b->coordinateOffset() + 3) = b->properties().orientation.normalized();
+  }
+  return q;
+}
+
+Vec Model::initialVelocities() const {
+  Vec v(numVelocities());
+  for (const auto& b : bodies_) {
+    if (b->isGround()) continue;
+    v.segment<3>(b->velocityOffset()) = b->properties().velocity;
+    v.segment<3>(b->velocityOffset() + 3) = b->properties().angularVelocity;
+  }
+  return v;
+}
+
+}  // namespace odyn

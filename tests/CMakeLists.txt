@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(odyn_unit_tests
+  unit/test_rotation_and_functions.cpp
+  unit/test_constraint_jacobians.cpp
+  unit/test_force_consistency.cpp
+  unit/test_kinematic_analyses.cpp
+  unit/test_static_equilibrium.cpp
+  unit/test_model_validation.cpp
+)
+target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_warnings GTest::gtest GTest::gtest_main)
+gtest_discover_tests(odyn_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package works for a downstream project.
+set(_consumer_flags "")
+if(ODYN_SANITIZE)
+  set(_consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test
+                 -DCXX_FLAGS=${_consumer_flags} -DLINK_FLAGS=${_consumer_flags}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+
+# The command line: exit codes and output.
+add_test(NAME cli_version COMMAND odyn_cli --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "odyn [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli_check_andrews COMMAND odyn_cli check andrews)
+set_tests_properties(cli_check_andrews PROPERTIES PASS_REGULAR_EXPRESSION "degrees of freedom:   1")
+add_test(NAME cli_unknown_model COMMAND odyn_cli check nosuchmodel)
+set_tests_properties(cli_unknown_model PROPERTIES WILL_FAIL TRUE)

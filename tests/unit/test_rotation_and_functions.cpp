@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "TestSupport.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/math/TimeFunction.h"
+
+using namespace odyn;
+
+TEST(Rotation, MatrixIsOrthonormalAndComposes) {
+  std::mt19937 rng(1);
+  for (int k = 0; k < 20; ++k) {
+    const Quat p = test::randomQuat(rng), q = test::randomQuat(rng);
+    const Mat3 A = rotationMatrix(p);
+    EXPECT_LT((A.transpose() * A - Mat3::Identity()).norm(), 1e-14);
+    EXPECT_NEAR(A.determinant(), 1.0, 1e-14);
+    EXPECT_LT((rotationMatrix(quatMultiply(p, q)) - A * rotationMatrix(q)).norm(), 1e-14);
+    EXPECT_LT((rotationMatrix(quatFromMatrix(A)) - A).norm(), 1e-13);
+  }
+}
+
+TEST(Rotation, ExponentialAndLogarithmAreInverse) {
+  std::mt19937 rng(2);
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 phi = test::randomVec(rng, 1.7);
+    const Vec3 back = rotationVectorFromMatrix(rotationMatrix(quatFromRotationVector(phi)));
+    EXPECT_LT((back - phi).norm(), 1e-12);
+  }
+  // Small angles follow exp(skew(phi)) ~ I + skew(phi).
+  const Vec3 small(1e-9, -2e-9, 3e-9);
+  EXPECT_LT((rotationMatrix(quatFromRotationVector(small)) - (Mat3::Identity() + skew(small))).norm(), 1e-17);
+}
+
+TEST(Rotation, WrapToPi) {
+  EXPECT_NEAR(wrapToPi(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-15);
+  EXPECT_NEAR(wrapToPi(-7.0), -7.0 + 2 * std::numbers::pi, 1e-14);
+  EXPECT_NEAR(wrapToPi(std::numbers::pi), std::numbers::pi, 1e-15);
+}
+
+TEST(TimeFunction, CubicSplineInterpolatesAndHasConsistentDerivatives) {
+  // A natural spline reproduces a straight line exactly and a cubic's knot values.
+  CubicSpline line({0, 1, 2.5, 4}, {1, 3, 6, 9});
+  for (double t : {0.0, 0.3, 1.7, 3.9}) {
+    EXPECT_NEAR(line.value(t), 1 + 2 * t, 1e-14);
+    EXPECT_NEAR(line.derivative(t), 2, 1e-13);
+    EXPECT_NEAR(line.secondDerivative(t), 0, 1e-12);
+  }
+  CubicSpline s({0, 0.5, 1.2, 2.0, 3.0}, {0, 1, -0.5, 2, 1});
+  const double h = 1e-6;
+  for (double t : {0.1, 0.7, 1.5, 2.5}) {
+    EXPECT_NEAR(s.derivative(t), (s.value(t + h) - s.value(t - h)) / (2 * h), 1e-7);
+    EXPECT_NEAR(s.secondDerivative(t), (s.derivative(t + h) - s.derivative(t - h)) / (2 * h), 1e-6);
+  }
+  EXPECT_NEAR(s.value(1.2), -0.5, 1e-15);
+  EXPECT_THROW(CubicSpline({0, 1, 1}, {0, 1, 2}), std::invalid_argument);
+}
+
+TEST(TimeFunction, PolynomialAndSmoothStep) {
+  Polynomial p({1, 2, 3});
+  EXPECT_DOUBLE_EQ(p.value(2), 17);
+  EXPECT_DOUBLE_EQ(p.derivative(2), 14);
+  EXPECT_DOUBLE_EQ(p.secondDerivative(2), 6);
+  SmoothStep st(1, 0, 3, 10);
+  EXPECT_DOUBLE_EQ(st.value(0), 0);
+  EXPECT_DOUBLE_EQ(st.value(2), 5);
+  EXPECT_DOUBLE_EQ(st.value(4), 10);
+  EXPECT_NEAR(st.derivative(2), 7.5, 1e-14);
+}

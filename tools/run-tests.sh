@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds odyn (release and ASan+UBSan) and runs the whole test
+# suite through CTest in both. Exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+for preset in release asan; do
+  echo "=== $preset: configure and build"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset"
+  echo "=== $preset: ctest"
+  ctest --preset "$preset" -j2
+done

@@ -64,7 +64,7 @@ void usage(std::ostream& os) {
 int check(const std::string& name) {
   auto model = loadModel(name);
   Workspace ws(*model);
-  State s{0.0, model->initialCoordinates(), model->initialVelocities()};
+  State s = model->initialState();
   const AssemblyResult r = assemblePositions(*model, s, ws);
   std::cout << "model: " << name << "\n"
             << "assembled in " << r.iterations << " iterations, max |Phi| = " << r.residual << "\n"
@@ -75,7 +75,7 @@ int check(const std::string& name) {
 int kinematics(const std::string& name, const std::string& outDir, double tEnd, double dt) {
   auto model = loadModel(name);
   Workspace ws(*model);
-  State s{0.0, model->initialCoordinates(), model->initialVelocities()};
+  State s = model->initialState();
   AssemblyResult r = assemblePositions(*model, s, ws);
   if (r.dof.dof != 0)
     throw AnalysisError("kinematic analysis needs a fully driven model; '" + name + "' has " +

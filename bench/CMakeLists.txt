@@ -1,0 +1,2 @@
+add_executable(odyn_bench_eq7 bench_eq7.cpp)
+target_link_libraries(odyn_bench_eq7 PRIVATE odyn odyn_warnings benchmark::benchmark)

@@ -15,6 +15,9 @@ add_library(odyn
   system/AugmentedSystem.cpp
   system/KinematicAnalysis.cpp
   system/StaticEquilibrium.cpp
+  system/DynamicSystem.cpp
+  integrators/AdamsStepper.cpp
+  integrators/PeceIntegrator.cpp
   models/ReferenceModels.cpp
   io/CsvWriter.cpp
 )

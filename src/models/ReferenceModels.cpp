@@ -1,6 +1,7 @@
 #include "odyn/models/ReferenceModels.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "odyn/math/Rotation.h"
@@ -178,6 +179,58 @@ std::unique_ptr<Model> parallelFourBar() {
   m.add<RevoluteJoint>("rB", MarkerRef{"crank", "q"}, MarkerRef{"coupler", "p"});
   m.add<RevoluteJoint>("rC", MarkerRef{"coupler", "q"}, MarkerRef{"rocker", "q"});
   m.add<RevoluteJoint>("rD", MarkerRef{"ground", "D"}, MarkerRef{"rocker", "p"});
+  m.add<Gravity>("gravity", Vec3(0, -9.81, 0));
+  m.finalize();
+  return model;
+}
+
+std::unique_ptr<Model> haugSliderCrank() {
+  auto model = std::make_unique<Model>();
+  Model& m = *model;
+  const double a = 0.5, q0 = std::numbers::pi / 2, p0 = std::asin(-a), x0 = std::cos(p0);
+  BodyProperties crank;
+  crank.mass = 1.0;
+  crank.inertia = Vec3(1.0, 1.0, 1.0).asDiagonal();  // J1 = 1 about z; x, y carry no load
+  crank.orientation = aboutZ(q0);
+  BodyProperties rod;
+  rod.mass = 1.0;
+  rod.inertia = Vec3(2.0, 2.0, 2.0).asDiagonal();  // J2 = 2 about z
+  rod.position = Vec3(x0, 0, 0);
+  rod.orientation = aboutZ(p0);
+  Body& c = m.addBody("crank", crank);
+  Body& r = m.addBody("rod", rod);
+  c.addMarker("pivot", Vec3::Zero());
+  c.addMarker("tip", Vec3(a, 0, 0));
+  c.addMarker("mid", Vec3(a / 2, 0, 0));
+  r.addMarker("tip", Vec3(-1, 0, 0));
+  r.addMarker("end", Vec3::Zero());
+  r.addMarker("mid", Vec3(-0.5, 0, 0));
+  r.addMarker("load", Vec3(1, 0, 0));  // where the test problem's generalized force acts
+  m.ground().addMarker("O", Vec3::Zero());
+  m.ground().addMarker("xaxis", Vec3::Zero(), frameFromZX(Vec3::UnitX(), Vec3::UnitY()));
+  m.add<RevoluteJoint>("crank_pivot", MarkerRef{"ground", "O"}, MarkerRef{"crank", "pivot"});
+  m.add<RevoluteJoint>("crank_rod", MarkerRef{"crank", "tip"}, MarkerRef{"rod", "tip"});
+  m.add<PointOnLineJoint>("slider", MarkerRef{"ground", "xaxis"}, MarkerRef{"rod", "end"});
+  SpringDamperParameters sd;
+  sd.stiffness = 1.0;
+  sd.damping = 1.0;
+  sd.freeLength = 1.0;
+  m.add<SpringDamper>("tsda", MarkerRef{"crank", "mid"}, MarkerRef{"rod", "mid"}, sd);
+  m.add<PointForce>("push", MarkerRef{"rod", "load"}, Vec3::UnitX(), constant(1.0));
+  m.finalize();
+  return model;
+}
+
+std::unique_ptr<Model> simplePendulum(double x0) {
+  auto model = std::make_unique<Model>();
+  Model& m = *model;
+  BodyProperties bob;
+  bob.mass = 1.0;
+  bob.inertia = 1e-3 * Mat3::Identity();
+  bob.position = Vec3(x0, 0, 0);
+  m.addBody("bob", bob).addMarker("c", Vec3::Zero());
+  m.ground().addMarker("O", Vec3::Zero());
+  m.add<DistanceConstraint>("link", MarkerRef{"ground", "O"}, MarkerRef{"bob", "c"}, std::abs(x0));
   m.add<Gravity>("gravity", Vec3(0, -9.81, 0));
   m.finalize();
   return model;

@@ -12,7 +12,8 @@ void updateKinematics(const Model& model, const Vec& q, const Vec& v, Workspace&
     BodyKinematics& k = ws.kin[static_cast<std::size_t>(b->index())];
     const int oq = b->coordinateOffset(), ov = b->velocityOffset();
     k.r = q.segment<3>(oq);
-    k.A = rotationMatrix(q.segment<4>(oq + 3));
+    // Normalised here so Phi is invariant to the scale of p (exact r-p Jacobians).
+    k.A = rotationMatrix(q.segment<4>(oq + 3).normalized());
     k.rdot = v.segment<3>(ov);
     k.omega = v.segment<3>(ov + 3);
   }
@@ -35,7 +36,7 @@ void evaluateConstraints(const Model& model, double t, Workspace& ws) {
 void evaluateForces(const Model& model, double t, Workspace& ws) {
   ws.Q.setZero();
   ForceAccumulator acc(ws.Q);
-  const KinematicsView view(ws.kin);
+  const KinematicsView view(ws.kin, ws.modes);
   for (const auto& f : model.forces()) f->addForces(view, t, acc);
   // Gyroscopic term of the Newton-Euler equations in body axes.
   for (const auto& b : model.bodies()) {
@@ -79,6 +80,36 @@ Mat denseConstraintJacobian(const Model& model, const Workspace& ws, bool active
   return Mat(sparseConstraintJacobian(model, ws, activeOnly));
 }
 
+void jacobianTimes(const Model& model, const Workspace& ws, const Vec& v, Vec& out) {
+  const auto& cs = model.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
+    for (int k = 0; k < con.numEquations(); ++k) {
+      const int ra = ws.reducedRow[static_cast<std::size_t>(model.rowOffset(c) + k)];
+      if (ra < 0) continue;
+      double s = 0;
+      if (oi >= 0) s += ws.eqs[c].jacI.row(k).dot(v.segment<6>(oi));
+      if (oj >= 0) s += ws.eqs[c].jacJ.row(k).dot(v.segment<6>(oj));
+      out[ra] = s;
+    }
+  }
+}
+
+void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Vec& lambda, Vec& out) {
+  const auto& cs = model.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
+    for (int k = 0; k < con.numEquations(); ++k) {
+      const int ra = ws.reducedRow[static_cast<std::size_t>(model.rowOffset(c) + k)];
+      if (ra < 0) continue;
+      if (oi >= 0) out.segment<6>(oi) += ws.eqs[c].jacI.row(k).transpose() * lambda[ra];
+      if (oj >= 0) out.segment<6>(oj) += ws.eqs[c].jacJ.row(k).transpose() * lambda[ra];
+    }
+  }
+}
+
 Mat denseMassMatrix(const Model& model) {
   Mat M = Mat::Zero(model.numVelocities(), model.numVelocities());
   for (const auto& b : model.bodies()) {
@@ -102,7 +133,7 @@ double kineticEnergy(const Model& model, const Vec& v) {
 }
 
 double potentialEnergy(const Model& model, const Workspace& ws, double t) {
-  const KinematicsView view(ws.kin);
+  const KinematicsView view(ws.kin, ws.modes);
   double V = 0;
   for (const auto& f : model.forces()) V += f->potentialEnergy(view, t);
   return V;

@@ -52,6 +52,14 @@ void Model::finalize() {
     rowOffsets_.push_back(numEquations_);
     numEquations_ += c->numEquations();
   }
+  // Mode slots of the elements that own discrete states.
+  numModes_ = 0;
+  auto assignModes = [&](PObject& o) {
+    o.modeOffset_ = o.numModes() > 0 ? numModes_ : -1;
+    numModes_ += o.numModes();
+  };
+  for (const auto& c : constraints_) assignModes(*c);
+  for (const auto& f : forces_) assignModes(*f);
   // Resolve_Ref, then Initialize, each element in turn.
   for (const auto& c : constraints_) c->resolveReferences(*this);
   for (const auto& f : forces_) f->resolveReferences(*this);
@@ -98,6 +106,15 @@ Vec Model::initialCoordinates() const {
     q.segment<4>(b->coordinateOffset() + 3) = b->properties().orientation.normalized();
   }
   return q;
+}
+
+std::vector<int> Model::initialModes() const {
+  std::vector<int> modes(static_cast<std::size_t>(numModes_), 0);
+  for (const auto& c : constraints_)
+    if (c->modeOffset() >= 0) c->initialModes(&modes[static_cast<std::size_t>(c->modeOffset())]);
+  for (const auto& f : forces_)
+    if (f->modeOffset() >= 0) f->initialModes(&modes[static_cast<std::size_t>(f->modeOffset())]);
+  return modes;
 }
 
 Vec Model::initialVelocities() const {

@@ -20,6 +20,7 @@ Workspace::Workspace(const Model& model) {
   nu = Vec::Zero(m);
   gamma = Vec::Zero(m);
   Q = Vec::Zero(model.numVelocities());
+  modes = model.initialModes();
   activateAllRows();
 }
 

@@ -9,7 +9,7 @@
 int main() {
   auto model = odyn::models::revolutePendulum();
   odyn::Workspace ws(*model);
-  odyn::State s{0.0, model->initialCoordinates(), model->initialVelocities()};
+  odyn::State s = model->initialState();
   odyn::assemblePositions(*model, s, ws);
   auto solver = odyn::makeAugmentedSolver(odyn::LinearAlgebra::Sparse);
   odyn::Vec vdot, lambda;

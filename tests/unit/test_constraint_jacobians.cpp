@@ -29,6 +29,7 @@ std::vector<Case> cases() {
       {"revolute", [](Model& m, auto a, auto b) { m.add<RevoluteJoint>("c", a, b); }},
       {"cylindrical", [](Model& m, auto a, auto b) { m.add<CylindricalJoint>("c", a, b); }},
       {"translational", [](Model& m, auto a, auto b) { m.add<TranslationalJoint>("c", a, b); }},
+      {"point_on_line", [](Model& m, auto a, auto b) { m.add<PointOnLineJoint>("c", a, b); }},
       {"universal", [](Model& m, auto a, auto b) { m.add<UniversalJoint>("c", a, b); }},
       {"fixed", [](Model& m, auto a, auto b) { m.add<FixedJoint>("c", a, b); }},
       {"distance", [](Model& m, auto a, auto b) { m.add<DistanceConstraint>("c", a, b, 0.7); }},
@@ -117,7 +118,7 @@ TEST_P(ConstraintJacobian, ToGroundMatchesFiniteDifferences) {
   for (unsigned seed = 0; seed < 5; ++seed) checkCase(all[static_cast<std::size_t>(GetParam())], true, 200 + seed);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKinds, ConstraintJacobian, ::testing::Range(0, 10),
+INSTANTIATE_TEST_SUITE_P(AllKinds, ConstraintJacobian, ::testing::Range(0, 11),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return std::string(cases()[static_cast<std::size_t>(info.param)].name);
                          });

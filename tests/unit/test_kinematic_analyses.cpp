@@ -184,7 +184,7 @@ TEST(Assembly, ReportsTheWorstEquationWhenItCannotClose) {
   m.finalize();
   // Reachable: |B - C| >= 3 - 2 = 1 > 0.2, so the coupler cannot close.
   Workspace ws(m);
-  State s{0.0, m.initialCoordinates(), m.initialVelocities()};
+  State s = m.initialState();
   try {
     assemblePositions(m, s, ws);
     FAIL() << "expected an AnalysisError";

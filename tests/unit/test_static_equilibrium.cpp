@@ -30,7 +30,7 @@ TEST(StaticEquilibrium, MassOnSpringAlongATranslationalJoint) {
   m.add<Gravity>("g", Vec3(0, 0, -9.81));
   m.finalize();
   Workspace ws(m);
-  State s{0.0, m.initialCoordinates(), m.initialVelocities()};
+  State s = m.initialState();
   const StaticResult r = solveStaticEquilibrium(m, s, ws);
   EXPECT_NEAR(s.q[2], -(0.8 + 3.0 * 9.81 / 500), 1e-9);
   EXPECT_LT(r.residual, 1e-9);
@@ -55,7 +55,7 @@ TEST(StaticEquilibrium, PendulumWithTorsionSpringBalancesGravityMoment) {
   double th = 0.3;
   for (int i = 0; i < 50; ++i) th -= (k * th - mgd * std::cos(th)) / (k + mgd * std::sin(th));
   Workspace ws(m);
-  State s{0.0, m.initialCoordinates(), m.initialVelocities()};
+  State s = m.initialState();
   solveStaticEquilibrium(m, s, ws);
   // Rotation about +y by th takes +x to (cos th, 0, -sin th).
   EXPECT_NEAR(s.q[0], 1.5 * std::cos(th), 1e-8);
@@ -73,7 +73,7 @@ TEST(StaticEquilibrium, NeutralMechanismIsReportedNotSolved) {
   m.add<Gravity>("g", Vec3(0, 0, -9.81));  // along the axis: no moment
   m.finalize();
   Workspace ws(m);
-  State s{0.0, m.initialCoordinates(), m.initialVelocities()};
+  State s = m.initialState();
   // Gravity along the revolute axis is carried by the joint: already in equilibrium.
   const StaticResult r = solveStaticEquilibrium(m, s, ws);
   EXPECT_EQ(r.iterations, 0);
@@ -86,7 +86,7 @@ TEST(StaticEquilibrium, NeutralMechanismIsReportedNotSolved) {
   m2.add<Gravity>("g", Vec3(0, -9.81, 0));
   m2.finalize();
   Workspace ws2(m2);
-  State s2{0.0, m2.initialCoordinates(), m2.initialVelocities()};
+  State s2 = m2.initialState();
   s2.q.segment<3>(0) = Vec3(std::cos(-0.3), std::sin(-0.3), 0);
   s2.q.segment<4>(3) = quatFromAxisAngle(Vec3::UnitZ(), -0.3);
   solveStaticEquilibrium(m2, s2, ws2);

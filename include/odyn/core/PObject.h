@@ -27,12 +27,24 @@ class PObject {
   /// Initialize: validate parameters. Throws ModelError naming this element.
   virtual void initialize() {}
 
+  /// Integer discrete states (modes) this element owns, such as a switch or a lock flag.
+  /// The model gives them slots in the mode vector; elements read them back by offset.
+  virtual int numModes() const { return 0; }
+  /// Initial values of the element's modes (numModes() entries).
+  virtual void initialModes(int* modes) const {
+    for (int k = 0; k < numModes(); ++k) modes[k] = 0;
+  }
+  /// First slot of this element's modes, -1 when it has none.
+  int modeOffset() const { return modeOffset_; }
+
  protected:
   /// Throws ModelError("<kind> '<name>': <what>").
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  friend class Model;
   std::string name_;
+  int modeOffset_ = -1;
 };
 
 }  // namespace odyn

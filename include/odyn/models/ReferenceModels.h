@@ -34,6 +34,18 @@ std::unique_ptr<Model> revolutePendulum();
 /// count -2, mobility 1, 3 redundant equations. Gravity along -y.
 std::unique_ptr<Model> parallelFourBar();
 
+/// Haug's slider-crank (Intermediate Dynamics, Example 6.1.8), as in the SUNDIALS IDAS
+/// example idasSlCrank_dns: crank "crank" (inertia 1 about its pivot, its CoM), rod "rod"
+/// (mass 1 and inertia 2 about its CoM, which is its slider end on the x axis), a
+/// spring-damper (k = c = 1, free length 1) between the crank's and the rod's midpoints and a
+/// horizontal force 1 on the rod. Starts at rest with the crank at 90 degrees.
+std::unique_ptr<Model> haugSliderCrank();
+
+/// The IFToMM A01 simple pendulum: a 1 kg point mass ("bob", with a small nominal inertia
+/// that carries no load) on a massless 1 m link (a distance constraint to the origin), gravity
+/// 9.81 along -y, released from rest at (x0, 0, 0).
+std::unique_ptr<Model> simplePendulum(double x0 = 1.0);
+
 /// A chain of n bodies hanging from ground by spherical joints (n >= 1), under gravity.
 std::unique_ptr<Model> sphericalChain(int n);
 

@@ -28,14 +28,18 @@ class ForceAccumulator {
 };
 
 /// Read access to the kinematics of every body, for force elements.
+/// Read access to the kinematics of every body and to the discrete modes, for force elements.
 class KinematicsView {
  public:
-  explicit KinematicsView(const std::vector<BodyKinematics>& k) : k_(k) {}
+  KinematicsView(const std::vector<BodyKinematics>& k, const std::vector<int>& modes)
+      : k_(k), modes_(modes) {}
   const BodyKinematics& of(const Body& b) const;
   const std::vector<BodyKinematics>& all() const { return k_; }
+  int mode(int slot) const { return modes_[static_cast<std::size_t>(slot)]; }
 
  private:
   const std::vector<BodyKinematics>& k_;
+  const std::vector<int>& modes_;
 };
 
 class Force : public PObject {

@@ -24,6 +24,11 @@ Eigen::SparseMatrix<double> sparseConstraintJacobian(const Model& model, const W
                                                      bool activeOnly);
 Mat denseConstraintJacobian(const Model& model, const Workspace& ws, bool activeOnly);
 
+/// out = Phi_q v over the active rows (numActive entries), from ws.eqs. No allocation.
+void jacobianTimes(const Model& model, const Workspace& ws, const Vec& v, Vec& out);
+/// out += Phi_q^T lambda over the active rows (lambda has numActive entries). No allocation.
+void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Vec& lambda, Vec& out);
+
 /// Block-diagonal mass matrix diag(m I3, J') as a dense matrix (small models, tests).
 Mat denseMassMatrix(const Model& model);
 

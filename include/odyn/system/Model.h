@@ -9,6 +9,7 @@
 #include "odyn/multibody/Body.h"
 #include "odyn/multibody/Constraint.h"
 #include "odyn/multibody/Force.h"
+#include "odyn/system/State.h"
 
 namespace odyn {
 
@@ -45,6 +46,9 @@ class Model {
   int numVelocities() const { return kVelsPerBody * numBodies(); }
   /// All constraint equations, redundant ones included.
   int numEquations() const { return numEquations_; }
+  /// Discrete states (modes) of all elements.
+  int numModes() const { return numModes_; }
+  std::vector<int> initialModes() const;
 
   /// bodies()[0] is ground; body k has index() == k.
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
@@ -63,6 +67,8 @@ class Model {
   /// q and v from the bodies' initial data (q: [r, p] per body; v: [rdot, omega']).
   Vec initialCoordinates() const;
   Vec initialVelocities() const;
+  /// t = 0 with the initial coordinates, velocities and modes (not yet assembled).
+  State initialState() const { return State{0.0, initialCoordinates(), initialVelocities(), initialModes()}; }
 
  private:
   void checkName(const std::string& name) const;
@@ -72,6 +78,7 @@ class Model {
   std::vector<std::unique_ptr<Force>> forces_;
   std::vector<int> rowOffsets_;
   int numEquations_ = 0;
+  int numModes_ = 0;
   bool finalized_ = false;
 };
 

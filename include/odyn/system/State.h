@@ -1,4 +1,6 @@
 #pragma once
+#include <vector>
+
 #include "odyn/core/Types.h"
 
 namespace odyn {
@@ -9,6 +11,7 @@ struct State {
   double t = 0.0;
   Vec q;
   Vec v;
+  std::vector<int> modes;  ///< discrete states of the elements (Model::initialModes())
 };
 
 }  // namespace odyn

@@ -18,6 +18,7 @@ struct Workspace {
   std::vector<ConstraintEquations> eqs;   ///< per constraint element
   Vec phi, nu, gamma;                     ///< per global constraint row
   Vec Q;                                  ///< generalized forces incl. -omega' x J' omega'
+  std::vector<int> modes;                 ///< discrete states, as the integrator last set them
   /// Rows kept in solves: the independent set chosen by the DOF analysis (all by default).
   std::vector<char> activeRow;
   /// Global row -> position among active rows, or -1.

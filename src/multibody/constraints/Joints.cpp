@@ -74,6 +74,14 @@ std::string TranslationalJoint::equationName(int k) const {
   return names[k];
 }
 
+void PointOnLineJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
+                                ConstraintEquations& out) const {
+  writePointOnAxis(ki, markerI(), kj, markerJ(), out, 0);
+}
+std::string PointOnLineJoint::equationName(int k) const {
+  return k == 0 ? "dot2(f_I,d)" : "dot2(g_I,d)";
+}
+
 void UniversalJoint::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double,
                               ConstraintEquations& out) const {
   writeSpherical(ki, markerI(), kj, markerJ(), out, 0);

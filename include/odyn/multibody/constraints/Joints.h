@@ -50,6 +50,18 @@ class TranslationalJoint final : public Constraint {
   std::string equationName(int k) const override;
 };
 
+/// Marker J's origin stays on marker I's h axis (2): the two dot-2 rows of a cylindrical
+/// joint (ADAMS "inline" primitive). Rotation is free.
+class PointOnLineJoint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  std::string_view kind() const override { return "point_on_line"; }
+  int numEquations() const override { return 2; }
+  void evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
+                ConstraintEquations& out) const override;
+  std::string equationName(int k) const override;
+};
+
 /// Spherical + h_I perpendicular to h_J (the cross axes) (4).
 class UniversalJoint final : public Constraint {
  public:

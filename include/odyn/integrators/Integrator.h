@@ -1,0 +1,79 @@
+#pragma once
+// The interface every integrator offers: the same model, output, events and statistics.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "odyn/system/AugmentedSystem.h"
+#include "odyn/system/DynamicSystem.h"
+#include "odyn/system/State.h"
+
+namespace odyn {
+
+struct IntegratorOptions {
+  double rtol = 1e-6;         ///< relative tolerance on the integrated (differential) states
+  double atol = 1e-8;         ///< absolute tolerance, in the states' units
+  double initialStep = 0.0;   ///< s; 0 lets the integrator choose
+  double maxStep = INFINITY;  ///< s
+  long maxSteps = 10'000'000;
+  double eventTolerance = 1e-12;  ///< s, width of the bracket an event time is located in
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rejectedSteps = 0;
+  long functionEvaluations = 0;   ///< right-side (PECE) or residual (IDA) evaluations
+  long jacobianEvaluations = 0;
+  long factorizations = 0;        ///< iteration-matrix factorizations
+  long repartitions = 0;          ///< coordinate re-partitionings (PECE)
+  long events = 0;
+  double maxPositionViolation = 0.0;  ///< largest |Phi| over every output and step
+  double maxVelocityViolation = 0.0;  ///< largest |Phi_q v - nu|
+};
+
+/// Receives the state at each output time. It may evaluate the system (accelerations,
+/// reactions) through `system`.
+class OutputSink {
+ public:
+  virtual ~OutputSink() = default;
+  virtual void output(const State& state, DynamicSystem& system) = 0;
+};
+
+/// A switching function g(t, q, v, modes); an event is a sign change of g. The handler may
+/// change the modes (and velocities, for an impact); the integrator then restarts there.
+class EventFunction {
+ public:
+  virtual ~EventFunction() = default;
+  virtual std::string name() const = 0;
+  /// Evaluated with the system's workspace holding the kinematics of the state.
+  virtual double value(const State& state, const DynamicSystem& system) const = 0;
+  /// Called at the located event time; returns true when it changed the model or state.
+  virtual bool handle(State& state) = 0;
+};
+
+struct EventRecord {
+  std::string name;
+  double t = 0.0;
+};
+
+struct RunResult {
+  bool completed = false;   ///< reached tEnd
+  double t = 0.0;           ///< time reached
+  std::string message;      ///< termination reason ("completed" or the error)
+  IntegratorStats stats;
+  std::vector<EventRecord> events;
+  double wallSeconds = 0.0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual std::string name() const = 0;
+  /// Makes the initial state consistent (assembly, velocity analysis), then integrates to
+  /// tEnd, calling sink at t0 and every outputInterval (and at tEnd). On failure the state
+  /// holds the last accepted point and the result says why; outputs already sent stay valid.
+  virtual RunResult run(DynamicSystem& system, State& state, double tEnd, double outputInterval,
+                        OutputSink* sink, const std::vector<EventFunction*>& events) = 0;
+};
+
+}  // namespace odyn

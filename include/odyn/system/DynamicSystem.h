@@ -1,0 +1,67 @@
+#pragma once
+// DynamicSystem: what integrators see of a model. It evaluates eq. 7 and the constraint
+// functions, and maps between the velocity form (rdot, omega') the elements use and the
+// r-p form (r, p and their time derivatives) in which positions are integrated. The
+// integrators know nothing of element kinds.
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "odyn/core/Types.h"
+#include "odyn/system/AugmentedSystem.h"
+#include "odyn/system/DofAnalysis.h"
+#include "odyn/system/Model.h"
+#include "odyn/system/Workspace.h"
+
+namespace odyn {
+
+class DynamicSystem {
+ public:
+  DynamicSystem(const Model& model, LinearAlgebra linearAlgebra);
+
+  const Model& model() const { return model_; }
+  Workspace& workspace() { return ws_; }
+  const Workspace& workspace() const { return ws_; }
+
+  int nq() const { return model_.numCoordinates(); }
+  int nv() const { return model_.numVelocities(); }
+  int nb() const { return model_.numBodies(); }
+  /// Independent (active) constraint rows.
+  int nc() const { return ws_.numActive; }
+  /// Position-level rows in r-p form: the active constraints and one normalisation per body.
+  int nPositionRows() const { return nc() + nb(); }
+
+  void setModes(const std::vector<int>& modes) { ws_.modes = modes; }
+  const std::vector<int>& modes() const { return ws_.modes; }
+
+  /// Chooses the independent constraint rows at (t, q) and re-prepares the linear solver.
+  DofReport selectIndependentRows(double t, const Vec& q);
+
+  /// Eq. 7 at (t, q, v): vdot (nv) and the active multipliers (nc). Throws AnalysisError
+  /// when the augmented matrix is singular.
+  void accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda);
+
+  /// g = [Phi (active rows); (p^T p - 1)/2 per body] and, if G is given, its Jacobian with
+  /// respect to q = [r; p] (nPositionRows x nq).
+  void positionConstraints(double t, const Vec& q, Vec& g, Mat* G);
+  /// Right side of G qdot = rhs: [nu (active); 0 per body].
+  void velocityRhs(double t, const Vec& q, Vec& rhs);
+
+  /// qdot = [rdot; 1/2 G(p)^T omega'] per body.
+  void qdotFromV(const Vec& q, const Vec& v, Vec& qdot) const;
+  /// v = [rdot; 2 G(p) pdot] per body.
+  void vFromQdot(const Vec& q, const Vec& qdot, Vec& v) const;
+  /// qddot = [rddot; 1/2 G(p)^T omegadot' - 1/4 |omega'|^2 p] per body.
+  void qddotFromVdot(const Vec& q, const Vec& v, const Vec& vdot, Vec& qddot) const;
+
+  /// Largest |Phi| over every row (redundant ones included) and largest |Phi_q v - nu|.
+  std::pair<double, double> violations(double t, const Vec& q, const Vec& v);
+
+ private:
+  const Model& model_;
+  Workspace ws_;
+  std::unique_ptr<AugmentedSolver> solver_;
+  Vec rhs_, Jv_;
+};
+
+}  // namespace odyn

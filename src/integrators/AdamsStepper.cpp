@@ -1,0 +1,222 @@
+#include "odyn/integrators/AdamsStepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace odyn {
+
+namespace {
+constexpr int kHist = AdamsStepper::kMaxOrder + 2;
+}
+
+void AdamsStepper::newtonWeights(const double* s, int m, double a, double b, double* W) {
+  // c holds the coefficients of prod_{j<i} (x - s_j), lowest degree first.
+  double c[kHist + 2] = {1.0};
+  int deg = 0;
+  for (int i = 0; i < m; ++i) {
+    double integral = 0, ap = a, bp = b;
+    for (int d = 0; d <= deg; ++d) {
+      integral += c[d] * (bp - ap) / (d + 1);
+      ap *= a;
+      bp *= b;
+    }
+    W[i] = integral;
+    // Multiply by (x - s_i).
+    c[deg + 1] = 0;
+    for (int d = deg + 1; d >= 1; --d) c[d] = c[d - 1] - s[i] * c[d];
+    c[0] = -s[i] * c[0];
+    ++deg;
+  }
+}
+
+void AdamsStepper::dividedDifferences(const double* s, int m, const Mat& F, Mat& D) {
+  D.leftCols(m) = F.leftCols(m);
+  for (int j = 1; j < m; ++j)
+    for (int i = m - 1; i >= j; --i) D.col(i) = (D.col(i) - D.col(i - 1)) / (s[i] - s[i - j]);
+}
+
+double AdamsStepper::errorNorm(const Vec& e, const Vec& y0, const Vec& y1) const {
+  double n = 0;
+  for (int i = 0; i < e.size(); ++i) {
+    if (!mask_.empty() && !mask_[static_cast<std::size_t>(i)]) continue;
+    const double w = opt_.rtol * std::max(std::abs(y0[i]), std::abs(y1[i])) + opt_.atol;
+    n = std::max(n, std::abs(e[i]) / w);
+  }
+  return n;
+}
+
+bool AdamsStepper::start(double t0, const Vec& y0, const Vec& f0, double h0, const Rhs& f) {
+  const int n = static_cast<int>(y0.size());
+  tHist_.resize(kHist);
+  fHist_.resize(n, kHist);
+  F_.resize(n, kHist);
+  D_.resize(n, kHist);
+  nHist_ = 1;
+  tHist_[0] = t0;
+  fHist_.col(0) = f0;
+  y_ = y0;
+  yPrev_ = y0;
+  t_ = tPrev_ = t0;
+  k_ = kLast_ = 1;
+  startPhase_ = true;
+  equalSteps_ = 0;
+  if (h0 > 0) {
+    h_ = std::min(h0, opt_.maxStep);
+    return true;
+  }
+  // Starting step: a trial explicit Euler step estimates the second derivative.
+  const double d0 = errorNorm(y0, y0, y0), d1 = errorNorm(f0, y0, y0);
+  double ht = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  ht = std::min(ht, opt_.maxStep);
+  const Vec y1 = y0 + ht * f0;
+  Vec f1(n);
+  ++evals_;
+  if (!f(t0 + ht, y1, f1)) {
+    h_ = 0.01 * ht;
+    return false;
+  }
+  const double d2 = errorNorm(f1 - f0, y0, y0) / ht;
+  const double m = std::max(d1, d2);
+  const double h1 = m <= 1e-15 ? std::max(1e-6, ht * 1e-3) : std::sqrt(0.01 / m);
+  h_ = std::min({100 * ht, h1, opt_.maxStep});
+  return true;
+}
+
+AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
+  const int n = static_cast<int>(y_.size());
+  double s[kHist + 1], W[kHist + 1];
+  int failures = 0;
+  for (;;) {
+    double h = std::min(h_, opt_.maxStep);
+    bool clipped = false;
+    if (t_ + h >= tStop) {
+      h = tStop - t_;
+      clipped = true;
+    }
+    if (!(h > 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_))))
+      return Status::StepSizeUnderflow;
+    const double tn1 = t_ + h;
+    const int kk = std::min(k_, nHist_);
+
+    // P: Adams-Bashforth on the kk most recent points.
+    for (int j = 0; j < kk; ++j) s[j] = (tHist_[j] - t_) / h;
+    F_.leftCols(kk) = fHist_.leftCols(kk);
+    dividedDifferences(s, kk, F_, D_);
+    newtonWeights(s, kk, 0.0, 1.0, W);
+    yp_ = y_;
+    for (int i = 0; i < kk; ++i) yp_ += h * W[i] * D_.col(i);
+
+    // E.
+    fp_.resize(n);
+    ++evals_;
+    bool ok = f(tn1, yp_, fp_);
+    // C: Adams-Moulton on the new point and the kk-1 most recent ones; the next terms give
+    // the error estimates at orders kk, kk-1, kk-2 and kk+1.
+    const int m = std::min(kk + 2, nHist_ + 1);
+    double err = INFINITY, ekm1 = INFINITY, ekm2 = INFINITY, ekp1 = INFINITY;
+    if (ok) {
+      s[0] = 1.0;
+      F_.col(0) = fp_;
+      for (int j = 1; j < m; ++j) {
+        s[j] = (tHist_[j - 1] - t_) / h;
+        F_.col(j) = fHist_.col(j - 1);
+      }
+      dividedDifferences(s, m, F_, D_);
+      newtonWeights(s, m, 0.0, 1.0, W);
+      yc_ = y_;
+      for (int i = 0; i < kk; ++i) yc_ += h * W[i] * D_.col(i);
+      e_ = h * W[kk] * D_.col(kk);
+      err = errorNorm(e_, y_, yc_);
+      if (kk >= 2) ekm1 = errorNorm(h * W[kk - 1] * D_.col(kk - 1), y_, yc_);
+      if (kk >= 3) ekm2 = errorNorm(h * W[kk - 2] * D_.col(kk - 2), y_, yc_);
+      if (m >= kk + 2) ekp1 = errorNorm(h * W[kk + 1] * D_.col(kk + 1), y_, yc_);
+    }
+    Vec fc(n);
+    if (ok && err <= 1.0) {
+      ++evals_;
+      ok = f(tn1, yc_, fc);  // the final E of PECE
+    }
+    if (!ok || err > 1.0) {
+      ++rejected_;
+      ++failures;
+      startPhase_ = false;
+      equalSteps_ = 0;
+      if (!ok) {
+        h_ = 0.25 * h;
+        k_ = 1;
+        if (failures > 30) return Status::EvaluationFailed;
+        continue;
+      }
+      if (kk >= 2 && ekm1 < err) k_ = kk - 1;
+      if (failures >= 3) k_ = 1;
+      const double r = 0.9 * std::pow(err, -1.0 / (kk + 1));
+      h_ = h * std::clamp(r, 0.1, 0.5);
+      continue;
+    }
+
+    // Accept: shift the history.
+    const int keep = std::min(nHist_ + 1, kHist);
+    for (int j = keep - 1; j >= 1; --j) {
+      tHist_[j] = tHist_[j - 1];
+      fHist_.col(j) = fHist_.col(j - 1);
+    }
+    tHist_[0] = tn1;
+    fHist_.col(0) = fc;
+    nHist_ = keep;
+    tPrev_ = t_;
+    t_ = tn1;
+    yPrev_ = y_;
+    y_ = yc_;
+    kLast_ = kk;
+
+    // Order and next step.
+    int knew = kk;
+    double enew = err;
+    if (startPhase_) {
+      // Raise the order and double the step while the errors keep falling.
+      if ((kk >= 2 && ekm1 <= err) || err * std::pow(2.0, kk + 1) > 0.5 || kk >= opt_.maxOrder) {
+        startPhase_ = false;
+      } else {
+        k_ = kk + 1;
+        h_ = 2 * h;
+        equalSteps_ = 0;
+        return Status::Ok;
+      }
+    }
+    if (kk >= 2 && std::max(ekm1, kk >= 3 ? ekm2 : 0.0) <= err) {
+      knew = kk - 1;
+      enew = ekm1;
+    } else if (kk < opt_.maxOrder && equalSteps_ >= kk + 1 && ekp1 < err) {
+      knew = kk + 1;
+      enew = ekp1;
+    }
+    const double r = std::pow(0.5 / std::max(enew, 1e-300), 1.0 / (knew + 1));
+    double hnew = h;
+    if (clipped) hnew = std::max(h, h_);  // a step shortened to hit tStop says nothing new
+    else if (r >= 2.0) hnew = 2 * h;
+    else if (r < 1.0) hnew = h * std::clamp(r, 0.5, 0.9);
+    equalSteps_ = (hnew == h && !clipped) ? equalSteps_ + 1 : 0;
+    h_ = hnew;
+    k_ = knew;
+    return Status::Ok;
+  }
+}
+
+void AdamsStepper::interpolate(double t, Vec& y) const {
+  const double h = t_ - tPrev_;
+  if (h == 0) {
+    y = y_;
+    return;
+  }
+  double s[kHist + 1], W[kHist + 1];
+  const int kk = std::min(kLast_, nHist_);
+  for (int j = 0; j < kk; ++j) s[j] = (tHist_[j] - t_) / h;
+  F_.leftCols(kk) = fHist_.leftCols(kk);
+  dividedDifferences(s, kk, F_, D_);
+  newtonWeights(s, kk, 0.0, (t - t_) / h, W);
+  y = y_;
+  for (int i = 0; i < kk; ++i) y += h * W[i] * D_.col(i);
+}
+
+}  // namespace odyn

@@ -1,0 +1,331 @@
+#include "odyn/integrators/PeceIntegrator.h"
+
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "odyn/core/Error.h"
+#include "odyn/system/Evaluation.h"
+#include "odyn/system/KinematicAnalysis.h"
+
+namespace odyn {
+
+namespace {
+
+std::string at(double t) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "at t = " << t << " s: ";
+  return os.str();
+}
+
+// Generalized coordinate partitioning. The Adams history is kept for all of y = [q; qdot],
+// but only the independent components w, wdot are error-controlled and taken as
+// integrated; the dependent ones are recomputed from the constraints at every evaluation,
+// the integrated values serving as Newton's starting guess. A re-partition then only
+// changes the error mask and the projection, so the integrator keeps its order and step
+// (DADS restarts at order 1 instead).
+class Partition {
+ public:
+  Partition(DynamicSystem& sys, IntegratorStats& stats) : sys_(sys), stats_(stats) {}
+
+  // Splits q at (t, q) by full-pivot LU of the r-p Jacobian.
+  void choose(double t, const Vec& q) {
+    sys_.positionConstraints(t, q, g_, &G_);
+    Eigen::FullPivLU<Mat> lu(G_);
+    const int r = static_cast<int>(G_.rows()), n = static_cast<int>(G_.cols());
+    if (lu.rank() < r) throw AnalysisError(diagnose(t, q, "the constraint Jacobian is rank deficient"));
+    const auto& P = lu.permutationQ().indices();
+    dep_.assign(P.data(), P.data() + r);
+    independent_.assign(static_cast<std::size_t>(n), 1);
+    for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
+    GD_.resize(r, r);
+    needRepartition_ = false;
+  }
+
+  // Error mask over y = [q; qdot].
+  std::vector<char> errorMask() const {
+    std::vector<char> m(independent_);
+    m.insert(m.end(), independent_.begin(), independent_.end());
+    return m;
+  }
+
+  // Projects y = [q; qdot] onto the constraints: u by Newton with w fixed, udot from the
+  // velocity equations. Returns false when Newton fails or the dependent block is singular.
+  bool project(double t, const Vec& y, Vec& q, Vec& qd) {
+    const int n = static_cast<int>(independent_.size()), r = static_cast<int>(dep_.size());
+    q = y.head(n);
+    for (int it = 0;; ++it) {
+      sys_.positionConstraints(t, q, g_, &G_);
+      const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
+      for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
+      lu_.compute(GD_);
+      ++stats_.factorizations;
+      if (!(lu_.rcond() > 1e-13)) return false;
+      if (res < PeceIntegrator::kPositionTolerance) break;
+      if (it >= 10) return false;
+      if (it >= 5) needRepartition_ = true;
+      const Vec du = lu_.solve(-g_);
+      for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du[j];
+    }
+    sys_.velocityRhs(t, q, rhs_);
+    qd = y.tail(n);
+    for (int j = 0; j < n; ++j)
+      if (independent_[static_cast<std::size_t>(j)]) rhs_ -= G_.col(j) * qd[j];
+    const Vec ud = lu_.solve(rhs_);
+    for (int j = 0; j < r; ++j) qd[dep_[static_cast<std::size_t>(j)]] = ud[j];
+    return true;
+  }
+
+  // After a projection: is the dependent block still well conditioned? Compares |det G_u|
+  // with that of the block a fresh full-pivot LU would choose (row scaling cancels in the
+  // ratio); below 0.3 the integration error in w would be amplified more than threefold.
+  void checkConditioning() {
+    Eigen::FullPivLU<Mat> full(G_);
+    const int r = static_cast<int>(dep_.size());
+    Mat fresh(r, r);
+    for (int j = 0; j < r; ++j) fresh.col(j) = G_.col(full.permutationQ().indices()[j]);
+    const double best = std::abs(Eigen::PartialPivLU<Mat>(fresh).determinant());
+    if (std::abs(lu_.determinant()) < 0.3 * best) needRepartition_ = true;
+  }
+  bool needRepartition() const { return needRepartition_; }
+
+  // Names the equation that has become (nearly) dependent on the others at q.
+  std::string diagnose(double t, const Vec& q, const std::string& what) {
+    std::ostringstream os;
+    os << at(t) << what;
+    Workspace& ws = sys_.workspace();
+    const std::vector<char> saved = ws.activeRow;
+    updateKinematics(sys_.model(), q, Vec::Zero(sys_.nv()), ws);
+    evaluateConstraints(sys_.model(), t, ws);
+    const DofReport rep = analyzeDof(sys_.model(), ws, 1e-6);
+    ws.setActiveRows(saved);
+    if (rep.redundant.size() > static_cast<std::size_t>(sys_.model().numEquations() - sys_.nc())) {
+      // More rows are dependent than at the start: a singular configuration.
+      for (const auto& e : rep.redundant) {
+        if (saved[static_cast<std::size_t>(e.row)]) {
+          os << "; the mechanism is in a singular configuration: equation '" << e.equation << "' of "
+             << e.kind << " '" << e.element << "' has become dependent on the others";
+          break;
+        }
+      }
+    }
+    return os.str();
+  }
+
+ private:
+  DynamicSystem& sys_;
+  IntegratorStats& stats_;
+  std::vector<int> dep_;
+  std::vector<char> independent_;
+  Vec g_, rhs_;
+  Mat G_, GD_;
+  Eigen::PartialPivLU<Mat> lu_;
+  bool needRepartition_ = false;
+};
+
+}  // namespace
+
+RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
+                              double outputInterval, OutputSink* sink,
+                              const std::vector<EventFunction*>& events) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunResult result;
+  IntegratorStats& st = result.stats;
+  const Model& model = sys.model();
+  const int nq = model.numCoordinates();
+  if (state.modes.empty()) state.modes = model.initialModes();
+  sys.setModes(state.modes);
+
+  auto finish = [&](const std::string& message) {
+    result.t = state.t;
+    result.completed = message.empty();
+    result.message = message.empty() ? "completed" : message;
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return result;
+  };
+
+  // Consistent initial conditions from the assembly and velocity analyses.
+  try {
+    assemblePositions(model, state, sys.workspace());
+    solveVelocities(model, state, sys.workspace());
+  } catch (const AnalysisError& e) {
+    return finish(at(state.t) + e.what());
+  }
+
+  Partition part(sys, st);
+  Vec q(nq), qd(nq), v, vdot, lambda, qdd;
+  // f(t, y) for y = [q; qdot]: project, solve eq. 7, map to r-p accelerations.
+  AdamsStepper::Rhs rhs = [&](double t, const Vec& y, Vec& f) -> bool {
+    ++st.functionEvaluations;
+    if (!part.project(t, y, q, qd)) return false;
+    sys.vFromQdot(q, qd, v);
+    try {
+      sys.accelerations(t, q, v, vdot, lambda);
+    } catch (const AnalysisError&) {
+      return false;
+    }
+    sys.qddotFromVdot(q, v, vdot, qdd);
+    f.resize(2 * nq);
+    f.head(nq) = qd;
+    f.tail(nq) = qdd;
+    return true;
+  };
+  AdamsStepper stepper(AdamsStepper::Options{opt_.rtol, opt_.atol, opt_.maxStep, AdamsStepper::kMaxOrder});
+  Vec y(2 * nq), f;
+
+  // (Re)starts at the current state: after the start and after every event.
+  auto start = [&]() {
+    sys.selectIndependentRows(state.t, state.q);
+    part.choose(state.t, state.q);
+    stepper.setErrorMask(part.errorMask());
+    y.head(nq) = state.q;
+    Vec qd0;
+    sys.qdotFromV(state.q, state.v, qd0);
+    y.tail(nq) = qd0;
+    if (!rhs(state.t, y, f)) throw AnalysisError(at(state.t) + "cannot evaluate the initial accelerations");
+    if (!stepper.start(state.t, y, f, opt_.initialStep, rhs))
+      throw AnalysisError(at(state.t) + "the starting step could not be evaluated");
+  };
+  // The consistent state at t inside the last step (for outputs and events).
+  auto stateAt = [&](double t, State& s) -> bool {
+    Vec yy;
+    stepper.interpolate(t, yy);
+    if (!part.project(t, yy, q, qd)) return false;
+    s.t = t;
+    s.q = q;
+    sys.vFromQdot(q, qd, s.v);
+    s.modes = state.modes;
+    return true;
+  };
+  auto track = [&](const State& s) {
+    const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
+    st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
+    st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
+  };
+  auto eventValue = [&](EventFunction& e, const State& s) {
+    sys.violations(s.t, s.q, s.v);  // leaves the kinematics of s in the workspace
+    return e.value(s, sys);
+  };
+
+  try {
+    start();
+  } catch (const AnalysisError& e) {
+    return finish(e.what());
+  }
+  track(state);
+  if (sink) sink->output(state, sys);
+  const double t0 = state.t;
+  long outputs = 0;
+  double nextOut = std::min(t0 + outputInterval, tEnd);
+  std::vector<double> gPrev(events.size());
+  for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+  long rejectedBefore = 0;
+
+  while (state.t < tEnd) {
+    if (st.steps >= opt_.maxSteps) return finish(at(state.t) + "the step limit was reached");
+    const auto status = stepper.step(rhs, tEnd);
+    if (status != AdamsStepper::Status::Ok) {
+      st.rejectedSteps = rejectedBefore + stepper.rejections();
+      const std::string why = status == AdamsStepper::Status::StepSizeUnderflow
+                                  ? "the step size fell below the time resolution"
+                                  : "the dependent coordinates could not be recovered at any step size";
+      return finish(part.diagnose(state.t, state.q, why));
+    }
+    ++st.steps;
+    const double tn = stepper.t();
+    // Project the accepted point (the final E left q, qd there) and check the partition.
+    {
+      Vec ff;
+      if (!rhs(tn, stepper.y(), ff)) return finish(part.diagnose(tn, q, "projection of an accepted step failed"));
+      part.checkConditioning();
+      y.head(nq) = q;
+      y.tail(nq) = qd;
+      stepper.replaceCurrent(y);
+    }
+    State now = state;
+    now.t = tn;
+    now.q = q;
+    sys.vFromQdot(q, qd, now.v);
+
+    // Events: sign changes over the step, located by Illinois on the dense output.
+    int fired = -1;
+    double tEvent = tn;
+    for (std::size_t e = 0; e < events.size(); ++e) {
+      const double g1 = eventValue(*events[e], now);
+      if (gPrev[e] == 0 || (gPrev[e] < 0) == (g1 < 0)) continue;
+      double a = stepper.tPrevious(), b = tn, ga = gPrev[e], gb = g1;
+      int side = 0;
+      State probe = now;
+      for (int it = 0; it < 200 && b - a > opt_.eventTolerance; ++it) {
+        double c = b - gb * (b - a) / (gb - ga);
+        if (!(c > a && c < b)) c = 0.5 * (a + b);
+        if (!stateAt(c, probe)) break;
+        const double gc = eventValue(*events[e], probe);
+        if ((gc < 0) == (gb < 0)) {
+          b = c;
+          gb = gc;
+          if (side == -1) ga *= 0.5;
+          side = -1;
+        } else {
+          a = c;
+          ga = gc;
+          if (side == 1) gb *= 0.5;
+          side = 1;
+        }
+      }
+      if (fired < 0 || b < tEvent) {
+        fired = static_cast<int>(e);
+        tEvent = b;  // the first time past the crossing
+      }
+    }
+
+    // Outputs up to the event or the step's end.
+    const double tUpTo = fired >= 0 ? tEvent : tn;
+    while (sink && nextOut <= tUpTo + 1e-14 * std::max(1.0, std::abs(tUpTo))) {
+      State out = now;
+      if (!stateAt(std::min(nextOut, tn), out)) return finish(part.diagnose(nextOut, q, "no consistent output state"));
+      track(out);
+      sink->output(out, sys);
+      ++outputs;
+      nextOut = std::min(t0 + (outputs + 1) * outputInterval, tEnd);
+      if (out.t >= tEnd) nextOut = INFINITY;
+    }
+
+    if (fired >= 0) {
+      State ev = now;
+      stateAt(tEvent, ev);
+      ++st.events;
+      result.events.push_back({events[static_cast<std::size_t>(fired)]->name(), tEvent});
+      events[static_cast<std::size_t>(fired)]->handle(ev);
+      state = ev;
+      sys.setModes(state.modes);
+      rejectedBefore += stepper.rejections();
+      try {
+        solveVelocities(model, state, sys.workspace());
+        start();
+      } catch (const AnalysisError& e) {
+        return finish(e.what());
+      }
+      for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+      continue;
+    }
+    state = now;
+    track(state);
+    for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+    if (part.needRepartition()) {
+      ++st.repartitions;
+      try {
+        part.choose(state.t, state.q);
+      } catch (const AnalysisError& e) {
+        return finish(e.what());
+      }
+      stepper.setErrorMask(part.errorMask());
+    }
+  }
+  st.rejectedSteps = rejectedBefore + stepper.rejections();
+  return finish("");
+}
+
+}  // namespace odyn

@@ -1,0 +1,144 @@
+#include "odyn/system/DynamicSystem.h"
+
+#include "odyn/system/Evaluation.h"
+
+namespace odyn {
+
+namespace {
+// G(p) = [-e, -skew(e) + e0 I] (Haug 1989, eq. 6.3.15).
+Eigen::Matrix<double, 3, 4> Gmat(const Quat& p) {
+  Eigen::Matrix<double, 3, 4> G;
+  G << -p[1], p[0], p[3], -p[2],
+       -p[2], -p[3], p[0], p[1],
+       -p[3], p[2], -p[1], p[0];
+  return G;
+}
+}  // namespace
+
+DynamicSystem::DynamicSystem(const Model& model, LinearAlgebra linearAlgebra)
+    : model_(model), ws_(model), solver_(makeAugmentedSolver(linearAlgebra)) {}
+
+DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
+  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  evaluateConstraints(model_, t, ws_);
+  DofReport r = analyzeDof(model_, ws_);
+  solver_->analyzePattern(model_, ws_);
+  rhs_.resize(nv() + nc());
+  Jv_.resize(nc());
+  return r;
+}
+
+void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda) {
+  updateKinematics(model_, q, v, ws_);
+  evaluateConstraints(model_, t, ws_);
+  evaluateForces(model_, t, ws_);
+  solver_->factorize(model_, ws_);
+  rhs_.head(nv()) = ws_.Q;
+  for (int r = 0; r < ws_.gamma.size(); ++r) {
+    const int ra = ws_.reducedRow[static_cast<std::size_t>(r)];
+    if (ra >= 0) rhs_[nv() + ra] = ws_.gamma[r];
+  }
+  solver_->solve(rhs_);
+  vdot = rhs_.head(nv());
+  lambda = rhs_.tail(nc());
+}
+
+void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) {
+  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  evaluateConstraints(model_, t, ws_);
+  g.resize(nPositionRows());
+  for (int r = 0; r < ws_.phi.size(); ++r) {
+    const int ra = ws_.reducedRow[static_cast<std::size_t>(r)];
+    if (ra >= 0) g[ra] = ws_.phi[r];
+  }
+  for (const auto& b : model_.bodies()) {
+    if (b->isGround()) continue;
+    const Quat p = q.segment<4>(b->coordinateOffset() + 3);
+    g[nc() + b->index() - 1] = 0.5 * (p.squaredNorm() - 1.0);
+  }
+  if (!G) return;
+  G->setZero(nPositionRows(), nq());
+  const auto& cs = model_.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
+    for (int k = 0; k < con.numEquations(); ++k) {
+      const int ra = ws_.reducedRow[static_cast<std::size_t>(model_.rowOffset(c) + k)];
+      if (ra < 0) continue;
+      for (int s = 0; s < 2; ++s) {
+        const Body& b = *bodies[s];
+        if (b.isGround()) continue;
+        const Row6 J = s == 0 ? Row6(ws_.eqs[c].jacI.row(k)) : Row6(ws_.eqs[c].jacJ.row(k));
+        const int o = b.coordinateOffset();
+        const Quat p = q.segment<4>(o + 3).normalized();
+        // delta pi' = 2 G(p) delta p for unit p (Phi is invariant to the scale of p).
+        G->block<1, 3>(ra, o) += J.head<3>();
+        G->block<1, 4>(ra, o + 3) += 2.0 * J.tail<3>() * Gmat(p);
+      }
+    }
+  }
+  for (const auto& b : model_.bodies()) {
+    if (b->isGround()) continue;
+    const int o = b->coordinateOffset();
+    G->block<1, 4>(nc() + b->index() - 1, o + 3) = q.segment<4>(o + 3).transpose();
+  }
+}
+
+void DynamicSystem::velocityRhs(double t, const Vec& q, Vec& rhs) {
+  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  evaluateConstraints(model_, t, ws_);
+  rhs.setZero(nPositionRows());
+  for (int r = 0; r < ws_.nu.size(); ++r) {
+    const int ra = ws_.reducedRow[static_cast<std::size_t>(r)];
+    if (ra >= 0) rhs[ra] = ws_.nu[r];
+  }
+}
+
+void DynamicSystem::qdotFromV(const Vec& q, const Vec& v, Vec& qdot) const {
+  qdot.resize(nq());
+  for (int b = 0; b < nb(); ++b) {
+    const Quat p = q.segment<4>(7 * b + 3);
+    qdot.segment<3>(7 * b) = v.segment<3>(6 * b);
+    qdot.segment<4>(7 * b + 3) = 0.5 * Gmat(p).transpose() * v.segment<3>(6 * b + 3);
+  }
+}
+
+void DynamicSystem::vFromQdot(const Vec& q, const Vec& qdot, Vec& v) const {
+  v.resize(nv());
+  for (int b = 0; b < nb(); ++b) {
+    const Quat p = q.segment<4>(7 * b + 3);
+    v.segment<3>(6 * b) = qdot.segment<3>(7 * b);
+    v.segment<3>(6 * b + 3) = 2.0 * Gmat(p) * qdot.segment<4>(7 * b + 3);
+  }
+}
+
+void DynamicSystem::qddotFromVdot(const Vec& q, const Vec& v, const Vec& vdot, Vec& qddot) const {
+  qddot.resize(nq());
+  for (int b = 0; b < nb(); ++b) {
+    const Quat p = q.segment<4>(7 * b + 3);
+    const Vec3 w = v.segment<3>(6 * b + 3);
+    qddot.segment<3>(7 * b) = vdot.segment<3>(6 * b);
+    qddot.segment<4>(7 * b + 3) = 0.5 * Gmat(p).transpose() * vdot.segment<3>(6 * b + 3) - 0.25 * w.squaredNorm() * p;
+  }
+}
+
+std::pair<double, double> DynamicSystem::violations(double t, const Vec& q, const Vec& v) {
+  updateKinematics(model_, q, v, ws_);
+  evaluateConstraints(model_, t, ws_);
+  double pos = ws_.phi.size() ? ws_.phi.cwiseAbs().maxCoeff() : 0.0;
+  double vel = 0;
+  const auto& cs = model_.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
+    for (int k = 0; k < con.numEquations(); ++k) {
+      double s = -ws_.eqs[c].nu[k];
+      if (oi >= 0) s += ws_.eqs[c].jacI.row(k).dot(v.segment<6>(oi));
+      if (oj >= 0) s += ws_.eqs[c].jacJ.row(k).dot(v.segment<6>(oj));
+      vel = std::max(vel, std::abs(s));
+    }
+  }
+  return {pos, vel};
+}
+
+}  // namespace odyn

@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(KLU REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED)
 
 add_library(odyn_warnings INTERFACE)
 target_compile_options(odyn_warnings INTERFACE -Wall -Wextra -Werror)

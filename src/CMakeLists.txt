@@ -18,6 +18,7 @@ add_library(odyn
   system/DynamicSystem.cpp
   integrators/AdamsStepper.cpp
   integrators/PeceIntegrator.cpp
+  integrators/IdaIntegrator.cpp
   models/ReferenceModels.cpp
   io/CsvWriter.cpp
 )
@@ -28,5 +29,7 @@ target_include_directories(odyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(odyn PUBLIC cxx_std_20)
-target_link_libraries(odyn PUBLIC Eigen3::Eigen PRIVATE KLU::KLU $<BUILD_INTERFACE:odyn_warnings>)
+target_link_libraries(odyn PUBLIC Eigen3::Eigen
+  PRIVATE KLU::KLU SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+          SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu $<BUILD_INTERFACE:odyn_warnings>)
 set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)

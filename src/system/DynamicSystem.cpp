@@ -84,6 +84,31 @@ void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) 
   }
 }
 
+Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Vec& q, int o, const Row6& J) const {
+  Eigen::Matrix<double, 1, 7> row;
+  row.head<3>() = J.head<3>();
+  row.tail<4>() = 2.0 * J.tail<3>() * Gmat(q.segment<4>(o + 3).normalized());
+  return row;
+}
+
+void DynamicSystem::addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const {
+  const auto& cs = model_.constraints();
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Constraint& con = *cs[c];
+    const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
+    for (int k = 0; k < con.numEquations(); ++k) {
+      const int ra = ws_.reducedRow[static_cast<std::size_t>(model_.rowOffset(c) + k)];
+      if (ra < 0) continue;
+      for (int s = 0; s < 2; ++s) {
+        if (bodies[s]->isGround()) continue;
+        const Row6 J = s == 0 ? Row6(ws_.eqs[c].jacI.row(k)) : Row6(ws_.eqs[c].jacJ.row(k));
+        const int o = bodies[s]->coordinateOffset();
+        out.segment<7>(o) += positionJacobianRow(q, o, J).transpose() * mu[ra];
+      }
+    }
+  }
+}
+
 void DynamicSystem::velocityRhs(double t, const Vec& q, Vec& rhs) {
   updateKinematics(model_, q, Vec::Zero(nv()), ws_);
   evaluateConstraints(model_, t, ws_);

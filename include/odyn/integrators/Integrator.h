@@ -17,6 +17,9 @@ struct IntegratorOptions {
   double maxStep = INFINITY;  ///< s
   long maxSteps = 10'000'000;
   double eventTolerance = 1e-12;  ///< s, width of the bracket an event time is located in
+  /// IDA: absolute weight of the algebraic variables (multipliers) in the corrector's
+  /// convergence test; they are never in the error test.
+  double algebraicAtol = 1.0;
 };
 
 struct IntegratorStats {

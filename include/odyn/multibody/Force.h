@@ -49,6 +49,11 @@ class Force : public PObject {
   virtual void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const = 0;
   /// Potential energy stored by the element (J); 0 for non-conservative elements.
   virtual double potentialEnergy(const KinematicsView& /*kin*/, double /*t*/) const { return 0.0; }
+  /// Whether the element's loads couple bodies (a load on one body depending on another's
+  /// state), and which. Implicit integrators use it for the Jacobian's sparsity pattern.
+  /// The default, for elements that do not say, couples every body with every other.
+  virtual bool couplesAllBodies() const { return true; }
+  virtual std::vector<const Body*> coupledBodies() const { return {}; }
 };
 
 /// A force element acting between two markers (spring-dampers, bushings, joint torques).
@@ -58,6 +63,8 @@ class MarkerPairForce : public Force {
   const Marker& markerI() const { return *mI_; }
   const Marker& markerJ() const { return *mJ_; }
   void resolveReferences(const Model& model) override;
+  bool couplesAllBodies() const override { return false; }
+  std::vector<const Body*> coupledBodies() const override { return {mI_->body, mJ_->body}; }
 
  private:
   MarkerRef refI_, refJ_;

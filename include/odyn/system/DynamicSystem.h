@@ -44,6 +44,11 @@ class DynamicSystem {
   /// g = [Phi (active rows); (p^T p - 1)/2 per body] and, if G is given, its Jacobian with
   /// respect to q = [r; p] (nPositionRows x nq).
   void positionConstraints(double t, const Vec& q, Vec& g, Mat* G);
+  /// out += G_c(q)^T mu over the active constraint rows (no normalisation rows), from the
+  /// constraint Jacobian blocks evaluated last.
+  void addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const;
+  /// The r-p Jacobian row of one body (7 entries) from its velocity-form row J (6 entries).
+  Eigen::Matrix<double, 1, 7> positionJacobianRow(const Vec& q, int coordinateOffset, const Row6& J) const;
   /// Right side of G qdot = rhs: [nu (active); 0 per body].
   void velocityRhs(double t, const Vec& q, Vec& rhs);
 

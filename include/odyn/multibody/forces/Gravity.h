@@ -15,6 +15,7 @@ class Gravity final : public Force {
   /// -sum m g . r
   double potentialEnergy(const KinematicsView& kin, double t) const override;
   const Vec3& g() const { return g_; }
+  bool couplesAllBodies() const override { return false; }  // each body's weight is its own
 
  private:
   Vec3 g_;

@@ -17,6 +17,7 @@ class PointForce final : public Force {
   void resolveReferences(const Model& model) override;
   void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+  bool couplesAllBodies() const override { return false; }  // acts on one body
 
  private:
   MarkerRef ref_;
@@ -35,6 +36,7 @@ class PointTorque final : public Force {
   void resolveReferences(const Model& model) override;
   void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+  bool couplesAllBodies() const override { return false; }  // acts on one body
 
  private:
   MarkerRef ref_;

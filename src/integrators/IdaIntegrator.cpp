@@ -1,0 +1,548 @@
+#include "odyn/integrators/IdaIntegrator.h"
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "odyn/core/Error.h"
+#include "odyn/system/Evaluation.h"
+#include "odyn/system/KinematicAnalysis.h"
+
+namespace odyn {
+
+namespace {
+
+std::string at(double t) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "at t = " << t << " s: ";
+  return os.str();
+}
+
+// RAII owners of the SUNDIALS objects; every return code is checked by name.
+struct Sundials {
+  SUNContext ctx = nullptr;
+  N_Vector yy = nullptr, yp = nullptr, id = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  void* mem = nullptr;
+  ~Sundials() {
+    if (mem) IDAFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (yy) N_VDestroy(yy);
+    if (yp) N_VDestroy(yp);
+    if (id) N_VDestroy(id);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+void check(int flag, const char* fn) {
+  if (flag < 0) throw AnalysisError(std::string(fn) + " failed: " + IDAGetReturnFlagName(flag));
+}
+template <class T>
+T* checkPtr(T* p, const char* fn) {
+  if (!p) throw AnalysisError(std::string(fn) + " returned no object");
+  return p;
+}
+
+// The DAE and everything its callbacks need.
+class Dae {
+ public:
+  Dae(DynamicSystem& sys, DaeFormulation form, const std::vector<EventFunction*>& events)
+      : sys_(sys), form_(form), events_(events) {}
+
+  void layout() {
+    nq_ = sys_.nq();
+    nv_ = sys_.nv();
+    nc_ = sys_.nc();
+    n_ = nq_ + nv_ + nc_ + (form_ == DaeFormulation::StabilizedIndex2 ? nc_ : 0);
+    qdot_.resize(nq_);
+    tmp_.resize(nq_);
+    Jv_.resize(nc_);
+  }
+  int size() const { return n_; }
+  int nq() const { return nq_; }
+  int nv() const { return nv_; }
+  int nc() const { return nc_; }
+  bool ggl() const { return form_ == DaeFormulation::StabilizedIndex2; }
+
+  // F(t, y, yp).
+  void residual(double t, const double* y, const double* yp, double* F) {
+    const Eigen::Map<const Vec> q(y, nq_), v(y + nq_, nv_), lam(y + nq_ + nv_, nc_);
+    const Eigen::Map<const Vec> qp(yp, nq_), vp(yp + nq_, nv_);
+    Eigen::Map<Vec> Fq(F, nq_), Fv(F + nq_, nv_), Fc(F + nq_ + nv_, nc_);
+    Workspace& ws = sys_.workspace();
+    const Model& m = sys_.model();
+    qv_ = q;
+    vv_ = v;
+    updateKinematics(m, qv_, vv_, ws);
+    evaluateConstraints(m, t, ws);
+    evaluateForces(m, t, ws);
+    sys_.qdotFromV(qv_, vv_, qdot_);
+    Fq = qp - qdot_;
+    // M vdot + Phi_q^T lambda - Q.
+    for (const auto& b : m.bodies()) {
+      if (b->isGround()) continue;
+      const int o = b->velocityOffset();
+      Fv.segment<3>(o) = b->mass() * vp.segment<3>(o);
+      Fv.segment<3>(o + 3) = b->inertia() * vp.segment<3>(o + 3);
+    }
+    Fv -= ws.Q;
+    tmpv_ = Fv;
+    addJacobianTransposeTimes(m, ws, Vec(lam), tmpv_);
+    Fv = tmpv_;
+    if (ggl()) {
+      const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
+      Eigen::Map<Vec> Fp(F + nq_ + nv_ + nc_, nc_);
+      tmp_.setZero();
+      sys_.addPositionJacobianTransposeTimes(qv_, Vec(mu), tmp_);
+      Fq -= tmp_;
+      jacobianTimes(m, ws, vv_, Jv_);
+      for (int r = 0; r < ws.nu.size(); ++r) {
+        const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
+        if (ra >= 0) {
+          Fc[ra] = Jv_[ra] - ws.nu[r];
+          Fp[ra] = ws.phi[r];
+        }
+      }
+    } else {
+      for (int r = 0; r < ws.phi.size(); ++r) {
+        const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
+        if (ra >= 0) Fc[ra] = ws.phi[r];
+      }
+    }
+  }
+
+  // State from y (q, v) at t, with the current modes.
+  void stateOf(double t, const double* y, State& s) const {
+    s.t = t;
+    s.q = Eigen::Map<const Vec>(y, nq_);
+    s.v = Eigen::Map<const Vec>(y + nq_, nv_);
+    s.modes = sys_.modes();
+  }
+
+  void roots(double t, const double* y, double* g) {
+    stateOf(t, y, probe_);
+    sys_.violations(t, probe_.q, probe_.v);  // kinematics of the probe into the workspace
+    for (std::size_t e = 0; e < events_.size(); ++e) g[e] = events_[e]->value(probe_, sys_);
+  }
+
+  // ---- Sparse Jacobian -------------------------------------------------------------------
+  // Builds the CSC pattern and the finite-difference column groups from the topology.
+  void buildPattern() {
+    const Model& m = sys_.model();
+    const Workspace& ws = sys_.workspace();
+    const int nb = m.numBodies();
+    // Closed neighbourhoods: bodies that share a constraint or a coupling force.
+    std::vector<std::set<int>> nbr(static_cast<std::size_t>(nb));
+    for (int b = 0; b < nb; ++b) nbr[static_cast<std::size_t>(b)].insert(b);
+    auto link = [&](int a, int b) {
+      if (a < 0 || b < 0) return;
+      nbr[static_cast<std::size_t>(a)].insert(b);
+      nbr[static_cast<std::size_t>(b)].insert(a);
+    };
+    std::vector<std::vector<int>> rowsOfBody(static_cast<std::size_t>(nb));  // active rows touching b
+    rowBodies_.assign(static_cast<std::size_t>(nc_), {});
+    const auto& cs = m.constraints();
+    for (std::size_t c = 0; c < cs.size(); ++c) {
+      const int bi = cs[c]->bodyI().index() - 1, bj = cs[c]->bodyJ().index() - 1;
+      link(bi, bj);
+      for (int k = 0; k < cs[c]->numEquations(); ++k) {
+        const int ra = ws.reducedRow[static_cast<std::size_t>(m.rowOffset(c) + k)];
+        if (ra < 0) continue;
+        for (int b : {bi, bj})
+          if (b >= 0) {
+            rowsOfBody[static_cast<std::size_t>(b)].push_back(ra);
+            rowBodies_[static_cast<std::size_t>(ra)].push_back(b);
+          }
+      }
+    }
+    for (const auto& f : m.forces()) {
+      if (f->couplesAllBodies()) {
+        for (int a = 0; a < nb; ++a)
+          for (int b = 0; b < nb; ++b) link(a, b);
+        continue;
+      }
+      const auto bs = f->coupledBodies();
+      for (const Body* a : bs)
+        for (const Body* b : bs) link(a->index() - 1, b->index() - 1);
+    }
+    // Column entries.
+    std::vector<std::vector<int>> colRows(static_cast<std::size_t>(n_));
+    const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
+    for (int b = 0; b < nb; ++b) {
+      std::vector<int> rows;
+      for (int nbb : nbr[static_cast<std::size_t>(b)]) {
+        for (int k = 0; k < 7; ++k) rows.push_back(7 * nbb + k);
+        for (int k = 0; k < 6; ++k) rows.push_back(nq_ + 6 * nbb + k);
+      }
+      for (int ra : rowsOfBody[static_cast<std::size_t>(b)]) {
+        rows.push_back(oc + ra);
+        if (ggl()) rows.push_back(om + ra);
+      }
+      std::sort(rows.begin(), rows.end());
+      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+      for (int k = 0; k < 7; ++k) colRows[static_cast<std::size_t>(7 * b + k)] = rows;
+      for (int k = 0; k < 6; ++k) colRows[static_cast<std::size_t>(nq_ + 6 * b + k)] = rows;
+      // The diagonal of the qdot block and the M block of vdot are inside these sets.
+    }
+    for (int ra = 0; ra < nc_; ++ra) {
+      std::vector<int> rows;
+      for (int b : rowBodies_[static_cast<std::size_t>(ra)])
+        for (int k = 0; k < 6; ++k) rows.push_back(nq_ + 6 * b + k);
+      std::sort(rows.begin(), rows.end());
+      colRows[static_cast<std::size_t>(oc + ra)] = rows;
+      if (ggl()) {
+        std::vector<int> rq;
+        for (int b : rowBodies_[static_cast<std::size_t>(ra)])
+          for (int k = 0; k < 7; ++k) rq.push_back(7 * b + k);
+        std::sort(rq.begin(), rq.end());
+        colRows[static_cast<std::size_t>(om + ra)] = rq;
+      }
+    }
+    colPtr_.assign(static_cast<std::size_t>(n_) + 1, 0);
+    rowIdx_.clear();
+    for (int c = 0; c < n_; ++c) {
+      for (int r : colRows[static_cast<std::size_t>(c)]) rowIdx_.push_back(r);
+      colPtr_[static_cast<std::size_t>(c) + 1] = static_cast<sunindextype>(rowIdx_.size());
+    }
+    // Greedy colouring of bodies whose closed neighbourhoods are disjoint.
+    color_.assign(static_cast<std::size_t>(nb), -1);
+    ncolors_ = 0;
+    for (int b = 0; b < nb; ++b) {
+      std::set<int> banned;
+      for (int a = 0; a < b; ++a) {
+        bool overlap = false;
+        for (int x : nbr[static_cast<std::size_t>(a)])
+          if (nbr[static_cast<std::size_t>(b)].count(x)) { overlap = true; break; }
+        if (overlap) banned.insert(color_[static_cast<std::size_t>(a)]);
+      }
+      int c = 0;
+      while (banned.count(c)) ++c;
+      color_[static_cast<std::size_t>(b)] = c;
+      ncolors_ = std::max(ncolors_, c + 1);
+    }
+    Fp_.resize(n_);
+    Fb_.resize(n_);
+    yw_.resize(n_);
+  }
+  sunindextype nnz() const { return static_cast<sunindextype>(rowIdx_.size()); }
+
+  // J = dF/dy + cj dF/dyp into the CSC matrix A.
+  void jacobian(double t, double cj, const double* y, const double* yp, const double* F, SUNMatrix A) {
+    sunindextype* cp = SUNSparseMatrix_IndexPointers(A);
+    sunindextype* ri = SUNSparseMatrix_IndexValues(A);
+    double* val = SUNSparseMatrix_Data(A);
+    std::copy(colPtr_.begin(), colPtr_.end(), cp);
+    std::copy(rowIdx_.begin(), rowIdx_.end(), ri);
+    std::fill(val, val + nnz(), 0.0);
+    const Model& m = sys_.model();
+    const int nb = m.numBodies();
+    auto entry = [&](int col, int row) -> double& {
+      const auto* b = rowIdx_.data() + colPtr_[static_cast<std::size_t>(col)];
+      const auto* e = rowIdx_.data() + colPtr_[static_cast<std::size_t>(col) + 1];
+      const auto* it = std::lower_bound(b, e, static_cast<sunindextype>(row));
+      if (it == e || *it != row) throw std::logic_error("IDA Jacobian entry outside its pattern");
+      return val[it - rowIdx_.data()];
+    };
+    // q and v columns: forward differences, one body component per colour at a time.
+    std::copy(y, y + n_, yw_.data());
+    for (int c = 0; c < ncolors_; ++c) {
+      for (int comp = 0; comp < 13; ++comp) {
+        std::vector<std::pair<int, double>> cols;
+        for (int b = 0; b < nb; ++b) {
+          if (color_[static_cast<std::size_t>(b)] != c) continue;
+          const int col = comp < 7 ? 7 * b + comp : nq_ + 6 * b + (comp - 7);
+          const double h = 1e-8 * std::max(1.0, std::abs(y[col]));
+          yw_[col] = y[col] + h;
+          cols.push_back({col, h});
+        }
+        if (cols.empty()) continue;
+        residual(t, yw_.data(), yp, Fp_.data());
+        for (auto [col, h] : cols) {
+          yw_[col] = y[col];
+          const auto b0 = colPtr_[static_cast<std::size_t>(col)], b1 = colPtr_[static_cast<std::size_t>(col) + 1];
+          for (auto p = b0; p < b1; ++p) val[p] = (Fp_[rowIdx_[static_cast<std::size_t>(p)]] - F[rowIdx_[static_cast<std::size_t>(p)]]) / h;
+        }
+      }
+    }
+    // Restore the workspace to the base point, then the blocks linear in yp, lambda, mu.
+    residual(t, y, yp, Fb_.data());
+    const Workspace& ws = sys_.workspace();
+    for (int k = 0; k < nq_; ++k) entry(k, k) += cj;  // dFq/dqdot = I
+    for (const auto& b : m.bodies()) {
+      if (b->isGround()) continue;
+      const int o = b->velocityOffset();
+      for (int k = 0; k < 3; ++k) entry(nq_ + o + k, nq_ + o + k) += cj * b->mass();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) entry(nq_ + o + 3 + j, nq_ + o + 3 + i) += cj * b->inertia()(i, j);
+    }
+    const auto& cs = m.constraints();
+    const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
+    for (std::size_t c = 0; c < cs.size(); ++c) {
+      const Constraint& con = *cs[c];
+      const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
+      for (int k = 0; k < con.numEquations(); ++k) {
+        const int ra = ws.reducedRow[static_cast<std::size_t>(m.rowOffset(c) + k)];
+        if (ra < 0) continue;
+        for (int s = 0; s < 2; ++s) {
+          if (bodies[s]->isGround()) continue;
+          const Row6 J = s == 0 ? Row6(ws.eqs[c].jacI.row(k)) : Row6(ws.eqs[c].jacJ.row(k));
+          const int o = bodies[s]->velocityOffset();
+          for (int j = 0; j < 6; ++j) entry(oc + ra, nq_ + o + j) += J[j];  // dFv/dlambda
+          if (ggl()) {
+            const int oq = bodies[s]->coordinateOffset();
+            const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(Vec(Eigen::Map<const Vec>(y, nq_)), oq, J);
+            for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
+          }
+        }
+      }
+    }
+  }
+
+  int ncolors() const { return ncolors_; }
+
+ private:
+  DynamicSystem& sys_;
+  DaeFormulation form_;
+  const std::vector<EventFunction*>& events_;
+  int nq_ = 0, nv_ = 0, nc_ = 0, n_ = 0;
+  Vec qv_, vv_, qdot_, tmp_, tmpv_, Jv_;
+  State probe_;
+  std::vector<std::vector<int>> rowBodies_;
+  std::vector<sunindextype> colPtr_, rowIdx_;
+  std::vector<int> color_;
+  int ncolors_ = 0;
+  Vec Fp_, Fb_, yw_;
+};
+
+int resFn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
+  try {
+    static_cast<Dae*>(user)->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
+    return 0;
+  } catch (const AnalysisError&) {
+    return 1;  // recoverable: IDA retries with a smaller step
+  } catch (...) {
+    return -1;
+  }
+}
+
+int rootFn(sunrealtype t, N_Vector yy, N_Vector, sunrealtype* g, void* user) {
+  try {
+    static_cast<Dae*>(user)->roots(t, N_VGetArrayPointer(yy), g);
+    return 0;
+  } catch (...) {
+    return -1;
+  }
+}
+
+int jacFn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J, void* user,
+          N_Vector, N_Vector, N_Vector) {
+  try {
+    static_cast<Dae*>(user)->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr), J);
+    return 0;
+  } catch (const AnalysisError&) {
+    return 1;
+  } catch (...) {
+    return -1;
+  }
+}
+
+}  // namespace
+
+RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, double outputInterval,
+                             OutputSink* sink, const std::vector<EventFunction*>& events) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunResult result;
+  IntegratorStats& st = result.stats;
+  const Model& model = sys.model();
+  if (state.modes.empty()) state.modes = model.initialModes();
+  sys.setModes(state.modes);
+  Dae dae(sys, form_, events);
+  Sundials s;
+  long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
+
+  auto collect = [&]() {
+    if (!s.mem) return;
+    long v = 0, w = 0;
+    IDAGetNumSteps(s.mem, &v);
+    st.steps = accSteps + v;
+    IDAGetNumResEvals(s.mem, &v);
+    IDAGetNumLinResEvals(s.mem, &w);
+    st.functionEvaluations = accRes + v + w;
+    IDAGetNumJacEvals(s.mem, &v);
+    st.jacobianEvaluations = accJac + v;
+    IDAGetNumLinSolvSetups(s.mem, &v);
+    st.factorizations = accSetups + v;
+    IDAGetNumErrTestFails(s.mem, &v);
+    IDAGetNumNonlinSolvConvFails(s.mem, &w);
+    st.rejectedSteps = accFails + v + w;
+  };
+  auto finish = [&](const std::string& message) {
+    collect();
+    result.t = state.t;
+    result.completed = message.empty();
+    result.message = message.empty() ? "completed" : message;
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return result;
+  };
+  auto track = [&](const State& x) {
+    const auto [pv, vv] = sys.violations(x.t, x.q, x.v);
+    st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
+    st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
+  };
+
+  // Consistent y, yp at the current state: assembly, velocities, eq. 7.
+  auto consistent = [&]() {
+    assemblePositions(model, state, sys.workspace());
+    solveVelocities(model, state, sys.workspace());
+    sys.selectIndependentRows(state.t, state.q);
+    dae.layout();
+    Vec vdot, lambda, qdot;
+    sys.accelerations(state.t, state.q, state.v, vdot, lambda);
+    sys.qdotFromV(state.q, state.v, qdot);
+    double* y = N_VGetArrayPointer(s.yy);
+    double* yp = N_VGetArrayPointer(s.yp);
+    std::fill(y, y + dae.size(), 0.0);
+    std::fill(yp, yp + dae.size(), 0.0);
+    Eigen::Map<Vec>(y, dae.nq()) = state.q;
+    Eigen::Map<Vec>(y + dae.nq(), dae.nv()) = state.v;
+    Eigen::Map<Vec>(y + dae.nq() + dae.nv(), dae.nc()) = lambda;
+    Eigen::Map<Vec>(yp, dae.nq()) = qdot;
+    Eigen::Map<Vec>(yp + dae.nq(), dae.nv()) = vdot;
+  };
+
+  // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
+  auto setup = [&]() {
+    if (s.mem) {
+      collect();
+      accSteps = st.steps; accRes = st.functionEvaluations; accJac = st.jacobianEvaluations;
+      accSetups = st.factorizations; accFails = st.rejectedSteps;
+      IDAFree(&s.mem);
+      SUNLinSolFree(s.LS);
+      SUNMatDestroy(s.A);
+      N_VDestroy(s.yy);
+      N_VDestroy(s.yp);
+      N_VDestroy(s.id);
+      s.mem = nullptr; s.LS = nullptr; s.A = nullptr; s.yy = s.yp = s.id = nullptr;
+    }
+    if (!s.ctx) check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
+    sys.selectIndependentRows(state.t, state.q);
+    dae.layout();
+    const int n = dae.size();
+    s.yy = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
+    s.yp = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
+    s.id = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
+    consistent();
+    double* id = N_VGetArrayPointer(s.id);
+    for (int k = 0; k < n; ++k) id[k] = k < dae.nq() + dae.nv() ? 1.0 : 0.0;
+    s.mem = checkPtr(IDACreate(s.ctx), "IDACreate");
+    check(IDAInit(s.mem, resFn, state.t, s.yy, s.yp), "IDAInit");
+    check(IDASetUserData(s.mem, &dae), "IDASetUserData");
+    // Algebraic variables are out of the error test; in the Newton convergence test they
+    // get loose weights too, since index-2/3 multipliers carry errors of order 1/h that
+    // would otherwise stall the corrector at small steps.
+    {
+      N_Vector atol = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
+      double* a = N_VGetArrayPointer(atol);
+      for (int k = 0; k < n; ++k) a[k] = k < dae.nq() + dae.nv() ? opt_.atol : opt_.algebraicAtol;
+      // odyn's tolerances bound every component (max norm); IDA tests a weighted RMS norm.
+      // max_i |e_i / w_i| <= sqrt(N) WRMS, so dividing by sqrt(N) keeps the same meaning.
+      const double scale = 1.0 / std::sqrt(static_cast<double>(dae.nq() + dae.nv()));
+      for (int k = 0; k < dae.nq() + dae.nv(); ++k) a[k] *= scale;
+      const int flag = IDASVtolerances(s.mem, opt_.rtol * scale, atol);
+      N_VDestroy(atol);
+      check(flag, "IDASVtolerances");
+    }
+    check(IDASetId(s.mem, s.id), "IDASetId");
+    check(IDASetSuppressAlg(s.mem, SUNTRUE), "IDASetSuppressAlg");
+    check(IDASetMaxNumSteps(s.mem, opt_.maxSteps), "IDASetMaxNumSteps");
+    if (std::isfinite(opt_.maxStep)) check(IDASetMaxStep(s.mem, opt_.maxStep), "IDASetMaxStep");
+    if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
+    check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
+    if (la_ == LinearAlgebra::Dense) {
+      s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
+      s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
+      check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
+    } else {
+      dae.buildPattern();
+      s.A = checkPtr(SUNSparseMatrix(n, n, dae.nnz(), CSC_MAT, s.ctx), "SUNSparseMatrix");
+      s.LS = checkPtr(SUNLinSol_KLU(s.yy, s.A, s.ctx), "SUNLinSol_KLU");
+      check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
+      check(IDASetJacFn(s.mem, jacFn), "IDASetJacFn");
+    }
+    if (!events.empty()) check(IDARootInit(s.mem, static_cast<int>(events.size()), rootFn), "IDARootInit");
+  };
+
+  try {
+    setup();
+  } catch (const Error& e) {
+    return finish(at(state.t) + e.what());
+  }
+  track(state);
+  if (sink) sink->output(state, sys);
+  const double t0 = state.t;
+  long outputs = 0;
+  double tout = std::min(t0 + outputInterval, tEnd);
+  while (state.t < tEnd) {
+    double tret = state.t;
+    const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
+    if (flag < 0) {
+      std::string why = IDAGetReturnFlagName(flag);
+      // Name the constraint equation behind a singular iteration matrix, if there is one.
+      Workspace& ws = sys.workspace();
+      const std::vector<char> saved = ws.activeRow;
+      updateKinematics(model, state.q, Vec::Zero(model.numVelocities()), ws);
+      evaluateConstraints(model, state.t, ws);
+      const DofReport rep = analyzeDof(model, ws, 1e-6);
+      ws.setActiveRows(saved);
+      for (const auto& e : rep.redundant)
+        if (saved[static_cast<std::size_t>(e.row)]) {
+          why += "; the mechanism is in a singular configuration: equation '" + e.equation + "' of " +
+                 e.kind + " '" + e.element + "' has become dependent on the others";
+          break;
+        }
+      return finish(at(state.t) + "IDASolve failed: " + why);
+    }
+    dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
+    if (flag == IDA_ROOT_RETURN) {
+      std::vector<int> which(events.size(), 0);
+      IDAGetRootInfo(s.mem, which.data());
+      for (std::size_t e = 0; e < events.size(); ++e) {
+        if (!which[e]) continue;
+        ++st.events;
+        result.events.push_back({events[e]->name(), tret});
+        events[e]->handle(state);
+      }
+      sys.setModes(state.modes);
+      try {
+        // The handler may change modes, velocities or the active rows: re-initialise.
+        collect();
+        setup();
+      } catch (const Error& e) {
+        return finish(at(state.t) + e.what());
+      }
+      continue;
+    }
+    track(state);
+    if (sink) sink->output(state, sys);
+    ++outputs;
+    if (tret >= tEnd) break;
+    tout = std::min(t0 + (outputs + 1) * outputInterval, tEnd);
+  }
+  return finish("");
+}
+
+}  // namespace odyn

@@ -501,19 +501,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
     if (flag < 0) {
       std::string why = IDAGetReturnFlagName(flag);
-      // Name the constraint equation behind a singular iteration matrix, if there is one.
-      Workspace& ws = sys.workspace();
-      const std::vector<char> saved = ws.activeRow;
-      updateKinematics(model, state.q, Vec::Zero(model.numVelocities()), ws);
-      evaluateConstraints(model, state.t, ws);
-      const DofReport rep = analyzeDof(model, ws, 1e-6);
-      ws.setActiveRows(saved);
-      for (const auto& e : rep.redundant)
-        if (saved[static_cast<std::size_t>(e.row)]) {
-          why += "; the mechanism is in a singular configuration: equation '" + e.equation + "' of " +
-                 e.kind + " '" + e.element + "' has become dependent on the others";
-          break;
-        }
+      // On failure IDA returns the last point it reached; diagnose there.
+      dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
+      const std::string sing = sys.diagnoseSingularity(state.t, state.q);
+      if (!sing.empty()) why += "; " + sing;
       return finish(at(state.t) + "IDASolve failed: " + why);
     }
     dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);

@@ -91,27 +91,10 @@ class Partition {
   }
   bool needRepartition() const { return needRepartition_; }
 
-  // Names the equation that has become (nearly) dependent on the others at q.
+  // The failure message: what happened, and the equation behind a singular Jacobian.
   std::string diagnose(double t, const Vec& q, const std::string& what) {
-    std::ostringstream os;
-    os << at(t) << what;
-    Workspace& ws = sys_.workspace();
-    const std::vector<char> saved = ws.activeRow;
-    updateKinematics(sys_.model(), q, Vec::Zero(sys_.nv()), ws);
-    evaluateConstraints(sys_.model(), t, ws);
-    const DofReport rep = analyzeDof(sys_.model(), ws, 1e-6);
-    ws.setActiveRows(saved);
-    if (rep.redundant.size() > static_cast<std::size_t>(sys_.model().numEquations() - sys_.nc())) {
-      // More rows are dependent than at the start: a singular configuration.
-      for (const auto& e : rep.redundant) {
-        if (saved[static_cast<std::size_t>(e.row)]) {
-          os << "; the mechanism is in a singular configuration: equation '" << e.equation << "' of "
-             << e.kind << " '" << e.element << "' has become dependent on the others";
-          break;
-        }
-      }
-    }
-    return os.str();
+    const std::string sing = sys_.diagnoseSingularity(t, q);
+    return at(t) + what + (sing.empty() ? "" : "; " + sing);
   }
 
  private:

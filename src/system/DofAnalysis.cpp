@@ -1,5 +1,6 @@
 #include "odyn/system/DofAnalysis.h"
 
+#include <Eigen/QR>
 #include <sstream>
 
 #include "odyn/system/Evaluation.h"
@@ -40,6 +41,35 @@ DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
   rep.dof = n - r;
   ws.setActiveRows(keep);
   return rep;
+}
+
+WeakestEquation weakestActiveEquation(const Model& model, const Workspace& ws) {
+  const Mat J = denseConstraintJacobian(model, ws, true);  // active rows, in order
+  WeakestEquation w;
+  std::vector<int> globalRow;
+  for (int r = 0; r < static_cast<int>(ws.activeRow.size()); ++r)
+    if (ws.activeRow[static_cast<std::size_t>(r)]) globalRow.push_back(r);
+  const int m = static_cast<int>(J.rows());
+  if (m == 0) return w;
+  // Distance of row k from the span of the others, via the QR of the others' transpose.
+  for (int k = 0; k < m; ++k) {
+    Mat others(J.cols(), m - 1);
+    for (int i = 0, c = 0; i < m; ++i)
+      if (i != k) others.col(c++) = J.row(i).transpose();
+    const Vec x = J.row(k).transpose();
+    Vec res = x;
+    if (m > 1) {
+      Eigen::ColPivHouseholderQR<Mat> qr(others);
+      res = x - others * qr.solve(x);
+    }
+    const double ratio = x.norm() > 0 ? res.norm() / x.norm() : 0.0;
+    if (ratio < w.independence) {
+      w.independence = ratio;
+      const auto [c, e] = model.rowOwner(globalRow[static_cast<std::size_t>(k)]);
+      w.equation = {c->name(), std::string(c->kind()), c->equationName(e), globalRow[static_cast<std::size_t>(k)]};
+    }
+  }
+  return w;
 }
 
 std::string DofReport::str() const {

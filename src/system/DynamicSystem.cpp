@@ -1,5 +1,7 @@
 #include "odyn/system/DynamicSystem.h"
 
+#include <sstream>
+
 #include "odyn/system/Evaluation.h"
 
 namespace odyn {
@@ -145,6 +147,19 @@ void DynamicSystem::qddotFromVdot(const Vec& q, const Vec& v, const Vec& vdot, V
     qddot.segment<3>(7 * b) = vdot.segment<3>(6 * b);
     qddot.segment<4>(7 * b + 3) = 0.5 * Gmat(p).transpose() * vdot.segment<3>(6 * b + 3) - 0.25 * w.squaredNorm() * p;
   }
+}
+
+std::string DynamicSystem::diagnoseSingularity(double t, const Vec& q) {
+  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  evaluateConstraints(model_, t, ws_);
+  const WeakestEquation w = weakestActiveEquation(model_, ws_);
+  if (w.independence > 1e-2) return "";
+  std::ostringstream os;
+  os.precision(3);
+  os << "the mechanism is at or near a singular configuration: equation '" << w.equation.equation
+     << "' of " << w.equation.kind << " '" << w.equation.element
+     << "' has become dependent on the others (independence " << w.independence << ")";
+  return os.str();
 }
 
 std::pair<double, double> DynamicSystem::violations(double t, const Vec& q, const Vec& v) {

@@ -34,4 +34,13 @@ struct DofReport {
 /// relative to the largest pivot.
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance = 1e-9);
 
+/// Among the active rows, the equation closest to depending on the others: the one whose
+/// component orthogonal to all other active rows is smallest relative to its norm (0 means
+/// dependent, 1 orthogonal). Used to name the culprit when a solve turns singular.
+struct WeakestEquation {
+  RedundantEquation equation;
+  double independence = 1.0;
+};
+WeakestEquation weakestActiveEquation(const Model& model, const Workspace& ws);
+
 }  // namespace odyn

@@ -59,6 +59,10 @@ class DynamicSystem {
   /// qddot = [rddot; 1/2 G(p)^T omegadot' - 1/4 |omega'|^2 p] per body.
   void qddotFromVdot(const Vec& q, const Vec& v, const Vec& vdot, Vec& qddot) const;
 
+  /// Describes how close the constraint Jacobian at (t, q) is to singular, naming the
+  /// equation nearest to dependence ("" when it is well conditioned).
+  std::string diagnoseSingularity(double t, const Vec& q);
+
   /// Largest |Phi| over every row (redundant ones included) and largest |Phi_q v - nu|.
   std::pair<double, double> violations(double t, const Vec& q, const Vec& v);
 

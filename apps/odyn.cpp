@@ -10,8 +10,13 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "odyn/core/Error.h"
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/io/CsvWriter.h"
+#include "odyn/io/ResultWriter.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/models/ReferenceModels.h"
 #include "odyn/system/Evaluation.h"
@@ -34,6 +39,8 @@ const std::map<std::string, std::function<std::unique_ptr<Model>()>>& builtins()
       {"andrews", [] { return models::andrewsMechanism(); }},
       {"pendulum", [] { return models::revolutePendulum(); }},
       {"four-bar", [] { return models::parallelFourBar(); }},
+      {"haug-slider-crank", [] { return models::haugSliderCrank(); }},
+      {"simple-pendulum", [] { return models::simplePendulum(1.0); }},
   };
   return b;
 }
@@ -52,6 +59,11 @@ void usage(std::ostream& os) {
   os << "usage: odyn <command> [options]\n\n"
         "commands:\n"
         "  check MODEL                 assemble MODEL and report its degrees of freedom\n"
+        "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
+        "                              DIR/MODEL_summary.json\n"
+        "      --integrator pece|ida|ida-dense   (pece)\n"
+        "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R (1e-8)  --atol A (1e-8)\n"
+        "      --quiet        no progress display\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
@@ -122,6 +134,41 @@ int kinematics(const std::string& name, const std::string& outDir, double tEnd, 
   return kExitOk;
 }
 
+int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
+        double dt, const IntegratorOptions& opt, bool quiet) {
+  auto model = loadModel(name);
+  std::filesystem::create_directories(outDir);
+  std::unique_ptr<Integrator> integ;
+  if (integrator == "pece") integ = std::make_unique<PeceIntegrator>(opt);
+  else if (integrator == "ida") integ = std::make_unique<IdaIntegrator>(opt, LinearAlgebra::Sparse);
+  else if (integrator == "ida-dense") integ = std::make_unique<IdaIntegrator>(opt, LinearAlgebra::Dense);
+  else throw std::invalid_argument("unknown integrator '" + integrator + "' (pece, ida, ida-dense)");
+  DynamicSystem sys(*model, LinearAlgebra::Sparse);
+  State s = model->initialState();
+  const std::string csvPath = outDir + "/" + name + ".csv";
+  ResultWriter writer(csvPath, *model);
+  const bool tty = !quiet && isatty(2);
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (tty) {
+    writer.onRow = [&](double t) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      const double frac = tEnd > 0 ? t / tEnd : 1.0;
+      const double left = frac > 0 ? wall * (1 - frac) / frac : 0.0;
+      std::fprintf(stderr, "\r  t = %9.4f s  [%5.1f%%]  real-time factor %8.2f  %6.1f s left ", t, 100 * frac,
+                   wall > 0 ? t / wall : 0.0, left);
+    };
+  }
+  const RunResult r = integ->run(sys, s, tEnd, dt, &writer, {});
+  if (tty) std::fprintf(stderr, "\n");
+  const std::string summary = outDir + "/" + name + "_summary.json";
+  writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r);
+  std::cout << (r.completed ? "completed" : "FAILED") << ": " << r.message << "\n"
+            << "  " << writer.rows() << " rows in " << csvPath << "\n  summary in " << summary << "\n"
+            << "  steps " << r.stats.steps << ", evaluations " << r.stats.functionEvaluations << ", wall "
+            << r.wallSeconds << " s, max |Phi| " << r.stats.maxPositionViolation << "\n";
+  return r.completed ? kExitOk : kExitAnalysisFailed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,6 +184,32 @@ int main(int argc, char** argv) {
   try {
     const std::string cmd = args[0];
     if (cmd == "check" && args.size() == 2) return check(args[1]);
+    if (cmd == "run" && args.size() >= 2) {
+      std::string out = "out", integrator = "pece";
+      double tEnd = 1.0, dt = 0.01;
+      bool quiet = false;
+      IntegratorOptions opt;
+      opt.rtol = opt.atol = 1e-8;
+      for (std::size_t i = 2; i < args.size(); ++i) {
+        const bool hasValue = i + 1 < args.size();
+        if (args[i] == "-o" && hasValue) out = args[++i];
+        else if (args[i] == "--integrator" && hasValue) integrator = args[++i];
+        else if (args[i] == "--t-end" && hasValue) tEnd = std::stod(args[++i]);
+        else if (args[i] == "--dt" && hasValue) dt = std::stod(args[++i]);
+        else if (args[i] == "--rtol" && hasValue) opt.rtol = std::stod(args[++i]);
+        else if (args[i] == "--atol" && hasValue) opt.atol = std::stod(args[++i]);
+        else if (args[i] == "--quiet") quiet = true;
+        else {
+          std::cerr << "odyn: unknown option '" << args[i] << "'\n";
+          return kExitUsage;
+        }
+      }
+      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0)) {
+        std::cerr << "odyn: --dt, --rtol and --atol must be > 0 and --t-end >= 0\n";
+        return kExitUsage;
+      }
+      return run(args[1], out, integrator, tEnd, dt, opt, quiet);
+    }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";
       double tEnd = 1.0, dt = 0.01;

@@ -21,6 +21,7 @@ add_library(odyn
   integrators/IdaIntegrator.cpp
   models/ReferenceModels.cpp
   io/CsvWriter.cpp
+  io/ResultWriter.cpp
 )
 add_library(odyn::odyn ALIAS odyn)
 configure_file(${PROJECT_SOURCE_DIR}/include/odyn/version.h.in ${PROJECT_BINARY_DIR}/include/odyn/version.h @ONLY)

@@ -34,3 +34,8 @@ add_test(NAME cli_check_andrews COMMAND odyn_cli check andrews)
 set_tests_properties(cli_check_andrews PROPERTIES PASS_REGULAR_EXPRESSION "degrees of freedom:   1")
 add_test(NAME cli_unknown_model COMMAND odyn_cli check nosuchmodel)
 set_tests_properties(cli_unknown_model PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_run_slider_crank_pece
+         COMMAND odyn_cli run haug-slider-crank -o ${CMAKE_CURRENT_BINARY_DIR}/cli_run --t-end 1 --quiet)
+set_tests_properties(cli_run_slider_crank_pece PROPERTIES PASS_REGULAR_EXPRESSION "completed: completed")
+add_test(NAME cli_run_bad_integrator COMMAND odyn_cli run andrews -o ${CMAKE_CURRENT_BINARY_DIR}/cli_bad --integrator rk4)
+set_tests_properties(cli_run_bad_integrator PROPERTIES WILL_FAIL TRUE)

@@ -46,7 +46,7 @@ def main(argv):
             if ch not in d:
                 raise SystemExit(f"plot.py: {path}: no channel '{ch}' (have: {', '.join(d)})")
             unit, y = d[ch]
-            ax.plot(d[a.time][1], y, label=os.path.basename(path))
+            ax.plot(d[a.time][1], y, label=os.path.join(os.path.basename(os.path.dirname(path)), os.path.basename(path)))
             ax.set_ylabel(f"{ch} [{unit}]")
         ax.grid(True, alpha=0.3)
         if len(data) > 1:

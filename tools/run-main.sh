@@ -1,15 +1,23 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds odyn and runs the main job: the most complete model
-# odyn has today, with CSV results and PNG plots written to out/main/.
+# odyn has today (Andrews' squeezing mechanism, with both integrators, plus the SUNDIALS
+# slider-crank), with CSV results, JSON run summaries and PNG plots written to out/main/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 out=out/main
-mkdir -p "$out"
-./build/release/apps/odyn check andrews | tee "$out/andrews_check.txt"
-./build/release/apps/odyn kinematics slider-crank -o "$out" --t-end 3.14159 --dt 0.01
-/usr/bin/python3 tools/plot.py "$out/slider-crank_kinematics.csv" -c slider.x -c slider.vx -c slider.ax \
-  -c rod_slider.fy -o "$out/slider-crank_kinematics.png" --title "Driven slider-crank"
-echo "main job done: results in $(pwd)/$out"
+mkdir -p "$out/pece" "$out/ida"
+odyn=./build/release/apps/odyn
+$odyn check andrews | tee "$out/andrews_check.txt"
+for integ in pece ida; do
+  $odyn run andrews -o "$out/$integ" --integrator "$integ" --t-end 0.03 --dt 1e-4 --rtol 1e-10 --atol 1e-10 --quiet
+  $odyn run haug-slider-crank -o "$out/$integ" --integrator "$integ" --t-end 10 --dt 0.01 --quiet
+done
+plot="/usr/bin/python3 tools/plot.py"
+$plot "$out/pece/andrews.csv" "$out/ida/andrews.csv" -c b1.wz_body -c b3.wz_body -c E23.fx -c violation.position \
+  -o "$out/andrews.png" --title "Andrews' squeezing mechanism: PECE and IDA"
+$plot "$out/pece/haug-slider-crank.csv" "$out/ida/haug-slider-crank.csv" -c rod.x -c crank.wz_body -c slider.fy \
+  -o "$out/haug-slider-crank.png" --title "Haug slider-crank (SUNDIALS idasSlCrank)"
+echo "main job done: results in $(pwd)/$out (CSV, *_summary.json, PNG)"

@@ -1,0 +1,93 @@
+#include "odyn/io/ResultWriter.h"
+
+#include <fstream>
+#include <iomanip>
+
+#include "odyn/core/Error.h"
+#include "odyn/system/Evaluation.h"
+#include "odyn/system/KinematicAnalysis.h"
+
+namespace odyn {
+
+ResultWriter::ResultWriter(const std::string& path, const Model& model) : model_(model) {
+  channels_.push_back({"time", "s"});
+  for (const auto& b : model.bodies()) {
+    if (b->isGround()) continue;
+    const std::string n = b->name() + ".";
+    for (const char* c : {"x", "y", "z"}) channels_.push_back({n + c, "m"});
+    for (const char* c : {"e0", "e1", "e2", "e3"}) channels_.push_back({n + c, "-"});
+    for (const char* c : {"vx", "vy", "vz"}) channels_.push_back({n + c, "m/s"});
+    for (const char* c : {"wx", "wy", "wz"}) channels_.push_back({n + c + std::string("_body"), "rad/s"});
+    for (const char* c : {"ax", "ay", "az"}) channels_.push_back({n + c, "m/s^2"});
+  }
+  for (const auto& c : model.constraints()) {
+    const std::string n = c->name() + ".";
+    for (const char* k : {"fx", "fy", "fz"}) channels_.push_back({n + k, "N"});
+    for (const char* k : {"tx", "ty", "tz"}) channels_.push_back({n + k, "N m"});
+  }
+  channels_.push_back({"violation.position", "m"});
+  channels_.push_back({"violation.velocity", "m/s"});
+  csv_ = std::make_unique<CsvWriter>(path, channels_);
+  row_.reserve(channels_.size());
+}
+
+void ResultWriter::output(const State& s, DynamicSystem& sys) {
+  row_.clear();
+  row_.push_back(s.t);
+  const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
+  // Accelerations and multipliers at the output point (eq. 7 with the active rows).
+  Vec lamActive;
+  sys.accelerations(s.t, s.q, s.v, vdot_, lamActive);
+  const Workspace& ws = sys.workspace();
+  lambda_ = Vec::Zero(model_.numEquations());
+  for (int r = 0; r < model_.numEquations(); ++r)
+    if (ws.reducedRow[static_cast<std::size_t>(r)] >= 0) lambda_[r] = lamActive[ws.reducedRow[static_cast<std::size_t>(r)]];
+  for (const auto& b : model_.bodies()) {
+    if (b->isGround()) continue;
+    const int oq = b->coordinateOffset(), ov = b->velocityOffset();
+    for (int i = 0; i < 7; ++i) row_.push_back(s.q[oq + i]);
+    for (int i = 0; i < 6; ++i) row_.push_back(s.v[ov + i]);
+    for (int i = 0; i < 3; ++i) row_.push_back(vdot_[ov + i]);
+  }
+  for (const auto& r : computeReactions(model_, ws, lambda_)) {
+    for (int i = 0; i < 3; ++i) row_.push_back(r.forceGlobal[i]);
+    for (int i = 0; i < 3; ++i) row_.push_back(r.torqueGlobal[i]);
+  }
+  row_.push_back(pv);
+  row_.push_back(vv);
+  csv_->write(row_);
+  if (onRow) onRow(s.t);
+}
+
+void writeRunSummary(const std::string& path, const std::string& modelName,
+                     const std::string& integratorName, const IntegratorOptions& o, double tEnd,
+                     double dt, const RunResult& r) {
+  std::ofstream f(path);
+  if (!f) throw Error("cannot open '" + path + "' for writing");
+  auto str = [](const std::string& s) {
+    std::string e = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') e += '\\';
+      e += c;
+    }
+    return e + "\"";
+  };
+  f << std::setprecision(10);
+  f << "{\n  \"model\": " << str(modelName) << ",\n  \"integrator\": " << str(integratorName)
+    << ",\n  \"settings\": {\"t_end\": " << tEnd << ", \"output_interval\": " << dt << ", \"rtol\": " << o.rtol
+    << ", \"atol\": " << o.atol << "},\n  \"completed\": " << (r.completed ? "true" : "false")
+    << ",\n  \"t_reached\": " << r.t << ",\n  \"termination\": " << str(r.message)
+    << ",\n  \"wall_seconds\": " << r.wallSeconds
+    << ",\n  \"real_time_factor\": " << (r.wallSeconds > 0 ? r.t / r.wallSeconds : 0.0)
+    << ",\n  \"statistics\": {\"steps\": " << r.stats.steps << ", \"rejected_steps\": " << r.stats.rejectedSteps
+    << ", \"function_evaluations\": " << r.stats.functionEvaluations
+    << ", \"jacobian_evaluations\": " << r.stats.jacobianEvaluations
+    << ", \"factorizations\": " << r.stats.factorizations << ", \"repartitions\": " << r.stats.repartitions
+    << ", \"events\": " << r.stats.events << "},\n  \"max_position_violation\": " << r.stats.maxPositionViolation
+    << ",\n  \"max_velocity_violation\": " << r.stats.maxVelocityViolation << ",\n  \"events\": [";
+  for (std::size_t i = 0; i < r.events.size(); ++i)
+    f << (i ? ", " : "") << "{\"name\": " << str(r.events[i].name) << ", \"t\": " << r.events[i].t << "}";
+  f << "]\n}\n";
+}
+
+}  // namespace odyn

@@ -16,10 +16,13 @@ add_library(odyn
   system/KinematicAnalysis.cpp
   system/StaticEquilibrium.cpp
   system/DynamicSystem.cpp
+  system/PowertrainAssembly.cpp
+  integrators/Integrator.cpp
   integrators/AdamsStepper.cpp
   integrators/PeceIntegrator.cpp
   integrators/IdaIntegrator.cpp
   models/ReferenceModels.cpp
+  powertrain/PowertrainElement.cpp
   io/CsvWriter.cpp
   io/ResultWriter.cpp
 )

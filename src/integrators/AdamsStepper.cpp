@@ -90,14 +90,15 @@ AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
   for (;;) {
     double h = std::min(h_, opt_.maxStep);
     bool clipped = false;
-    if (t_ + h >= tStop) {
+    // Land exactly on tStop; stretch a step that would leave a sliver before it.
+    if (t_ + h >= tStop - 1e-3 * h) {
       h = tStop - t_;
       clipped = true;
     }
     if (!(h > 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_))))
       return Status::StepSizeUnderflow;
-    const double tn1 = t_ + h;
-    const int kk = std::min(k_, nHist_);
+    const double tn1 = clipped ? tStop : t_ + h;
+    const int kk = std::min({k_, nHist_, std::min(opt_.maxOrder, kMaxOrder)});
 
     // P: Adams-Bashforth on the kk most recent points.
     for (int j = 0; j < kk; ++j) s[j] = (tHist_[j] - t_) / h;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -313,6 +314,7 @@ class Dae {
   }
 
   int ncolors() const { return ncolors_; }
+  std::exception_ptr error;  ///< an unexpected exception caught in a callback
 
  private:
   DynamicSystem& sys_;
@@ -328,22 +330,28 @@ class Dae {
   Vec Fp_, Fb_, yw_;
 };
 
+// No exception crosses a SUNDIALS callback: analysis failures ask IDA to retry with a
+// smaller step (> 0); anything else aborts (< 0) and is kept to be reported after IDASolve.
 int resFn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
+  Dae* dae = static_cast<Dae*>(user);
   try {
-    static_cast<Dae*>(user)->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
+    dae->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
     return 0;
   } catch (const AnalysisError&) {
-    return 1;  // recoverable: IDA retries with a smaller step
+    return 1;
   } catch (...) {
+    dae->error = std::current_exception();
     return -1;
   }
 }
 
 int rootFn(sunrealtype t, N_Vector yy, N_Vector, sunrealtype* g, void* user) {
+  Dae* dae = static_cast<Dae*>(user);
   try {
-    static_cast<Dae*>(user)->roots(t, N_VGetArrayPointer(yy), g);
+    dae->roots(t, N_VGetArrayPointer(yy), g);
     return 0;
   } catch (...) {
+    dae->error = std::current_exception();
     return -1;
   }
 }
@@ -356,6 +364,7 @@ int jacFn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, 
   } catch (const AnalysisError&) {
     return 1;
   } catch (...) {
+    static_cast<Dae*>(user)->error = std::current_exception();
     return -1;
   }
 }
@@ -404,12 +413,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
   };
 
-  // Consistent y, yp at the current state: assembly, velocities, eq. 7.
+  // Consistent y, yp at the current state (assembled, rows selected): eq. 7 gives vdot, lambda.
   auto consistent = [&]() {
-    assemblePositions(model, state, sys.workspace());
-    solveVelocities(model, state, sys.workspace());
-    sys.selectIndependentRows(state.t, state.q);
-    dae.layout();
     Vec vdot, lambda, qdot;
     sys.accelerations(state.t, state.q, state.v, vdot, lambda);
     sys.qdotFromV(state.q, state.v, qdot);
@@ -439,6 +444,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       s.mem = nullptr; s.LS = nullptr; s.A = nullptr; s.yy = s.yp = s.id = nullptr;
     }
     if (!s.ctx) check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
+    // Assemble first: the active rows, and so every size, are those of the assembled pose.
+    assemblePositions(model, state, sys.workspace());
+    solveVelocities(model, state, sys.workspace());
     sys.selectIndependentRows(state.t, state.q);
     dae.layout();
     const int n = dae.size();
@@ -493,14 +501,22 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   }
   track(state);
   if (sink) sink->output(state, sys);
-  const double t0 = state.t;
-  long outputs = 0;
-  double tout = std::min(t0 + outputInterval, tEnd);
-  while (state.t < tEnd) {
+  if (!(outputInterval > 0) || !(tEnd >= state.t))
+    return finish(at(state.t) + "the output interval must be positive and the end time not before the start");
+  OutputSchedule schedule(state.t, tEnd, outputInterval);
+  while (!schedule.done()) {
+    const double tout = schedule.next();
     double tret = state.t;
     const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
     if (flag < 0) {
       std::string why = IDAGetReturnFlagName(flag);
+      if (dae.error) {
+        try {
+          std::rethrow_exception(dae.error);
+        } catch (const std::exception& e) {
+          why += std::string(" (") + e.what() + ")";
+        }
+      }
       // On failure IDA returns the last point it reached; diagnose there.
       dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
       const std::string sing = sys.diagnoseSingularity(state.t, state.q);
@@ -529,9 +545,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     track(state);
     if (sink) sink->output(state, sys);
-    ++outputs;
-    if (tret >= tEnd) break;
-    tout = std::min(t0 + (outputs + 1) * outputInterval, tEnd);
+    schedule.advance();
   }
   return finish("");
 }

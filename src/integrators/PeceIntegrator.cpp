@@ -199,9 +199,9 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   }
   track(state);
   if (sink) sink->output(state, sys);
-  const double t0 = state.t;
-  long outputs = 0;
-  double nextOut = std::min(t0 + outputInterval, tEnd);
+  if (!(outputInterval > 0) || !(tEnd >= state.t))
+    return finish(at(state.t) + "the output interval must be positive and the end time not before the start");
+  OutputSchedule schedule(state.t, tEnd, outputInterval);
   std::vector<double> gPrev(events.size());
   for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
   long rejectedBefore = 0;
@@ -218,15 +218,12 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     }
     ++st.steps;
     const double tn = stepper.t();
-    // Project the accepted point (the final E left q, qd there) and check the partition.
-    {
-      Vec ff;
-      if (!rhs(tn, stepper.y(), ff)) return finish(part.diagnose(tn, q, "projection of an accepted step failed"));
-      part.checkConditioning();
-      y.head(nq) = q;
-      y.tail(nq) = qd;
-      stepper.replaceCurrent(y);
-    }
+    // The stepper's final E projected the accepted point into q, qd: keep that, and check
+    // the partition's conditioning there.
+    part.checkConditioning();
+    y.head(nq) = q;
+    y.tail(nq) = qd;
+    stepper.replaceCurrent(y);
     State now = state;
     now.t = tn;
     now.q = q;
@@ -237,14 +234,15 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     double tEvent = tn;
     for (std::size_t e = 0; e < events.size(); ++e) {
       const double g1 = eventValue(*events[e], now);
-      if (gPrev[e] == 0 || (gPrev[e] < 0) == (g1 < 0)) continue;
+      // A crossing: the sign changes, or g lands exactly on zero (from a non-zero start).
+      if (gPrev[e] == 0 || (g1 != 0 && (gPrev[e] < 0) == (g1 < 0))) continue;
       double a = stepper.tPrevious(), b = tn, ga = gPrev[e], gb = g1;
       int side = 0;
       State probe = now;
       for (int it = 0; it < 200 && b - a > opt_.eventTolerance; ++it) {
         double c = b - gb * (b - a) / (gb - ga);
         if (!(c > a && c < b)) c = 0.5 * (a + b);
-        if (!stateAt(c, probe)) break;
+        if (!stateAt(c, probe)) return finish(part.diagnose(c, q, "no consistent state while locating event '" + events[e]->name() + "'"));
         const double gc = eventValue(*events[e], probe);
         if ((gc < 0) == (gb < 0)) {
           b = c;
@@ -266,19 +264,20 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
 
     // Outputs up to the event or the step's end.
     const double tUpTo = fired >= 0 ? tEvent : tn;
-    while (sink && nextOut <= tUpTo + 1e-14 * std::max(1.0, std::abs(tUpTo))) {
+    while (!schedule.done() && schedule.next() <= tUpTo) {
       State out = now;
-      if (!stateAt(std::min(nextOut, tn), out)) return finish(part.diagnose(nextOut, q, "no consistent output state"));
+      const double to = schedule.next();
+      if (to == tn) out = now;
+      else if (!stateAt(to, out)) return finish(part.diagnose(to, q, "no consistent output state"));
       track(out);
-      sink->output(out, sys);
-      ++outputs;
-      nextOut = std::min(t0 + (outputs + 1) * outputInterval, tEnd);
-      if (out.t >= tEnd) nextOut = INFINITY;
+      if (sink) sink->output(out, sys);
+      schedule.advance();
     }
 
     if (fired >= 0) {
       State ev = now;
-      stateAt(tEvent, ev);
+      if (tEvent != tn && !stateAt(tEvent, ev))
+        return finish(part.diagnose(tEvent, q, "no consistent state at event '" + events[static_cast<std::size_t>(fired)]->name() + "'"));
       ++st.events;
       result.events.push_back({events[static_cast<std::size_t>(fired)]->name(), tEvent});
       events[static_cast<std::size_t>(fired)]->handle(ev);

@@ -21,12 +21,13 @@ class DenseAugmentedSolver final : public AugmentedSolver {
   void analyzePattern(const Model& model, const Workspace& ws) override {
     nv_ = model.numVelocities();
     n_ = nv_ + ws.numActive;
+    mask_ = ws.activeRow;
     K_ = Mat::Zero(n_, n_);
     lu_ = Eigen::PartialPivLU<Mat>(n_);
   }
 
   void factorize(const Model& model, const Workspace& ws) override {
-    if (n_ != nv_ + ws.numActive) analyzePattern(model, ws);
+    if (stale(ws)) analyzePattern(model, ws);
     K_.setZero();
     for (const auto& b : model.bodies()) {
       if (b->isGround()) continue;
@@ -80,6 +81,7 @@ class SparseAugmentedSolver final : public AugmentedSolver {
     release();
     nv_ = model.numVelocities();
     n_ = nv_ + ws.numActive;
+    mask_ = ws.activeRow;
     struct Entry { int col, row, src; };
     std::vector<Entry> entries;
     std::vector<double> constant;  // values of mass entries, by source id
@@ -138,7 +140,7 @@ class SparseAugmentedSolver final : public AugmentedSolver {
   }
 
   void factorize(const Model& model, const Workspace& ws) override {
-    if (!symbolic_ || n_ != nv_ + ws.numActive) analyzePattern(model, ws);
+    if (!symbolic_ || stale(ws)) analyzePattern(model, ws);
     const auto& cs = model.constraints();
     for (std::size_t c = 0; c < cs.size(); ++c) {
       const ConstraintEquations& e = ws.eqs[c];
@@ -176,6 +178,7 @@ class SparseAugmentedSolver final : public AugmentedSolver {
   }
 
   void solve(Vec& rhs) override {
+    if (rhs.size() != n_) throw AnalysisError("KLU solve: right side has the wrong size");
     if (!klu_solve(symbolic_, numeric_, n_, 1, rhs.data(), &common_))
       throw AnalysisError("KLU solve failed (status " + std::to_string(common_.status) + ")");
   }

@@ -35,6 +35,7 @@ void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdo
   evaluateConstraints(model_, t, ws_);
   evaluateForces(model_, t, ws_);
   solver_->factorize(model_, ws_);
+  rhs_.resize(solver_->size());
   rhs_.head(nv()) = ws_.Q;
   for (int r = 0; r < ws_.gamma.size(); ++r) {
     const int ra = ws_.reducedRow[static_cast<std::size_t>(r)];

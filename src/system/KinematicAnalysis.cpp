@@ -121,8 +121,7 @@ void solveAccelerations(const Model& model, const State& state, Workspace& ws,
                         AugmentedSolver& solver, Vec& vdot, Vec& lambda) {
   evaluateAll(model, state, ws);
   const int nv = model.numVelocities();
-  if (solver.size() != nv + ws.numActive) solver.analyzePattern(model, ws);
-  solver.factorize(model, ws);
+  solver.factorize(model, ws);  // re-prepares the pattern if the active rows changed
   Vec rhs(nv + ws.numActive);
   rhs.head(nv) = ws.Q;
   rhs.tail(ws.numActive) = activePart(ws, ws.gamma);

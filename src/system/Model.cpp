@@ -19,6 +19,8 @@ void Model::checkName(const std::string& name) const {
     if (clash(*c)) throw ModelError(std::string(c->kind()), name, "duplicate element name");
   for (const auto& f : forces_)
     if (clash(*f)) throw ModelError(std::string(f->kind()), name, "duplicate element name");
+  for (const auto& e : powertrain_)
+    if (clash(*e)) throw ModelError(std::string(e->kind()), name, "duplicate element name");
 }
 
 Body& Model::addBody(const std::string& name, const BodyProperties& properties) {
@@ -43,6 +45,19 @@ void Model::adopt(std::unique_ptr<Force> f) {
   forces_.push_back(std::move(f));
 }
 
+void Model::adopt(std::unique_ptr<PowertrainElement> e) {
+  requireOpen();
+  checkName(e->name());
+  powertrain_.push_back(std::move(e));
+}
+
+Vec Model::initialPowertrainStates() const {
+  Vec z = Vec::Zero(numPtStates_);
+  for (const auto& e : powertrain_)
+    if (e->numStates() > 0) e->initialStates(z.data() + e->stateOffset_);
+  return z;
+}
+
 void Model::finalize() {
   requireOpen();
   // Index_initialize: rows of every constraint, in model order.
@@ -60,12 +75,22 @@ void Model::finalize() {
   };
   for (const auto& c : constraints_) assignModes(*c);
   for (const auto& f : forces_) assignModes(*f);
+  numPtStates_ = numPtRows_ = 0;
+  for (const auto& e : powertrain_) {
+    assignModes(*e);
+    e->stateOffset_ = numPtStates_;
+    e->rowOffset_ = numPtRows_;
+    numPtStates_ += e->numStates();
+    numPtRows_ += e->numRows();
+  }
   // Resolve_Ref, then Initialize, each element in turn.
   for (const auto& c : constraints_) c->resolveReferences(*this);
   for (const auto& f : forces_) f->resolveReferences(*this);
+  for (const auto& e : powertrain_) e->resolveReferences(*this);
   for (const auto& b : bodies_) b->initialize();
   for (const auto& c : constraints_) c->initialize();
   for (const auto& f : forces_) f->initialize();
+  for (const auto& e : powertrain_) e->initialize();
   finalized_ = true;
 }
 
@@ -114,6 +139,8 @@ std::vector<int> Model::initialModes() const {
     if (c->modeOffset() >= 0) c->initialModes(&modes[static_cast<std::size_t>(c->modeOffset())]);
   for (const auto& f : forces_)
     if (f->modeOffset() >= 0) f->initialModes(&modes[static_cast<std::size_t>(f->modeOffset())]);
+  for (const auto& e : powertrain_)
+    if (e->modeOffset() >= 0) e->initialModes(&modes[static_cast<std::size_t>(e->modeOffset())]);
   return modes;
 }
 

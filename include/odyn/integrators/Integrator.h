@@ -68,6 +68,19 @@ struct RunResult {
   double wallSeconds = 0.0;
 };
 
+/// Output times t0 + k dt for k = 1..N, the N-th exactly tEnd (N = ceil((tEnd - t0)/dt)).
+class OutputSchedule {
+ public:
+  OutputSchedule(double t0, double tEnd, double dt);
+  bool done() const { return k_ > n_; }
+  double next() const { return k_ >= n_ ? tEnd_ : t0_ + static_cast<double>(k_) * dt_; }
+  void advance() { ++k_; }
+
+ private:
+  double t0_, tEnd_, dt_;
+  long k_ = 1, n_ = 0;
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;

@@ -2,6 +2,7 @@
 // Eq. 7: the augmented system [M Phi_q^T; Phi_q 0][vdot; lambda] = [Q; gamma] over the
 // active (independent) constraint rows, factored dense (Eigen LU) or sparse (KLU).
 #include <memory>
+#include <vector>
 
 #include "odyn/core/Types.h"
 #include "odyn/system/Model.h"
@@ -25,7 +26,10 @@ class AugmentedSolver {
   int size() const { return n_; }
 
  protected:
+  /// True when the pattern was prepared for a different active row set.
+  bool stale(const Workspace& ws) const { return ws.activeRow != mask_; }
   int n_ = 0;
+  std::vector<char> mask_;  ///< the active rows the pattern was prepared for
 };
 
 std::unique_ptr<AugmentedSolver> makeAugmentedSolver(LinearAlgebra kind);

@@ -9,6 +9,7 @@
 #include "odyn/multibody/Body.h"
 #include "odyn/multibody/Constraint.h"
 #include "odyn/multibody/Force.h"
+#include "odyn/powertrain/PowertrainElement.h"
 #include "odyn/system/State.h"
 
 namespace odyn {
@@ -33,6 +34,7 @@ class Model {
   }
   void adopt(std::unique_ptr<Constraint> c);
   void adopt(std::unique_ptr<Force> f);
+  void adopt(std::unique_ptr<PowertrainElement> e);
 
   /// Runs the lifecycle: Index_initialize (bodies and constraint rows get offsets),
   /// Resolve_Ref (elements find their markers), Initialize (elements check their data).
@@ -46,6 +48,11 @@ class Model {
   int numVelocities() const { return kVelsPerBody * numBodies(); }
   /// All constraint equations, redundant ones included.
   int numEquations() const { return numEquations_; }
+  /// Powertrain states z and constraint rows (all, active or not).
+  int numPowertrainStates() const { return numPtStates_; }
+  int numPowertrainRows() const { return numPtRows_; }
+  const std::vector<std::unique_ptr<PowertrainElement>>& powertrain() const { return powertrain_; }
+  Vec initialPowertrainStates() const;
   /// Discrete states (modes) of all elements.
   int numModes() const { return numModes_; }
   std::vector<int> initialModes() const;
@@ -68,7 +75,9 @@ class Model {
   Vec initialCoordinates() const;
   Vec initialVelocities() const;
   /// t = 0 with the initial coordinates, velocities and modes (not yet assembled).
-  State initialState() const { return State{0.0, initialCoordinates(), initialVelocities(), initialModes()}; }
+  State initialState() const {
+    return State{0.0, initialCoordinates(), initialVelocities(), initialModes(), initialPowertrainStates()};
+  }
 
  private:
   void checkName(const std::string& name) const;
@@ -76,6 +85,8 @@ class Model {
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<Force>> forces_;
+  std::vector<std::unique_ptr<PowertrainElement>> powertrain_;
+  int numPtStates_ = 0, numPtRows_ = 0;
   std::vector<int> rowOffsets_;
   int numEquations_ = 0;
   int numModes_ = 0;

@@ -5,13 +5,14 @@
 
 namespace odyn {
 
-/// The multibody state: time, coordinates q (7 per body: r, p) and velocities v (6 per
+/// The model state: time, coordinates q (7 per body: r, p) and velocities v (6 per
 /// body: rdot global, omega' body frame).
 struct State {
   double t = 0.0;
   Vec q;
   Vec v;
   std::vector<int> modes;  ///< discrete states of the elements (Model::initialModes())
+  Vec z;                   ///< powertrain states (Model::initialPowertrainStates())
 };
 
 }  // namespace odyn

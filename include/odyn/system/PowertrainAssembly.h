@@ -1,0 +1,49 @@
+#pragma once
+// Assembles and solves the powertrain's eq. 8 (weighted by the shaft inertias) over the
+// active constraint rows. It knows elements only through PowertrainElement.
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "odyn/core/Types.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+class PowertrainAssembly {
+ public:
+  explicit PowertrainAssembly(const Model& model);
+
+  int nz() const { return nz_; }
+  int nRows() const { return nRows_; }
+  /// Inertia of each state (0 for first-order states).
+  const Vec& inertia() const { return inertia_; }
+
+  /// zdot and the multipliers (by global row, 0 on inactive rows) at (t, z, modes).
+  /// Throws AnalysisError naming the element when the system is singular.
+  void solve(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Vec& zdot,
+             Vec& lambda);
+  /// Moves the speed states the least (inertia-weighted) so that every active row holds.
+  void project(double t, Vec& z, const std::vector<int>& modes, const Vec* external);
+  /// For IDA: f (torques and rates), the active rows' values g, and Psi, R, over all rows
+  /// (inactive rows have zero coefficients and are flagged).
+  struct Linearization {
+    Vec f, gamma, g;
+    Mat Psi, R;
+    std::vector<char> active;
+  };
+  void linearize(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Linearization& out);
+
+  /// Context for element queries (switching functions, channels).
+  PowertrainContext context(double t, const Vec& z, const std::vector<int>& modes, const Vec* lambda,
+                            const Vec* zdot, const Vec* external) const;
+
+ private:
+  const Model& model_;
+  int nz_ = 0, nRows_ = 0;
+  Vec inertia_;
+  std::vector<int> speedStates_;  // indices of states with inertia
+  Linearization lin_;
+};
+
+}  // namespace odyn

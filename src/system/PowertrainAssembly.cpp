@@ -1,0 +1,135 @@
+#include "odyn/system/PowertrainAssembly.h"
+
+#include <sstream>
+
+#include "odyn/core/Error.h"
+
+namespace odyn {
+
+namespace {
+
+class Writer final : public PowertrainRowWriter {
+ public:
+  Writer(PowertrainAssembly::Linearization& l, int rowOffset) : l_(l), off_(rowOffset) {}
+  void coefficient(int row, int index, double psi, double reaction) override {
+    l_.Psi(off_ + row, index) += psi;
+    l_.R(off_ + row, index) += reaction;
+  }
+  void gamma(int row, double value) override { l_.gamma[off_ + row] = value; }
+  void value(int row, double g) override { l_.g[off_ + row] = g; }
+
+ private:
+  PowertrainAssembly::Linearization& l_;
+  int off_;
+};
+
+}  // namespace
+
+PowertrainAssembly::PowertrainAssembly(const Model& model)
+    : model_(model), nz_(model.numPowertrainStates()), nRows_(model.numPowertrainRows()) {
+  inertia_ = Vec::Zero(nz_);
+  for (const auto& e : model.powertrain())
+    for (int k = 0; k < e->numStates(); ++k) inertia_[e->stateIndex(k)] = e->stateInertia(k);
+  for (int k = 0; k < nz_; ++k)
+    if (inertia_[k] > 0) speedStates_.push_back(k);
+}
+
+PowertrainContext PowertrainAssembly::context(double t, const Vec& z, const std::vector<int>& modes,
+                                              const Vec* lambda, const Vec* zdot, const Vec* external) const {
+  PowertrainContext c;
+  c.t = t;
+  c.z = &z;
+  c.modes = &modes;
+  c.lambda = lambda;
+  c.zdot = zdot;
+  c.external = external;
+  return c;
+}
+
+void PowertrainAssembly::linearize(double t, const Vec& z, const std::vector<int>& modes, const Vec* external,
+                                   Linearization& l) {
+  l.f.setZero(nz_);
+  l.gamma.setZero(nRows_);
+  l.g.setZero(nRows_);
+  l.Psi.setZero(nRows_, nz_);
+  l.R.setZero(nRows_, nz_);
+  l.active.assign(static_cast<std::size_t>(nRows_), 0);
+  const PowertrainContext ctx = context(t, z, modes, nullptr, nullptr, external);
+  RateAccumulator acc(l.f);
+  for (const auto& e : model_.powertrain()) {
+    e->computeRates(ctx, acc);
+    if (e->numRows() == 0) continue;
+    Writer w(l, e->rowIndex(0));
+    e->writeRows(ctx, w);
+    for (int k = 0; k < e->numRows(); ++k) l.active[static_cast<std::size_t>(e->rowIndex(k))] = e->rowActive(ctx, k);
+  }
+}
+
+void PowertrainAssembly::solve(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Vec& zdot,
+                               Vec& lambda) {
+  linearize(t, z, modes, external, lin_);
+  zdot.resize(nz_);
+  lambda.setZero(nRows_);
+  // First-order states: their rate is f.
+  for (int k = 0; k < nz_; ++k)
+    if (!(inertia_[k] > 0)) zdot[k] = lin_.f[k];
+  std::vector<int> rows;
+  for (int r = 0; r < nRows_; ++r)
+    if (lin_.active[static_cast<std::size_t>(r)]) rows.push_back(r);
+  const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(rows.size());
+  Mat K = Mat::Zero(ns + na, ns + na);
+  Vec b(ns + na);
+  for (int i = 0; i < ns; ++i) {
+    K(i, i) = inertia_[speedStates_[static_cast<std::size_t>(i)]];
+    b[i] = lin_.f[speedStates_[static_cast<std::size_t>(i)]];
+  }
+  for (int a = 0; a < na; ++a) {
+    const int r = rows[static_cast<std::size_t>(a)];
+    for (int i = 0; i < ns; ++i) {
+      const int k = speedStates_[static_cast<std::size_t>(i)];
+      K(ns + a, i) = lin_.Psi(r, k);
+      K(i, ns + a) = lin_.R(r, k);
+    }
+    b[ns + a] = lin_.gamma[r];
+  }
+  Eigen::PartialPivLU<Mat> lu(K);
+  if (na > 0 && !(lu.rcond() > 1e-14)) {
+    std::ostringstream os;
+    os << "powertrain eq. 8 is singular at t = " << t << " s: the active rows";
+    for (int r : rows) {
+      for (const auto& e : model_.powertrain())
+        if (e->numRows() > 0 && r >= e->rowIndex(0) && r < e->rowIndex(0) + e->numRows())
+          os << " " << e->kind() << " '" << e->name() << "'";
+    }
+    os << " over-constrain the shafts";
+    throw AnalysisError(os.str());
+  }
+  const Vec x = ns + na > 0 ? Vec(lu.solve(b)) : Vec();
+  for (int i = 0; i < ns; ++i) zdot[speedStates_[static_cast<std::size_t>(i)]] = x[i];
+  for (int a = 0; a < na; ++a) lambda[rows[static_cast<std::size_t>(a)]] = x[ns + a];
+}
+
+void PowertrainAssembly::project(double t, Vec& z, const std::vector<int>& modes, const Vec* external) {
+  // The rows are linear in the speeds (for frozen first-order states such as the ratio), so
+  // one inertia-weighted least-change step is exact.
+  linearize(t, z, modes, external, lin_);
+  std::vector<int> rows;
+  for (int r = 0; r < nRows_; ++r)
+    if (lin_.active[static_cast<std::size_t>(r)]) rows.push_back(r);
+  if (rows.empty()) return;
+  const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(rows.size());
+  Mat P(na, ns);
+  Vec g(na);
+  for (int a = 0; a < na; ++a) {
+    for (int i = 0; i < ns; ++i) P(a, i) = lin_.Psi(rows[static_cast<std::size_t>(a)], speedStates_[static_cast<std::size_t>(i)]);
+    g[a] = lin_.g[rows[static_cast<std::size_t>(a)]];
+  }
+  Vec Minv(ns);
+  for (int i = 0; i < ns; ++i) Minv[i] = 1.0 / inertia_[speedStates_[static_cast<std::size_t>(i)]];
+  const Mat PMP = P * Minv.asDiagonal() * P.transpose();
+  const Vec y = Eigen::PartialPivLU<Mat>(PMP).solve(g);
+  const Vec dz = -(Minv.asDiagonal() * (P.transpose() * y));
+  for (int i = 0; i < ns; ++i) z[speedStates_[static_cast<std::size_t>(i)]] += dz[i];
+}
+
+}  // namespace odyn

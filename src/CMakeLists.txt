@@ -2,6 +2,7 @@ add_library(odyn
   core/PObject.cpp
   math/Rotation.cpp
   math/TimeFunction.cpp
+  math/Tables.cpp
   multibody/Body.cpp
   multibody/Constraint.cpp
   multibody/Force.cpp
@@ -22,7 +23,12 @@ add_library(odyn
   integrators/PeceIntegrator.cpp
   integrators/IdaIntegrator.cpp
   models/ReferenceModels.cpp
+  models/CvtPowertrain.cpp
   powertrain/PowertrainElement.cpp
+  powertrain/Driveline.cpp
+  powertrain/LumpedVehicle.cpp
+  powertrain/DriverAndEngine.cpp
+  powertrain/ClutchAndCvt.cpp
   io/CsvWriter.cpp
   io/ResultWriter.cpp
 )

@@ -10,6 +10,7 @@ add_executable(odyn_unit_tests
   unit/test_model_validation.cpp
   unit/test_integrators.cpp
   unit/test_integrator_events.cpp
+  unit/test_powertrain.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_warnings GTest::gtest GTest::gtest_main)
 gtest_discover_tests(odyn_unit_tests DISCOVERY_TIMEOUT 60)

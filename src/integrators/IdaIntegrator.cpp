@@ -64,11 +64,21 @@ class Dae {
   Dae(DynamicSystem& sys, DaeFormulation form, const std::vector<EventFunction*>& events)
       : sys_(sys), form_(form), events_(events) {}
 
+  // Sizes and offsets; the powertrain rows active in the current modes.
   void layout() {
     nq_ = sys_.nq();
     nv_ = sys_.nv();
     nc_ = sys_.nc();
-    n_ = nq_ + nv_ + nc_ + (form_ == DaeFormulation::StabilizedIndex2 ? nc_ : 0);
+    nz_ = sys_.nz();
+    oz_ = nq_ + nv_ + nc_ + (form_ == DaeFormulation::StabilizedIndex2 ? nc_ : 0);
+    ptRows_.clear();
+    if (nz_ > 0) {
+      const Vec z0 = Vec::Zero(nz_);
+      sys_.powertrain().linearize(0.0, z0, sys_.modes(), nullptr, lin_);
+      for (int r = 0; r < static_cast<int>(lin_.active.size()); ++r)
+        if (lin_.active[static_cast<std::size_t>(r)]) ptRows_.push_back(r);
+    }
+    n_ = oz_ + nz_ + static_cast<int>(ptRows_.size());
     qdot_.resize(nq_);
     tmp_.resize(nq_);
     Jv_.resize(nc_);
@@ -77,10 +87,15 @@ class Dae {
   int nq() const { return nq_; }
   int nv() const { return nv_; }
   int nc() const { return nc_; }
+  int nz() const { return nz_; }
+  int zOffset() const { return oz_; }
+  const std::vector<int>& ptRows() const { return ptRows_; }
   bool ggl() const { return form_ == DaeFormulation::StabilizedIndex2; }
 
   // F(t, y, yp).
   void residual(double t, const double* y, const double* yp, double* F) {
+    if (nz_ > 0) powertrainResidual(t, y, yp, F);
+    if (nq_ == 0) return;
     const Eigen::Map<const Vec> q(y, nq_), v(y + nq_, nv_), lam(y + nq_ + nv_, nc_);
     const Eigen::Map<const Vec> qp(yp, nq_), vp(yp + nq_, nv_);
     Eigen::Map<Vec> Fq(F, nq_), Fv(F + nq_, nv_), Fc(F + nq_ + nv_, nc_);
@@ -126,11 +141,27 @@ class Dae {
     }
   }
 
-  // State from y (q, v) at t, with the current modes.
+  // Powertrain rows: M zdot + R^T lambda_pt - f (speeds), zdot - f (first-order states),
+  // and the active rows' values (index 2 in lambda_pt).
+  void powertrainResidual(double t, const double* y, const double* yp, double* F) {
+    zv_ = Eigen::Map<const Vec>(y + oz_, nz_);
+    sys_.powertrain().linearize(t, zv_, sys_.modes(), nullptr, lin_);
+    const Vec& J = sys_.powertrain().inertia();
+    const double* lam = y + oz_ + nz_;
+    for (int k = 0; k < nz_; ++k) {
+      double r = (J[k] > 0 ? J[k] : 1.0) * yp[oz_ + k] - lin_.f[k];
+      for (std::size_t a = 0; a < ptRows_.size(); ++a) r += lin_.R(ptRows_[a], k) * lam[a];
+      F[oz_ + k] = r;
+    }
+    for (std::size_t a = 0; a < ptRows_.size(); ++a) F[oz_ + nz_ + static_cast<int>(a)] = lin_.g[ptRows_[a]];
+  }
+
+  // State from y (q, v, z) at t, with the current modes.
   void stateOf(double t, const double* y, State& s) const {
     s.t = t;
     s.q = Eigen::Map<const Vec>(y, nq_);
     s.v = Eigen::Map<const Vec>(y + nq_, nv_);
+    s.z = Eigen::Map<const Vec>(y + oz_, nz_);
     s.modes = sys_.modes();
   }
 
@@ -213,6 +244,11 @@ class Dae {
         colRows[static_cast<std::size_t>(om + ra)] = rq;
       }
     }
+    // Powertrain columns (z and its multipliers) touch the powertrain rows only; they are
+    // few and differenced one by one.
+    std::vector<int> ptRowsAll;
+    for (int r = oz_; r < n_; ++r) ptRowsAll.push_back(r);
+    for (int c = oz_; c < n_; ++c) colRows[static_cast<std::size_t>(c)] = ptRowsAll;
     colPtr_.assign(static_cast<std::size_t>(n_) + 1, 0);
     rowIdx_.clear();
     for (int c = 0; c < n_; ++c) {
@@ -279,6 +315,19 @@ class Dae {
         }
       }
     }
+    // Powertrain columns, one at a time.
+    for (int col = oz_; col < n_; ++col) {
+      const double h = 1e-8 * std::max(1.0, std::abs(y[col]));
+      yw_[col] = y[col] + h;
+      residual(t, yw_.data(), yp, Fp_.data());
+      yw_[col] = y[col];
+      const auto b0 = colPtr_[static_cast<std::size_t>(col)], b1 = colPtr_[static_cast<std::size_t>(col) + 1];
+      for (auto p = b0; p < b1; ++p) val[p] = (Fp_[rowIdx_[static_cast<std::size_t>(p)]] - F[rowIdx_[static_cast<std::size_t>(p)]]) / h;
+    }
+    {
+      const Vec& J = sys_.powertrain().inertia();
+      for (int k = 0; k < nz_; ++k) entry(oz_ + k, oz_ + k) += cj * (J[k] > 0 ? J[k] : 1.0);
+    }
     // Restore the workspace to the base point, then the blocks linear in yp, lambda, mu.
     residual(t, y, yp, Fb_.data());
     const Workspace& ws = sys_.workspace();
@@ -320,7 +369,10 @@ class Dae {
   DynamicSystem& sys_;
   DaeFormulation form_;
   const std::vector<EventFunction*>& events_;
-  int nq_ = 0, nv_ = 0, nc_ = 0, n_ = 0;
+  int nq_ = 0, nv_ = 0, nc_ = 0, nz_ = 0, oz_ = 0, n_ = 0;
+  std::vector<int> ptRows_;
+  PowertrainAssembly::Linearization lin_;
+  Vec zv_;
   Vec qv_, vv_, qdot_, tmp_, tmpv_, Jv_;
   State probe_;
   std::vector<std::vector<int>> rowBodies_;
@@ -379,7 +431,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   const Model& model = sys.model();
   if (state.modes.empty()) state.modes = model.initialModes();
   sys.setModes(state.modes);
-  Dae dae(sys, form_, events);
+  std::vector<EventFunction*> allEvents = events;
+  for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
+  if (state.z.size() != sys.nz()) state.z = model.initialPowertrainStates();
+  Dae dae(sys, form_, allEvents);
   Sundials s;
   long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
 
@@ -427,6 +482,14 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     Eigen::Map<Vec>(y + dae.nq() + dae.nv(), dae.nc()) = lambda;
     Eigen::Map<Vec>(yp, dae.nq()) = qdot;
     Eigen::Map<Vec>(yp + dae.nq(), dae.nv()) = vdot;
+    if (dae.nz() > 0) {
+      sys.projectPowertrain(state.t, state.z);
+      Vec zdot, lamPt;
+      sys.powertrainRates(state.t, state.z, zdot, lamPt);
+      Eigen::Map<Vec>(y + dae.zOffset(), dae.nz()) = state.z;
+      Eigen::Map<Vec>(yp + dae.zOffset(), dae.nz()) = zdot;
+      for (std::size_t a = 0; a < dae.ptRows().size(); ++a) y[dae.zOffset() + dae.nz() + static_cast<int>(a)] = lamPt[dae.ptRows()[a]];
+    }
   };
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
@@ -455,7 +518,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     s.id = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
     consistent();
     double* id = N_VGetArrayPointer(s.id);
-    for (int k = 0; k < n; ++k) id[k] = k < dae.nq() + dae.nv() ? 1.0 : 0.0;
+    auto differential = [&](int k) {
+      return k < dae.nq() + dae.nv() || (k >= dae.zOffset() && k < dae.zOffset() + dae.nz());
+    };
+    for (int k = 0; k < n; ++k) id[k] = differential(k) ? 1.0 : 0.0;
     s.mem = checkPtr(IDACreate(s.ctx), "IDACreate");
     check(IDAInit(s.mem, resFn, state.t, s.yy, s.yp), "IDAInit");
     check(IDASetUserData(s.mem, &dae), "IDASetUserData");
@@ -465,11 +531,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     {
       N_Vector atol = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
       double* a = N_VGetArrayPointer(atol);
-      for (int k = 0; k < n; ++k) a[k] = k < dae.nq() + dae.nv() ? opt_.atol : opt_.algebraicAtol;
       // odyn's tolerances bound every component (max norm); IDA tests a weighted RMS norm.
       // max_i |e_i / w_i| <= sqrt(N) WRMS, so dividing by sqrt(N) keeps the same meaning.
-      const double scale = 1.0 / std::sqrt(static_cast<double>(dae.nq() + dae.nv()));
-      for (int k = 0; k < dae.nq() + dae.nv(); ++k) a[k] *= scale;
+      const double scale = 1.0 / std::sqrt(static_cast<double>(std::max(1, dae.nq() + dae.nv() + dae.nz())));
+      for (int k = 0; k < n; ++k) a[k] = differential(k) ? opt_.atol * scale : opt_.algebraicAtol;
       const int flag = IDASVtolerances(s.mem, opt_.rtol * scale, atol);
       N_VDestroy(atol);
       check(flag, "IDASVtolerances");
@@ -491,7 +556,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
       check(IDASetJacFn(s.mem, jacFn), "IDASetJacFn");
     }
-    if (!events.empty()) check(IDARootInit(s.mem, static_cast<int>(events.size()), rootFn), "IDARootInit");
+    if (!allEvents.empty()) check(IDARootInit(s.mem, static_cast<int>(allEvents.size()), rootFn), "IDARootInit");
   };
 
   try {
@@ -525,13 +590,20 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
     if (flag == IDA_ROOT_RETURN) {
-      std::vector<int> which(events.size(), 0);
+      // Outputs due at the event instant get the state before the handler (as PECE does);
+      // IDA could not be asked for them after re-initialising there.
+      while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
+        track(state);
+        if (sink) sink->output(state, sys);
+        schedule.advance();
+      }
+      std::vector<int> which(allEvents.size(), 0);
       IDAGetRootInfo(s.mem, which.data());
-      for (std::size_t e = 0; e < events.size(); ++e) {
+      for (std::size_t e = 0; e < allEvents.size(); ++e) {
         if (!which[e]) continue;
         ++st.events;
-        result.events.push_back({events[e]->name(), tret});
-        events[e]->handle(state);
+        result.events.push_back({allEvents[e]->name(), tret});
+        allEvents[e]->handle(state);
       }
       sys.setModes(state.modes);
       try {

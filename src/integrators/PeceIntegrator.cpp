@@ -32,6 +32,11 @@ class Partition {
 
   // Splits q at (t, q) by full-pivot LU of the r-p Jacobian.
   void choose(double t, const Vec& q) {
+    if (q.size() == 0) {  // a powertrain-only model: nothing to partition
+      dep_.clear();
+      independent_.clear();
+      return;
+    }
     sys_.positionConstraints(t, q, g_, &G_);
     Eigen::FullPivLU<Mat> lu(G_);
     const int r = static_cast<int>(G_.rows()), n = static_cast<int>(G_.cols());
@@ -44,10 +49,11 @@ class Partition {
     needRepartition_ = false;
   }
 
-  // Error mask over y = [q; qdot].
-  std::vector<char> errorMask() const {
+  // Error mask over y = [q; qdot; z]: the independent coordinates and every powertrain state.
+  std::vector<char> errorMask(int nz) const {
     std::vector<char> m(independent_);
     m.insert(m.end(), independent_.begin(), independent_.end());
+    m.insert(m.end(), static_cast<std::size_t>(nz), 1);
     return m;
   }
 
@@ -56,6 +62,8 @@ class Partition {
   bool project(double t, const Vec& y, Vec& q, Vec& qd) {
     const int n = static_cast<int>(independent_.size()), r = static_cast<int>(dep_.size());
     q = y.head(n);
+    qd = y.segment(n, n);
+    if (n == 0) return true;
     for (int it = 0;; ++it) {
       sys_.positionConstraints(t, q, g_, &G_);
       const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
@@ -70,7 +78,6 @@ class Partition {
       for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du[j];
     }
     sys_.velocityRhs(t, q, rhs_);
-    qd = y.tail(n);
     for (int j = 0; j < n; ++j)
       if (independent_[static_cast<std::size_t>(j)]) rhs_ -= G_.col(j) * qd[j];
     const Vec ud = lu_.solve(rhs_);
@@ -82,6 +89,7 @@ class Partition {
   // with that of the block a fresh full-pivot LU would choose (row scaling cancels in the
   // ratio); below 0.3 the integration error in w would be amplified more than threefold.
   void checkConditioning() {
+    if (dep_.empty()) return;
     Eigen::FullPivLU<Mat> full(G_);
     const int r = static_cast<int>(dep_.size());
     Mat fresh(r, r);
@@ -137,36 +145,51 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     return finish(at(state.t) + e.what());
   }
 
+  const int nz = sys.nz();
+  if (state.z.size() != nz) state.z = model.initialPowertrainStates();
   Partition part(sys, st);
-  Vec q(nq), qd(nq), v, vdot, lambda, qdd;
-  // f(t, y) for y = [q; qdot]: project, solve eq. 7, map to r-p accelerations.
+  Vec q(nq), qd(nq), z(nz), v, vdot, lambda, qdd, zdot, lambdaPt;
+  // f(t, y) for y = [q; qdot; z]: project onto the constraints, solve eq. 7 and eq. 8, map
+  // to r-p accelerations.
   AdamsStepper::Rhs rhs = [&](double t, const Vec& y, Vec& f) -> bool {
     ++st.functionEvaluations;
     if (!part.project(t, y, q, qd)) return false;
-    sys.vFromQdot(q, qd, v);
+    z = y.tail(nz);
     try {
-      sys.accelerations(t, q, v, vdot, lambda);
+      sys.vFromQdot(q, qd, v);
+      if (nq > 0) sys.accelerations(t, q, v, vdot, lambda);
+      if (nz > 0) {
+        sys.projectPowertrain(t, z);
+        sys.powertrainRates(t, z, zdot, lambdaPt);
+      }
     } catch (const AnalysisError&) {
       return false;
     }
-    sys.qddotFromVdot(q, v, vdot, qdd);
-    f.resize(2 * nq);
-    f.head(nq) = qd;
-    f.tail(nq) = qdd;
+    f.resize(2 * nq + nz);
+    if (nq > 0) {
+      sys.qddotFromVdot(q, v, vdot, qdd);
+      f.head(nq) = qd;
+      f.segment(nq, nq) = qdd;
+    }
+    if (nz > 0) f.tail(nz) = zdot;
     return true;
   };
   AdamsStepper stepper(AdamsStepper::Options{opt_.rtol, opt_.atol, opt_.maxStep, AdamsStepper::kMaxOrder});
-  Vec y(2 * nq), f;
+  Vec y(2 * nq + nz), f;
+  std::vector<EventFunction*> allEvents = events;
+  for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
 
   // (Re)starts at the current state: after the start and after every event.
   auto start = [&]() {
     sys.selectIndependentRows(state.t, state.q);
     part.choose(state.t, state.q);
-    stepper.setErrorMask(part.errorMask());
+    stepper.setErrorMask(part.errorMask(nz));
+    if (nz > 0) sys.projectPowertrain(state.t, state.z);
     y.head(nq) = state.q;
     Vec qd0;
     sys.qdotFromV(state.q, state.v, qd0);
-    y.tail(nq) = qd0;
+    y.segment(nq, nq) = qd0;
+    y.tail(nz) = state.z;
     if (!rhs(state.t, y, f)) throw AnalysisError(at(state.t) + "cannot evaluate the initial accelerations");
     if (!stepper.start(state.t, y, f, opt_.initialStep, rhs))
       throw AnalysisError(at(state.t) + "the starting step could not be evaluated");
@@ -180,6 +203,8 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     s.q = q;
     sys.vFromQdot(q, qd, s.v);
     s.modes = state.modes;
+    s.z = yy.tail(nz);
+    if (nz > 0) sys.projectPowertrain(t, s.z);
     return true;
   };
   auto track = [&](const State& s) {
@@ -202,8 +227,9 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   if (!(outputInterval > 0) || !(tEnd >= state.t))
     return finish(at(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
-  std::vector<double> gPrev(events.size());
-  for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+  const std::vector<EventFunction*>& evs = allEvents;
+  std::vector<double> gPrev(evs.size());
+  for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
   long rejectedBefore = 0;
 
   while (state.t < tEnd) {
@@ -222,18 +248,20 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     // the partition's conditioning there.
     part.checkConditioning();
     y.head(nq) = q;
-    y.tail(nq) = qd;
+    y.segment(nq, nq) = qd;
+    y.tail(nz) = z;
     stepper.replaceCurrent(y);
     State now = state;
     now.t = tn;
     now.q = q;
+    now.z = z;
     sys.vFromQdot(q, qd, now.v);
 
     // Events: sign changes over the step, located by Illinois on the dense output.
     int fired = -1;
     double tEvent = tn;
-    for (std::size_t e = 0; e < events.size(); ++e) {
-      const double g1 = eventValue(*events[e], now);
+    for (std::size_t e = 0; e < evs.size(); ++e) {
+      const double g1 = eventValue(*evs[e], now);
       // A crossing: the sign changes, or g lands exactly on zero (from a non-zero start).
       if (gPrev[e] == 0 || (g1 != 0 && (gPrev[e] < 0) == (g1 < 0))) continue;
       double a = stepper.tPrevious(), b = tn, ga = gPrev[e], gb = g1;
@@ -242,8 +270,8 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       for (int it = 0; it < 200 && b - a > opt_.eventTolerance; ++it) {
         double c = b - gb * (b - a) / (gb - ga);
         if (!(c > a && c < b)) c = 0.5 * (a + b);
-        if (!stateAt(c, probe)) return finish(part.diagnose(c, q, "no consistent state while locating event '" + events[e]->name() + "'"));
-        const double gc = eventValue(*events[e], probe);
+        if (!stateAt(c, probe)) return finish(part.diagnose(c, q, "no consistent state while locating event '" + evs[e]->name() + "'"));
+        const double gc = eventValue(*evs[e], probe);
         if ((gc < 0) == (gb < 0)) {
           b = c;
           gb = gc;
@@ -277,10 +305,10 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     if (fired >= 0) {
       State ev = now;
       if (tEvent != tn && !stateAt(tEvent, ev))
-        return finish(part.diagnose(tEvent, q, "no consistent state at event '" + events[static_cast<std::size_t>(fired)]->name() + "'"));
+        return finish(part.diagnose(tEvent, q, "no consistent state at event '" + evs[static_cast<std::size_t>(fired)]->name() + "'"));
       ++st.events;
-      result.events.push_back({events[static_cast<std::size_t>(fired)]->name(), tEvent});
-      events[static_cast<std::size_t>(fired)]->handle(ev);
+      result.events.push_back({evs[static_cast<std::size_t>(fired)]->name(), tEvent});
+      evs[static_cast<std::size_t>(fired)]->handle(ev);
       state = ev;
       sys.setModes(state.modes);
       rejectedBefore += stepper.rejections();
@@ -290,12 +318,12 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       } catch (const AnalysisError& e) {
         return finish(e.what());
       }
-      for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+      for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
       continue;
     }
     state = now;
     track(state);
-    for (std::size_t e = 0; e < events.size(); ++e) gPrev[e] = eventValue(*events[e], state);
+    for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
     if (part.needRepartition()) {
       ++st.repartitions;
       try {
@@ -303,7 +331,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       } catch (const AnalysisError& e) {
         return finish(e.what());
       }
-      stepper.setErrorMask(part.errorMask());
+      stepper.setErrorMask(part.errorMask(nz));
     }
   }
   st.rejectedSteps = rejectedBefore + stepper.rejections();

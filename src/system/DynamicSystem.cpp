@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "odyn/integrators/Integrator.h"
 #include "odyn/system/Evaluation.h"
 
 namespace odyn {
@@ -18,19 +19,80 @@ Eigen::Matrix<double, 3, 4> Gmat(const Quat& p) {
 }  // namespace
 
 DynamicSystem::DynamicSystem(const Model& model, LinearAlgebra linearAlgebra)
-    : model_(model), ws_(model), solver_(makeAugmentedSolver(linearAlgebra)) {}
+    : model_(model), ws_(model), pt_(model), solver_(makeAugmentedSolver(linearAlgebra)) {}
+
+DynamicSystem::~DynamicSystem() = default;
+
+void DynamicSystem::powertrainRates(double t, const Vec& z, Vec& zdot, Vec& lambda) {
+  pt_.solve(t, z, ws_.modes, nullptr, zdot, lambda);
+}
+
+void DynamicSystem::projectPowertrain(double t, Vec& z) { pt_.project(t, z, ws_.modes, nullptr); }
+
+class DynamicSystem::ElementEvent final : public EventFunction {
+ public:
+  ElementEvent(DynamicSystem& sys, const PowertrainElement& e, int k) : sys_(sys), e_(e), k_(k) {}
+  std::string name() const override { return e_.name() + "#" + std::to_string(k_); }
+  double value(const State& s, const DynamicSystem&) const override {
+    Vec zdot, lambda;
+    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &lambda, &zdot, nullptr);
+    return e_.switchingFunction(ctx, k_);
+  }
+  bool handle(State& s) override {
+    Vec zdot, lambda;
+    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &lambda, &zdot, nullptr);
+    std::vector<int> modes = s.modes;
+    e_.handleEvent(ctx, k_, modes);
+    // Let every element check the new modes against the system solved with them.
+    sys_.setModes(modes);
+    sys_.projectPowertrain(s.t, s.z);
+    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    const PowertrainContext after = sys_.pt_.context(s.t, s.z, modes, &lambda, &zdot, nullptr);
+    std::vector<int> checked = modes;
+    for (const auto& e : sys_.model().powertrain()) e->validateModes(after, checked);
+    if (checked != modes) {
+      sys_.setModes(checked);
+      sys_.projectPowertrain(s.t, s.z);
+    }
+    const bool changed = checked != s.modes;
+    s.modes = checked;
+    return changed;
+  }
+
+ private:
+  DynamicSystem& sys_;
+  const PowertrainElement& e_;
+  int k_;
+};
+
+std::vector<EventFunction*> DynamicSystem::elementEvents() {
+  if (elementEvents_.empty())
+    for (const auto& e : model_.powertrain())
+      for (int k = 0; k < e->numSwitchingFunctions(); ++k)
+        elementEvents_.push_back(std::make_unique<ElementEvent>(*this, *e, k));
+  std::vector<EventFunction*> out;
+  for (auto& e : elementEvents_) out.push_back(e.get());
+  return out;
+}
 
 DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
   updateKinematics(model_, q, Vec::Zero(nv()), ws_);
   evaluateConstraints(model_, t, ws_);
   DofReport r = analyzeDof(model_, ws_);
-  solver_->analyzePattern(model_, ws_);
+  if (nv() > 0) solver_->analyzePattern(model_, ws_);
   rhs_.resize(nv() + nc());
   Jv_.resize(nc());
   return r;
 }
 
 void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda) {
+  if (nv() == 0) {  // a powertrain-only model
+    vdot.resize(0);
+    lambda.resize(0);
+    return;
+  }
   updateKinematics(model_, q, v, ws_);
   evaluateConstraints(model_, t, ws_);
   evaluateForces(model_, t, ws_);

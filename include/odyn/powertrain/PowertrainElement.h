@@ -99,6 +99,10 @@ class PowertrainElement : public PObject {
     return "";
   }
 
+  /// After any event, with the system solved under the new modes: the element may correct
+  /// its modes when they are inconsistent (a lock whose torque exceeds the capacity).
+  virtual void validateModes(const PowertrainContext& /*ctx*/, std::vector<int>& /*modes*/) const {}
+
   // ---- Output channels ----------------------------------------------------------------
   virtual int numChannels() const { return 0; }
   virtual std::string channelName(int /*k*/) const { return ""; }

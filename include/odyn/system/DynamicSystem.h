@@ -11,13 +11,18 @@
 #include "odyn/system/AugmentedSystem.h"
 #include "odyn/system/DofAnalysis.h"
 #include "odyn/system/Model.h"
+#include "odyn/system/PowertrainAssembly.h"
+#include "odyn/system/State.h"
 #include "odyn/system/Workspace.h"
 
 namespace odyn {
 
+class EventFunction;
+
 class DynamicSystem {
  public:
   DynamicSystem(const Model& model, LinearAlgebra linearAlgebra);
+  ~DynamicSystem();
 
   const Model& model() const { return model_; }
   Workspace& workspace() { return ws_; }
@@ -30,6 +35,19 @@ class DynamicSystem {
   int nc() const { return ws_.numActive; }
   /// Position-level rows in r-p form: the active constraints and one normalisation per body.
   int nPositionRows() const { return nc() + nb(); }
+
+  /// Powertrain states (eq. 8), after the multibody coordinates in the integrators' vectors.
+  int nz() const { return pt_.nz(); }
+  PowertrainAssembly& powertrain() { return pt_; }
+  /// zdot and the powertrain multipliers (by global row) at (t, z) with the current modes.
+  void powertrainRates(double t, const Vec& z, Vec& zdot, Vec& lambda);
+  /// Removes the drift of the active powertrain rows from the speed states.
+  void projectPowertrain(double t, Vec& z);
+
+  /// One switching function of a powertrain element, as an integrator event.
+  class ElementEvent;
+  /// The switching functions the model's elements declare, as events (owned by the system).
+  std::vector<EventFunction*> elementEvents();
 
   void setModes(const std::vector<int>& modes) { ws_.modes = modes; }
   const std::vector<int>& modes() const { return ws_.modes; }
@@ -69,6 +87,8 @@ class DynamicSystem {
  private:
   const Model& model_;
   Workspace ws_;
+  PowertrainAssembly pt_;
+  std::vector<std::unique_ptr<EventFunction>> elementEvents_;
   std::unique_ptr<AugmentedSolver> solver_;
   Vec rhs_, Jv_;
 };

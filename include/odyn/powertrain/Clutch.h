@@ -1,0 +1,96 @@
+#pragma once
+// The clutch actuator (powertrain.md B4) and the wet multi-plate start clutch (B5), whose
+// lock is a state-rate constraint row switched on and off by events.
+#include "odyn/powertrain/Driveline.h"
+
+namespace odyn {
+
+class Driver;
+class Engine;
+class LumpedVehicle;
+class WetClutch;
+
+struct ClutchActuatorParameters {
+  double timeConstant = 0.2;    ///< tau_b, s (Table 2)
+  double maxPressure = 8e5;     ///< Pa (Table 2)
+  double engageStartRpm = 1000; ///< N_0
+  double engageFullRpm = 3000;  ///< N_1
+};
+
+/// P' = (P_cmd - P) / tau, P_cmd = P_max sat01((N_e - N_0)/(N_1 - N_0)), latched to P_max
+/// after the clutch first locks.
+class ClutchActuator final : public PowertrainElement {
+ public:
+  ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch);
+  std::string_view kind() const override { return "clutch_actuator"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "pressure"; }
+  std::string stateUnit(int) const override { return "Pa"; }
+  int numModes() const override { return 1; }  // 1 once latched
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  double pressure(const PowertrainContext& ctx) const { return ctx.state(stateIndex(0)); }
+  double command(const PowertrainContext& ctx) const;
+
+ private:
+  ClutchActuatorParameters p_;
+  std::string engineName_, clutchName_;
+  const Engine* engine_ = nullptr;
+};
+
+struct WetClutchParameters {
+  double friction = 0.073;       ///< mu (Table 2)
+  int faces = 6;                 ///< friction interfaces (Table 2: 6 plates)
+  double outerRadius = 0.0838;   ///< m
+  double innerRadius = 0.06345;  ///< m
+  /// Pressure source: the actuator element's name, or a fixed pressure (Pa) when empty.
+  std::string actuator;
+  double fixedPressure = 0.0;
+};
+
+/// Modes: 0 slipping with w_in > w_out, 1 locked, 2 slipping with w_in < w_out. Slipping
+/// transmits T_cap sign(slip); locked adds the row w_in - w_out = 0, its multiplier the
+/// transmitted torque. Events: the slip speed crossing zero locks it (if the torque needed
+/// stays within capacity; otherwise the slip reverses); |lambda| exceeding capacity breaks
+/// it away.
+class WetClutch final : public PowertrainElement {
+ public:
+  WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
+            std::string inputPort = "", std::string outputPort = "");
+  std::string_view kind() const override { return "wet_clutch"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numModes() const override { return 1; }
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  int numRows() const override { return 1; }
+  bool rowActive(const PowertrainContext& ctx, int) const override { return locked(ctx); }
+  void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
+  int numSwitchingFunctions() const override { return 2; }
+  double switchingFunction(const PowertrainContext& ctx, int k) const override;
+  std::string handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const override;
+  int numChannels() const override { return 5; }
+  std::string channelName(int k) const override;
+  std::string channelUnit(int k) const override;
+  double channelValue(const PowertrainContext& ctx, int k) const override;
+
+  bool locked(const PowertrainContext& ctx) const { return ctx.mode(modeOffset()) == 1; }
+  double capacity(const PowertrainContext& ctx) const;
+  double slip(const PowertrainContext& ctx) const { return ctx.state(in_) - ctx.state(out_); }
+  /// Torque transmitted from input to output (the multiplier when locked).
+  double torque(const PowertrainContext& ctx) const;
+  /// Mean friction radius (uniform pressure) and piston area.
+  double meanRadius() const;
+  double area() const;
+  /// After a lock, the multiplier must stay within capacity; if not, slip in its direction.
+  void validateLock(const PowertrainContext& lockedCtx, std::vector<int>& modes) const;
+  void validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const override;
+
+ private:
+  WetClutchParameters p_;
+  std::string inName_, outName_, inPort_, outPort_;
+  int in_ = -1, out_ = -1;
+  const ClutchActuator* actuator_ = nullptr;
+};
+
+}  // namespace odyn

@@ -1,0 +1,85 @@
+#pragma once
+// Generic driveline elements: a shaft inertia, a torque source, a fixed-ratio gear tie with
+// efficiency, and a final drive with open differential (straight-line: both driven wheels
+// at one speed).
+#include "odyn/math/TimeFunction.h"
+#include "odyn/powertrain/PowertrainElement.h"
+
+namespace odyn {
+
+/// An element that owns a shaft speed state, so others can tie to it or load it.
+class SpeedSource {
+ public:
+  virtual ~SpeedSource() = default;
+  /// Global index of the speed state named `port` ("" for the element's main shaft).
+  virtual int speedIndex(const std::string& port) const = 0;
+};
+
+/// The speed state of `element` at `port` (a SpeedSource), or a ModelError naming `referrer`.
+int resolveSpeedState(const Model& model, const PowertrainElement& referrer, const std::string& element,
+                      const std::string& port);
+
+/// A rigid shaft: one speed state (rad/s) with inertia J (kg m^2) and viscous loss c (N m s).
+class Shaft final : public PowertrainElement, public SpeedSource {
+ public:
+  Shaft(std::string name, double inertia, double viscousLoss = 0.0, double initialSpeed = 0.0);
+  std::string_view kind() const override { return "shaft"; }
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "speed"; }
+  std::string stateUnit(int) const override { return "rad/s"; }
+  double stateInertia(int) const override { return J_; }
+  void initialStates(double* z0) const override { z0[0] = w0_; }
+  void initialize() override;
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  int speedIndex(const std::string&) const override { return stateIndex(0); }
+
+ private:
+  double J_, c_, w0_;
+};
+
+/// A torque T(t) (N m) applied to another element's shaft.
+class TorqueSource final : public PowertrainElement {
+ public:
+  TorqueSource(std::string name, std::string shaft, TimeFunctionPtr torque);
+  std::string_view kind() const override { return "torque_source"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  int numChannels() const override { return 1; }
+  std::string channelName(int) const override { return "torque"; }
+  std::string channelUnit(int) const override { return "N m"; }
+  double channelValue(const PowertrainContext& ctx, int) const override { return T_->value(ctx.t); }
+
+ private:
+  std::string shaftName_;
+  TimeFunctionPtr T_;
+  int index_ = -1;
+};
+
+/// A rigid gear tie w_in - ratio w_out = 0 between two shafts; the output receives
+/// eta * ratio times the tie torque when power flows from input to output (1/eta otherwise,
+/// the flow direction being a mode switched by an event on the transmitted power).
+class GearTie final : public PowertrainElement {
+ public:
+  GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency = 1.0);
+  std::string_view kind() const override { return "gear"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numRows() const override { return 1; }
+  void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
+  int numModes() const override { return 1; }
+  int numSwitchingFunctions() const override { return 1; }
+  double switchingFunction(const PowertrainContext& ctx, int) const override;
+  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
+  int numChannels() const override { return 1; }
+  std::string channelName(int) const override { return "torque"; }
+  std::string channelUnit(int) const override { return "N m"; }
+  double channelValue(const PowertrainContext& ctx, int) const override { return ctx.multiplier(rowIndex(0)); }
+
+ private:
+  std::string inName_, outName_;
+  double ratio_, eta_;
+  int in_ = -1, out_ = -1;
+};
+
+}  // namespace odyn

@@ -1,0 +1,83 @@
+#pragma once
+// The driver (powertrain.md B1) and the throttle actuator (B2).
+#include <memory>
+
+#include "odyn/math/Tables.h"
+#include "odyn/math/TimeFunction.h"
+#include "odyn/powertrain/PowertrainElement.h"
+
+namespace odyn {
+
+class LumpedVehicle;
+class Engine;
+
+/// Scripted pedal and brake versus time, or speed following with a PI controller
+/// (alpha = sat01(Kp e + Ki xi), xi' = e with conditional integration as anti-windup).
+struct DriverParameters {
+  TimeFunctionPtr pedal;         ///< scripted accelerator 0..1 versus time (null: speed following)
+  TimeFunctionPtr brake;         ///< scripted brake 0..1 versus time (null: none)
+  TimeFunctionPtr speedTarget;   ///< m/s versus time, for speed following
+  double kp = 0.15;              ///< s/m
+  double ki = 0.03;              ///< 1/m
+  std::string vehicle;           ///< the element whose speed is followed
+};
+
+class Driver final : public PowertrainElement {
+ public:
+  Driver(std::string name, DriverParameters p);
+  std::string_view kind() const override { return "driver"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numStates() const override { return followsSpeed() ? 1 : 0; }
+  std::string stateName(int) const override { return "speed_error_integral"; }
+  std::string stateUnit(int) const override { return "m"; }
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  int numChannels() const override { return 2; }
+  std::string channelName(int k) const override { return k == 0 ? "pedal" : "brake"; }
+  std::string channelUnit(int) const override { return "-"; }
+  double channelValue(const PowertrainContext& ctx, int k) const override { return k == 0 ? pedal(ctx) : brake(ctx); }
+
+  double pedal(const PowertrainContext& ctx) const;
+  double brake(const PowertrainContext& ctx) const;
+  bool followsSpeed() const { return !p_.pedal; }
+
+ private:
+  double rawPi(const PowertrainContext& ctx) const;
+  DriverParameters p_;
+  const LumpedVehicle* vehicle_ = nullptr;
+};
+
+/// theta' = (alpha - theta) / tau; effective opening with an idle governor:
+/// max(theta, sat[0, maxOpening](base + gain (N_idle - N_e))), N in rpm.
+struct ThrottleParameters {
+  double timeConstant = 0.15;   ///< tau_th, s (Table 2)
+  double idleSpeedRpm = 750.0;
+  double idleBase = 0.015;
+  double idleGainPerRpm = 0.002;
+  double idleMaxOpening = 0.1;
+};
+
+class ThrottleActuator final : public PowertrainElement {
+ public:
+  ThrottleActuator(std::string name, ThrottleParameters p, std::string driver, std::string engine);
+  std::string_view kind() const override { return "throttle"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "opening"; }
+  std::string stateUnit(int) const override { return "-"; }
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  int numChannels() const override { return 1; }
+  std::string channelName(int) const override { return "effective_opening"; }
+  std::string channelUnit(int) const override { return "-"; }
+  double channelValue(const PowertrainContext& ctx, int) const override { return effective(ctx); }
+  double effective(const PowertrainContext& ctx) const;
+
+ private:
+  ThrottleParameters p_;
+  std::string driverName_, engineName_;
+  const Driver* driver_ = nullptr;
+  const Engine* engine_ = nullptr;
+};
+
+}  // namespace odyn

@@ -1,0 +1,282 @@
+// Clutch actuator, wet clutch, ratio controller, variator and final drive (powertrain.md B4-B8).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "odyn/powertrain/Clutch.h"
+#include "odyn/powertrain/Cvt.h"
+#include "odyn/powertrain/Driver.h"
+#include "odyn/powertrain/Engine.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+namespace {
+constexpr double kRadPerSecPerRpm = 2 * std::numbers::pi / 60;
+enum ClutchMode { kSlipForward = 0, kLocked = 1, kSlipBackward = 2 };
+}  // namespace
+
+// ---- Clutch actuator ---------------------------------------------------------------------
+
+ClutchActuator::ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch)
+    : PowertrainElement(std::move(name)), p_(p), engineName_(std::move(engine)), clutchName_(std::move(clutch)) {}
+
+void ClutchActuator::resolveReferences(const Model& model) {
+  engine_ = &require<Engine>(model, engineName_, "engine");
+  require<WetClutch>(model, clutchName_, "clutch");
+}
+void ClutchActuator::initialize() {
+  if (!(p_.timeConstant > 0)) fail("time constant must be positive");
+  if (!(p_.maxPressure > 0)) fail("maximum pressure must be positive, got " + std::to_string(p_.maxPressure) + " Pa");
+  if (!(p_.engageFullRpm > p_.engageStartRpm)) fail("full-engagement speed must exceed the start speed");
+}
+double ClutchActuator::command(const PowertrainContext& ctx) const {
+  if (ctx.mode(modeOffset()) == 1) return p_.maxPressure;  // latched after the first lock
+  const double s = (engine_->speedRpm(ctx) - p_.engageStartRpm) / (p_.engageFullRpm - p_.engageStartRpm);
+  return p_.maxPressure * std::clamp(s, 0.0, 1.0);
+}
+void ClutchActuator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  f.add(stateIndex(0), (command(ctx) - pressure(ctx)) / p_.timeConstant);
+}
+
+// ---- Wet clutch --------------------------------------------------------------------------
+
+WetClutch::WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
+                     std::string inputPort, std::string outputPort)
+    : PowertrainElement(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
+      inPort_(std::move(inputPort)), outPort_(std::move(outputPort)) {}
+
+void WetClutch::resolveReferences(const Model& model) {
+  in_ = resolveSpeedState(model, *this, inName_, inPort_);
+  out_ = resolveSpeedState(model, *this, outName_, outPort_);
+  if (!p_.actuator.empty()) actuator_ = &require<ClutchActuator>(model, p_.actuator, "clutch actuator");
+}
+
+void WetClutch::initialize() {
+  if (p_.faces <= 0) fail("number of friction faces must be positive, got " + std::to_string(p_.faces));
+  if (!(p_.friction > 0)) fail("friction coefficient must be positive, got " + std::to_string(p_.friction));
+  if (!(p_.outerRadius > p_.innerRadius && p_.innerRadius > 0))
+    fail("radii must satisfy outer > inner > 0, got " + std::to_string(p_.outerRadius) + " and " + std::to_string(p_.innerRadius) + " m");
+  if (actuator_ == nullptr && p_.fixedPressure < 0) fail("fixed pressure must be >= 0");
+  if (in_ == out_) fail("input and output are the same shaft");
+}
+
+double WetClutch::area() const { return std::numbers::pi * (p_.outerRadius * p_.outerRadius - p_.innerRadius * p_.innerRadius); }
+double WetClutch::meanRadius() const {
+  const double o = p_.outerRadius, i = p_.innerRadius;
+  return 2.0 / 3.0 * (o * o * o - i * i * i) / (o * o - i * i);
+}
+double WetClutch::capacity(const PowertrainContext& ctx) const {
+  const double P = actuator_ ? std::max(actuator_->pressure(ctx), 0.0) : p_.fixedPressure;
+  return p_.friction * p_.faces * P * area() * meanRadius();
+}
+double WetClutch::torque(const PowertrainContext& ctx) const {
+  const int m = ctx.mode(modeOffset());
+  if (m == kLocked) return ctx.multiplier(rowIndex(0));
+  return m == kSlipForward ? capacity(ctx) : -capacity(ctx);
+}
+
+void WetClutch::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  if (locked(ctx)) return;
+  const double T = torque(ctx);
+  f.add(in_, -T);
+  f.add(out_, T);
+}
+
+void WetClutch::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
+  w.coefficient(0, in_, 1.0, 1.0);
+  w.coefficient(0, out_, -1.0, -1.0);
+  w.gamma(0, 0.0);
+  w.value(0, slip(ctx));
+}
+
+double WetClutch::switchingFunction(const PowertrainContext& ctx, int k) const {
+  const int m = ctx.mode(modeOffset());
+  if (k == 0) {  // lock-up: the slip speed reaching zero
+    if (m == kLocked) return 1.0;
+    return m == kSlipForward ? slip(ctx) : -slip(ctx);
+  }
+  // break-away: the torque the lock needs exceeding the capacity
+  if (m != kLocked) return 1.0;
+  return capacity(ctx) - std::abs(ctx.multiplier(rowIndex(0)));
+}
+
+std::string WetClutch::handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const {
+  int& m = modes[static_cast<std::size_t>(modeOffset())];
+  if (k == 0) {
+    m = kLocked;
+    if (actuator_) modes[static_cast<std::size_t>(actuator_->modeOffset())] = 1;  // latch full pressure
+    return "lock-up";
+  }
+  m = ctx.multiplier(rowIndex(0)) >= 0 ? kSlipForward : kSlipBackward;
+  return "break-away";
+}
+
+void WetClutch::validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const {
+  validateLock(ctx, modes);
+}
+
+void WetClutch::validateLock(const PowertrainContext& ctx, std::vector<int>& modes) const {
+  int& m = modes[static_cast<std::size_t>(modeOffset())];
+  if (m != kLocked) return;
+  const double lam = ctx.multiplier(rowIndex(0));
+  if (std::abs(lam) > capacity(ctx)) m = lam >= 0 ? kSlipForward : kSlipBackward;
+}
+
+std::string WetClutch::channelName(int k) const {
+  static const char* const n[] = {"capacity", "torque", "slip", "locked", "pressure"};
+  return n[k];
+}
+std::string WetClutch::channelUnit(int k) const {
+  static const char* const u[] = {"N m", "N m", "rad/s", "-", "Pa"};
+  return u[k];
+}
+double WetClutch::channelValue(const PowertrainContext& ctx, int k) const {
+  switch (k) {
+    case 0: return capacity(ctx);
+    case 1: return torque(ctx);
+    case 2: return slip(ctx);
+    case 3: return locked(ctx) ? 1.0 : 0.0;
+    default: return actuator_ ? actuator_->pressure(ctx) : p_.fixedPressure;
+  }
+}
+
+// ---- Ratio controller ----------------------------------------------------------------------
+
+RatioControllerParameters defaultRatioController() {
+  RatioControllerParameters p;
+  p.targetSpeedRpm = LinearTable({0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1.0},
+                                 {1200, 1300, 1500, 1800, 2100, 2500, 3000, 3500, 4200, 5000, 5800});
+  return p;
+}
+
+RatioController::RatioController(std::string name, RatioControllerParameters p, std::string driver, std::string clutch,
+                                 std::string variator)
+    : PowertrainElement(std::move(name)), p_(std::move(p)), driverName_(std::move(driver)),
+      clutchName_(std::move(clutch)), variatorName_(std::move(variator)) {}
+
+void RatioController::resolveReferences(const Model& model) {
+  driver_ = &require<Driver>(model, driverName_, "driver");
+  clutch_ = &require<WetClutch>(model, clutchName_, "clutch");
+  variator_ = &require<Variator>(model, variatorName_, "variator");
+}
+void RatioController::initialize() {
+  if (!(p_.minRatio > 0 && p_.maxRatio > p_.minRatio))
+    fail("ratio limits must satisfy 0 < min < max, got " + std::to_string(p_.minRatio) + " and " + std::to_string(p_.maxRatio));
+  if (p_.targetSpeedRpm.x().empty()) fail("no target engine-speed line");
+}
+double RatioController::target(const PowertrainContext& ctx) const {
+  const double ws = variator_->secondarySpeed(ctx);
+  if (!clutch_->locked(ctx) || ws <= p_.minSecondarySpeed) return p_.maxRatio;
+  const double wt = p_.targetSpeedRpm(driver_->pedal(ctx)) * kRadPerSecPerRpm;
+  return std::clamp(wt / ws, p_.minRatio, p_.maxRatio);
+}
+
+// ---- Variator ------------------------------------------------------------------------------
+
+Variator::Variator(std::string name, VariatorParameters p) : PowertrainElement(std::move(name)), p_(std::move(p)) {}
+
+void Variator::resolveReferences(const Model& model) {
+  if (!p_.controller.empty()) controller_ = &require<RatioController>(model, p_.controller, "ratio controller");
+}
+void Variator::initialize() {
+  if (!(p_.primaryInertia > 0) || !(p_.secondaryInertia > 0)) fail("pulley inertias must be positive");
+  if (!(p_.timeConstant > 0)) fail("ratio time constant must be positive");
+  if (!(p_.efficiency > 0 && p_.efficiency <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(p_.efficiency));
+  if (!(p_.minRatio > 0 && p_.maxRatio > p_.minRatio)) fail("ratio limits must satisfy 0 < min < max");
+  if (p_.initialRatio < p_.minRatio || p_.initialRatio > p_.maxRatio)
+    fail("initial ratio " + std::to_string(p_.initialRatio) + " is outside the limits [" + std::to_string(p_.minRatio) +
+         ", " + std::to_string(p_.maxRatio) + "]");
+  if (!controller_ && (p_.fixedTarget < p_.minRatio || p_.fixedTarget > p_.maxRatio))
+    fail("fixed target ratio " + std::to_string(p_.fixedTarget) + " is outside the limits");
+}
+std::string Variator::stateName(int k) const {
+  static const char* const n[] = {"primary_speed", "secondary_speed", "ratio"};
+  return n[k];
+}
+std::string Variator::stateUnit(int k) const { return k < 2 ? "rad/s" : "-"; }
+double Variator::stateInertia(int k) const { return k == 0 ? p_.primaryInertia : k == 1 ? p_.secondaryInertia : 0.0; }
+void Variator::initialStates(double* z0) const {
+  z0[0] = 0.0;
+  z0[1] = 0.0;
+  z0[2] = p_.initialRatio;
+}
+double Variator::ratioRate(const PowertrainContext& ctx) const {
+  const double target = controller_ ? controller_->target(ctx) : p_.fixedTarget;
+  return std::clamp((target - ratio(ctx)) / p_.timeConstant, -p_.maxRatioRate, p_.maxRatioRate);
+}
+double Variator::efficiencyFactor(const PowertrainContext& ctx) const {
+  return ctx.mode(modeOffset()) == 0 ? p_.efficiency : 1.0 / p_.efficiency;
+}
+void Variator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const { f.add(stateIndex(2), ratioRate(ctx)); }
+
+void Variator::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
+  const double i = ratio(ctx), ws = secondarySpeed(ctx);
+  w.coefficient(0, stateIndex(0), 1.0, 1.0);
+  w.coefficient(0, stateIndex(1), -i, -efficiencyFactor(ctx) * i);
+  w.gamma(0, ratioRate(ctx) * ws);  // d/dt(w_p - i w_s) = 0 keeps the term i' w_s
+  w.value(0, ctx.state(stateIndex(0)) - i * ws);
+}
+double Variator::switchingFunction(const PowertrainContext& ctx, int) const {
+  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(stateIndex(0));
+  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
+}
+std::string Variator::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
+  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
+  return "belt power flow reversed";
+}
+std::string Variator::channelName(int k) const {
+  static const char* const n[] = {"belt_torque", "ratio_rate", "loss_power"};
+  return n[k];
+}
+std::string Variator::channelUnit(int k) const {
+  static const char* const u[] = {"N m", "1/s", "W"};
+  return u[k];
+}
+double Variator::channelValue(const PowertrainContext& ctx, int k) const {
+  const double lam = ctx.multiplier(rowIndex(0));
+  switch (k) {
+    case 0: return lam;
+    case 1: return ratioRate(ctx);
+    default: return lam * ratio(ctx) * secondarySpeed(ctx) * (1 - efficiencyFactor(ctx));
+  }
+}
+
+// ---- Final drive -------------------------------------------------------------------------
+
+FinalDrive::FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels, double ratio,
+                       double efficiency)
+    : PowertrainElement(std::move(name)), inName_(std::move(input)), inPort_(std::move(inputPort)),
+      wheelName_(std::move(wheels)), ratio_(ratio), eta_(efficiency) {}
+
+void FinalDrive::resolveReferences(const Model& model) {
+  in_ = resolveSpeedState(model, *this, inName_, inPort_);
+  wheel_ = resolveSpeedState(model, *this, wheelName_, "wheels");
+}
+void FinalDrive::initialize() {
+  if (!(ratio_ > 0)) fail("ratio must be positive, got " + std::to_string(ratio_));
+  if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
+}
+double FinalDrive::efficiencyFactor(const PowertrainContext& ctx) const {
+  return ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+}
+void FinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
+  w.coefficient(0, in_, 1.0, 1.0);
+  w.coefficient(0, wheel_, -ratio_, -efficiencyFactor(ctx) * ratio_);
+  w.gamma(0, 0.0);
+  w.value(0, ctx.state(in_) - ratio_ * ctx.state(wheel_));
+}
+double FinalDrive::switchingFunction(const PowertrainContext& ctx, int) const {
+  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(in_);
+  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
+}
+std::string FinalDrive::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
+  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
+  return "final-drive power flow reversed";
+}
+double FinalDrive::channelValue(const PowertrainContext& ctx, int k) const {
+  const double lam = ctx.multiplier(rowIndex(0));
+  return k == 0 ? lam : efficiencyFactor(ctx) * ratio_ * lam;
+}
+
+}  // namespace odyn

@@ -1,0 +1,79 @@
+#include "odyn/powertrain/Driveline.h"
+
+#include <cmath>
+
+#include "odyn/core/Error.h"
+#include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+namespace {
+// The speed state of `element` at `port`, or a ModelError naming `referrer`.
+int resolveSpeed(const Model& m, const PowertrainElement& referrer, const std::string& element,
+                 const std::string& port) {
+  const PowertrainElement* e = findPowertrainElement(m, element);
+  if (!e)
+    throw ModelError(std::string(referrer.kind()), referrer.name(), "refers to shaft '" + element + "', which does not exist");
+  const auto* src = dynamic_cast<const SpeedSource*>(e);
+  if (!src)
+    throw ModelError(std::string(referrer.kind()), referrer.name(),
+                     "'" + element + "' is a " + std::string(e->kind()) + ", which has no shaft to connect to");
+  return src->speedIndex(port);
+}
+}  // namespace
+
+int resolveSpeedState(const Model& m, const PowertrainElement& referrer, const std::string& element,
+                      const std::string& port) {
+  return resolveSpeed(m, referrer, element, port);
+}
+
+Shaft::Shaft(std::string name, double inertia, double viscousLoss, double initialSpeed)
+    : PowertrainElement(std::move(name)), J_(inertia), c_(viscousLoss), w0_(initialSpeed) {}
+
+void Shaft::initialize() {
+  if (!(J_ > 0) || !std::isfinite(J_)) fail("inertia must be positive, got " + std::to_string(J_) + " kg m^2");
+  if (!(c_ >= 0)) fail("viscous loss must be >= 0 N m s");
+}
+
+void Shaft::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  f.add(stateIndex(0), -c_ * ctx.state(stateIndex(0)));
+}
+
+TorqueSource::TorqueSource(std::string name, std::string shaft, TimeFunctionPtr torque)
+    : PowertrainElement(std::move(name)), shaftName_(std::move(shaft)), T_(std::move(torque)) {}
+
+void TorqueSource::resolveReferences(const Model& model) { index_ = resolveSpeed(model, *this, shaftName_, ""); }
+void TorqueSource::initialize() {
+  if (!T_) fail("no torque function given");
+}
+void TorqueSource::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const { f.add(index_, T_->value(ctx.t)); }
+
+GearTie::GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency)
+    : PowertrainElement(std::move(name)), inName_(std::move(input)), outName_(std::move(output)), ratio_(ratio), eta_(efficiency) {}
+
+void GearTie::resolveReferences(const Model& model) {
+  in_ = resolveSpeed(model, *this, inName_, "");
+  out_ = resolveSpeed(model, *this, outName_, "");
+}
+void GearTie::initialize() {
+  if (!(ratio_ > 0) || !std::isfinite(ratio_)) fail("ratio must be positive, got " + std::to_string(ratio_));
+  if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
+}
+void GearTie::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
+  const double eta = ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+  w.coefficient(0, in_, 1.0, 1.0);
+  w.coefficient(0, out_, -ratio_, -eta * ratio_);
+  w.gamma(0, 0.0);
+  w.value(0, ctx.state(in_) - ratio_ * ctx.state(out_));
+}
+double GearTie::switchingFunction(const PowertrainContext& ctx, int) const {
+  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(in_);
+  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
+}
+std::string GearTie::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
+  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
+  return "power flow reversed";
+}
+
+}  // namespace odyn

@@ -1,0 +1,165 @@
+// Driver, throttle actuator and engine (powertrain.md B1-B3).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "odyn/powertrain/Driver.h"
+#include "odyn/powertrain/Engine.h"
+#include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+namespace {
+constexpr double kRadPerSecPerRpm = 2 * std::numbers::pi / 60;
+double sat01(double x) { return std::clamp(x, 0.0, 1.0); }
+}  // namespace
+
+// ---- Driver ------------------------------------------------------------------------------
+
+Driver::Driver(std::string name, DriverParameters p) : PowertrainElement(std::move(name)), p_(std::move(p)) {}
+
+void Driver::resolveReferences(const Model& model) {
+  if (followsSpeed()) vehicle_ = &require<LumpedVehicle>(model, p_.vehicle, "vehicle");
+}
+
+void Driver::initialize() {
+  if (followsSpeed() && !p_.speedTarget) fail("speed following needs a speed target (or give a pedal script)");
+  if (p_.kp < 0 || p_.ki < 0) fail("controller gains must be >= 0");
+}
+
+double Driver::rawPi(const PowertrainContext& ctx) const {
+  const double e = p_.speedTarget->value(ctx.t) - vehicle_->speed(ctx);
+  return p_.kp * e + p_.ki * ctx.state(stateIndex(0));
+}
+
+double Driver::pedal(const PowertrainContext& ctx) const {
+  if (!followsSpeed()) return sat01(p_.pedal->value(ctx.t));
+  return sat01(rawPi(ctx));
+}
+
+double Driver::brake(const PowertrainContext& ctx) const { return p_.brake ? sat01(p_.brake->value(ctx.t)) : 0.0; }
+
+void Driver::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  if (!followsSpeed()) return;
+  const double e = p_.speedTarget->value(ctx.t) - vehicle_->speed(ctx);
+  const double u = rawPi(ctx);
+  // Anti-windup: stop integrating while saturated in the direction of the error.
+  const bool windup = (u >= 1 && e > 0) || (u <= 0 && e < 0);
+  f.add(stateIndex(0), windup ? 0.0 : e);
+}
+
+// ---- Throttle ----------------------------------------------------------------------------
+
+ThrottleActuator::ThrottleActuator(std::string name, ThrottleParameters p, std::string driver, std::string engine)
+    : PowertrainElement(std::move(name)), p_(p), driverName_(std::move(driver)), engineName_(std::move(engine)) {}
+
+void ThrottleActuator::resolveReferences(const Model& model) {
+  driver_ = &require<Driver>(model, driverName_, "driver");
+  engine_ = &require<Engine>(model, engineName_, "engine");
+}
+void ThrottleActuator::initialize() {
+  if (!(p_.timeConstant > 0)) fail("time constant must be positive, got " + std::to_string(p_.timeConstant) + " s");
+}
+void ThrottleActuator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  f.add(stateIndex(0), (driver_->pedal(ctx) - ctx.state(stateIndex(0))) / p_.timeConstant);
+}
+double ThrottleActuator::effective(const PowertrainContext& ctx) const {
+  const double governor = std::clamp(p_.idleBase + p_.idleGainPerRpm * (p_.idleSpeedRpm - engine_->speedRpm(ctx)), 0.0,
+                                     p_.idleMaxOpening);
+  return std::max(ctx.state(stateIndex(0)), governor);
+}
+
+// ---- Engine ------------------------------------------------------------------------------
+
+Table2D defaultTorqueMap() {
+  const std::vector<double> N = {750, 1000, 1500, 2000, 2500, 3000, 3500, 4000, 4500, 5000, 5500, 6000, 6500, 7000};
+  const std::vector<double> wot = {125, 132, 148, 160, 168, 175, 180, 184, 185, 182, 175, 160, 140, 0};
+  const std::vector<double> th = {0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4,
+                                  0.45, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  std::vector<std::vector<double>> z(th.size(), std::vector<double>(N.size()));
+  for (std::size_t i = 0; i < th.size(); ++i)
+    for (std::size_t j = 0; j < N.size(); ++j) {
+      const double n = N[j] / 1000, fr = -(10 + 2.5 * n + 0.25 * n * n);
+      const double ths = 0.25 + 0.55 * N[j] / 6500;
+      const double r = 1 - std::min(th[i] / ths, 1.0);
+      z[i][j] = fr + (wot[j] - fr) * (1 - r * r);
+    }
+  return Table2D(th, N, z);
+}
+
+Table2D defaultBsfcMap() {
+  return Table2D({1000, 2000, 3000, 4000, 5000, 6000}, {1, 2, 3, 4, 6, 8, 10},
+                 {{612, 403, 337, 308, 286, 284, 288},
+                  {594, 396, 335, 301, 259, 245, 263},
+                  {522, 365, 311, 279, 256, 245, 259},
+                  {522, 356, 318, 304, 275, 254, 266},
+                  {684, 461, 378, 333, 284, 279, 284},
+                  {756, 529, 432, 374, 313, 295, 288}});
+}
+
+Engine::Engine(std::string name, EngineParameters p, std::string throttle)
+    : PowertrainElement(std::move(name)), p_(std::move(p)), throttleName_(std::move(throttle)) {
+  if (p_.torqueMap.x().empty()) p_.torqueMap = defaultTorqueMap();
+  if (p_.bsfcMap.x().empty()) p_.bsfcMap = defaultBsfcMap();
+}
+
+void Engine::resolveReferences(const Model& model) {
+  throttle_ = &require<ThrottleActuator>(model, throttleName_, "throttle");
+}
+void Engine::initialize() {
+  if (!(p_.inertia > 0)) fail("inertia must be positive, got " + std::to_string(p_.inertia) + " kg m^2");
+  if (!(p_.torqueTimeConstant > 0)) fail("torque time constant must be positive");
+  if (!(p_.displacement > 0)) fail("displacement must be positive");
+  if (!(p_.fuelDensity > 0)) fail("fuel density must be positive");
+}
+std::string Engine::stateName(int k) const {
+  static const char* const n[] = {"speed", "torque", "fuel_mass"};
+  return n[k];
+}
+std::string Engine::stateUnit(int k) const {
+  static const char* const u[] = {"rad/s", "N m", "g"};
+  return u[k];
+}
+void Engine::initialStates(double* z0) const {
+  z0[0] = p_.initialSpeedRpm * kRadPerSecPerRpm;
+  z0[1] = 0.0;
+  z0[2] = 0.0;
+}
+double Engine::speedRpm(const PowertrainContext& ctx) const { return speed(ctx) / kRadPerSecPerRpm; }
+
+double Engine::fuelRate(const PowertrainContext& ctx) const {
+  const double N = speedRpm(ctx), Te = torque(ctx), theta = throttle_->effective(ctx);
+  if (theta < 1e-6 && N > p_.fuelCutSpeedRpm) return 0.0;  // overrun fuel cut
+  const double bmepBar = 4 * std::numbers::pi * Te / p_.displacement / 1e5;
+  const double power = std::max(Te * speed(ctx), 0.0);
+  const double rate = p_.bsfcMap(N, bmepBar) * power / 3.6e6;
+  return std::max(rate, p_.idleFuelRate * N / 750.0);
+}
+
+void Engine::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  const double target = p_.torqueMap(throttle_->effective(ctx), speedRpm(ctx));
+  f.add(stateIndex(0), torque(ctx));
+  f.add(stateIndex(1), (target - torque(ctx)) / p_.torqueTimeConstant);
+  f.add(stateIndex(2), fuelRate(ctx));
+}
+
+std::string Engine::channelName(int k) const {
+  static const char* const n[] = {"speed_rpm", "torque", "fuel_mass", "fuel_volume", "fuel_rate"};
+  return n[k];
+}
+std::string Engine::channelUnit(int k) const {
+  static const char* const u[] = {"rpm", "N m", "g", "L", "g/s"};
+  return u[k];
+}
+double Engine::channelValue(const PowertrainContext& ctx, int k) const {
+  switch (k) {
+    case 0: return speedRpm(ctx);
+    case 1: return torque(ctx);
+    case 2: return ctx.state(stateIndex(2));
+    case 3: return ctx.state(stateIndex(2)) / p_.fuelDensity;
+    default: return fuelRate(ctx);
+  }
+}
+
+}  // namespace odyn

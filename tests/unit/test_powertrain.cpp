@@ -1,0 +1,261 @@
+// The relative-coordinate powertrain: analytic drivetrains, clutch lock-up and break-away
+// events, the locked-clutch oracle with a changing ratio (powertrain.md section 3), the
+// Table 2 wide-open-throttle launch against the plausibility bands of section 6, and
+// parameter validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "odyn/core/Error.h"
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/models/CvtPowertrain.h"
+#include "odyn/powertrain/Clutch.h"
+#include "odyn/powertrain/Cvt.h"
+#include "odyn/powertrain/Driver.h"
+#include "odyn/powertrain/Engine.h"
+
+using namespace odyn;
+
+namespace {
+
+struct Recorder final : OutputSink {
+  std::vector<State> states;
+  void output(const State& s, DynamicSystem&) override { states.push_back(s); }
+};
+
+std::unique_ptr<Integrator> integrator(int k, double tol) {
+  IntegratorOptions o;
+  o.rtol = tol;
+  o.atol = tol;
+  if (k == 0) return std::make_unique<PeceIntegrator>(o);
+  return std::make_unique<IdaIntegrator>(o, k == 1 ? LinearAlgebra::Dense : LinearAlgebra::Sparse);
+}
+
+template <class T>
+const T& element(const Model& m, const char* name) {
+  return dynamic_cast<const T&>(*findPowertrainElement(m, name));
+}
+
+}  // namespace
+
+class PowertrainIntegrators : public ::testing::TestWithParam<int> {};
+
+TEST_P(PowertrainIntegrators, LockedFixedRatioDrivetrainMatchesClosedForm) {
+  // Constant torque T on a shaft J geared (n) to rigid wheels; quadratic drag only:
+  // m_eq v' = F - c v^2, v = v_inf tanh(t sqrt(F c) / m_eq).
+  const double T = 150, J = 0.2, n = 8.0;
+  LumpedVehicleParameters vp;
+  vp.rollingResistance = 0;
+  vp.rigidTire = true;
+  Model m;
+  m.add<Shaft>("motor", J);
+  m.add<TorqueSource>("torque", "motor", constant(T));
+  m.add<LumpedVehicle>("vehicle", vp);
+  m.add<GearTie>("gear", "motor", "vehicle", n);
+  m.finalize();
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  State s = m.initialState();
+  Recorder rec;
+  const RunResult r = integrator(GetParam(), 1e-12)->run(sys, s, 20.0, 0.5, &rec, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  const double rr = vp.tireRadius, Jw = vp.wheelInertia;
+  const double meq = vp.mass + 4 * Jw / (rr * rr) + J * n * n / (rr * rr);
+  const double F = T * n / rr, c = 0.5 * vp.airDensity * vp.dragCoefficient * vp.frontalArea;
+  const int iv = element<LumpedVehicle>(m, "vehicle").stateIndex(0);
+  for (const State& x : rec.states) {
+    const double v = std::sqrt(F / c) * std::tanh(x.t * std::sqrt(F * c) / meq);
+    EXPECT_NEAR(x.z[iv], v, 1e-8 * std::max(v, 1.0)) << "t = " << x.t;
+  }
+}
+
+TEST_P(PowertrainIntegrators, SlippingClutchLocksAndBreaksAwayAtTheAnalyticTimes) {
+  // Input J1 driven by T1(t) = 50 + 20 t, output J2 loaded by -20 N m, clutch capacity
+  // 100 N m. Slip: dw = 100 - 410 t + 50 t^2 -> lock at its root. Locked: the clutch carries
+  // lambda = (J2 T1 - J1 TL)/(J1 + J2) = 100 when T1 = 132, at t = 4.1 s: break-away.
+  const double J1 = 0.2, J2 = 0.5, Tcap = 100;
+  Model m;
+  m.add<Shaft>("in", J1, 0.0, 100.0);
+  m.add<Shaft>("out", J2);
+  m.add<TorqueSource>("drive", "in", linear(50, 20));
+  m.add<TorqueSource>("load", "out", constant(-20));
+  WetClutchParameters cp;
+  WetClutch probe("probe", cp, "in", "out");
+  cp.fixedPressure = Tcap / (cp.friction * cp.faces * probe.area() * probe.meanRadius());
+  auto& clutch = m.add<WetClutch>("clutch", cp, "in", "out");
+  m.finalize();
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  State s = m.initialState();
+  Recorder rec;
+  const RunResult r = integrator(GetParam(), 1e-11)->run(sys, s, 5.0, 0.01, &rec, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  const double tLock = (410 - std::sqrt(410.0 * 410 - 4 * 50 * 100)) / (2 * 50);
+  ASSERT_GE(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].name, "clutch#0");
+  EXPECT_NEAR(r.events[0].t, tLock, 1e-9);
+  EXPECT_EQ(r.events[1].name, "clutch#1");
+  EXPECT_NEAR(r.events[1].t, 4.1, 1e-9);
+  for (const State& x : rec.states) {
+    const double dw = x.z[0] - x.z[1];
+    if (x.t < tLock - 1e-6) {
+      EXPECT_NEAR(dw, 100 - 410 * x.t + 50 * x.t * x.t, 1e-7) << x.t;
+    } else if (x.t > tLock + 1e-6 && x.t < 4.1 - 1e-6) {
+      EXPECT_NEAR(dw, 0.0, 1e-9) << x.t;
+      // The multiplier equals the hand-computed clutch torque.
+      Vec zdot, lam;
+      sys.setModes(x.modes);
+      sys.powertrainRates(x.t, x.z, zdot, lam);
+      EXPECT_NEAR(lam[clutch.rowIndex(0)], (J2 * (50 + 20 * x.t) + J1 * 20) / (J1 + J2), 1e-9) << x.t;
+    } else if (x.t > 4.1 + 1e-6) {
+      EXPECT_GT(dw, 0.0) << x.t;  // slipping forward again
+    }
+  }
+}
+
+std::string powertrainIntegratorName(const ::testing::TestParamInfo<int>& i) {
+  static const char* const names[] = {"pece", "ida_dense", "ida_sparse"};
+  return names[i.param];
+}
+INSTANTIATE_TEST_SUITE_P(All, PowertrainIntegrators, ::testing::Values(0, 1, 2), powertrainIntegratorName);
+
+TEST(Powertrain, LockedClutchOracleHoldsWithAChangingRatioAndNeedsTheRheonomicTerm) {
+  // powertrain.md section 3: J_eq w_w' = eta i i_f T_e - eta (J_e + J_p) i i' i_f^2 w_w - F_x r,
+  // J_eq = 2 J_w + eta_fd i_f^2 [eta_cvt i^2 (J_e + J_p) + J_s], at states with the clutch
+  // locked and the ratio moving.
+  auto model = models::cvtPowertrain();
+  const Model& m = *model;
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  const auto& clutch = element<WetClutch>(m, "clutch");
+  const auto& cvt = element<Variator>(m, "cvt");
+  const auto& veh = element<LumpedVehicle>(m, "vehicle");
+  const auto& eng = element<Engine>(m, "engine");
+  std::vector<int> modes = m.initialModes();
+  modes[static_cast<std::size_t>(clutch.modeOffset())] = 1;
+  sys.setModes(modes);
+  const double Je = 0.0984, Jp = 0.03, Js = 0.04, Jw = 0.91, f = 3.611, ecvt = 0.9, efd = 0.97, r = 0.286;
+  double worst = 0, withoutTerm = 0;
+  for (double i : {2.2, 1.5, 0.8}) {
+    for (double ww : {30.0, 80.0}) {
+      Vec z = m.initialPowertrainStates();
+      z[cvt.stateIndex(2)] = i;
+      z[veh.stateIndex(2)] = ww;
+      z[veh.stateIndex(0)] = ww * r * 0.97;
+      z[cvt.stateIndex(1)] = f * ww;
+      z[cvt.stateIndex(0)] = i * f * ww;
+      z[eng.stateIndex(0)] = i * f * ww;
+      z[eng.stateIndex(1)] = 150.0;
+      Vec zdot, lam;
+      sys.powertrainRates(0.0, z, zdot, lam);
+      const PowertrainContext ctx = sys.powertrain().context(0.0, z, modes, &lam, &zdot, nullptr);
+      const double di = cvt.ratioRate(ctx);
+      ASSERT_GT(std::abs(di), 0.1);  // the ratio is moving (target from the controller)
+      const double Fx = veh.forces(ctx).Fx;
+      const double eta = ecvt * efd;
+      const double Jeq = 2 * Jw + efd * f * f * (ecvt * i * i * (Je + Jp) + Js);
+      const double rhs = eta * i * f * 150.0 - eta * (Je + Jp) * i * di * f * f * ww - Fx * r;
+      const double rhsNoTerm = eta * i * f * 150.0 - Fx * r;
+      worst = std::max(worst, std::abs(Jeq * zdot[veh.stateIndex(2)] - rhs) / std::abs(rhs));
+      withoutTerm = std::max(withoutTerm, std::abs(Jeq * zdot[veh.stateIndex(2)] - rhsNoTerm) / std::abs(rhsNoTerm));
+    }
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(withoutTerm, 1e-3);  // dropping gamma = i' w_s would be detected
+}
+
+TEST(Powertrain, WideOpenThrottleLaunchFallsInsideThePlausibilityBands) {
+  auto model = models::cvtPowertrain();
+  const Model& m = *model;
+  const auto& eng = element<Engine>(m, "engine");
+  const auto& veh = element<LumpedVehicle>(m, "vehicle");
+  const auto& cvt = element<Variator>(m, "cvt");
+  std::vector<Recorder> recs(2);
+  std::vector<RunResult> res;
+  for (int k = 0; k < 2; ++k) {
+    DynamicSystem sys(m, LinearAlgebra::Sparse);
+    State s = m.initialState();
+    res.push_back(integrator(k == 0 ? 0 : 2, 1e-9)->run(sys, s, 20.0, 0.01, &recs[static_cast<std::size_t>(k)], {}));
+    ASSERT_TRUE(res.back().completed) << res.back().message;
+  }
+  const auto& S = recs[0].states;
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  const double rpm = 30 / std::numbers::pi;
+  double peakRpm = 0, tPeak = 0, maxAfterUpshift = 0, peakAx = 0, tLeave = -1;
+  double plateauTe = 0, plateauAxMin = 1e9, plateauAxMax = 0, slipRpmMin = 1e9, slipRpmMax = 0;
+  const double tLock = res[0].events.at(0).t;
+  for (const State& x : S) {
+    const double Ne = x.z[eng.stateIndex(0)] * rpm;
+    Vec zdot, lam;
+    sys.setModes(x.modes);
+    sys.powertrainRates(x.t, x.z, zdot, lam);
+    const double ax = zdot[veh.stateIndex(0)] / 9.80665;
+    if (x.t < 1.0 && Ne > peakRpm) { peakRpm = Ne; tPeak = x.t; }
+    if (x.t > 1.5 && x.t < tLock - 0.2) { slipRpmMin = std::min(slipRpmMin, Ne); slipRpmMax = std::max(slipRpmMax, Ne); }
+    if (x.t > 1.0) peakAx = std::max(peakAx, ax);
+    if (x.t > tLock + 0.5 && tLeave < 0) { plateauAxMin = std::min(plateauAxMin, ax); plateauAxMax = std::max(plateauAxMax, ax); }
+    if (tLeave < 0 && x.z[cvt.stateIndex(2)] < 2.45) tLeave = x.t;
+    if (tLeave > 0) maxAfterUpshift = std::max(maxAfterUpshift, Ne);
+    if (x.t > 1.0) plateauTe = std::max(plateauTe, x.z[eng.stateIndex(1)]);
+  }
+  EXPECT_GT(peakRpm, 2500); EXPECT_LT(peakRpm, 4100);          // engine flare
+  EXPECT_LT(tPeak, 1.0);
+  EXPECT_GT(slipRpmMin, 2000); EXPECT_LT(slipRpmMax, 3300);    // slip plateau
+  EXPECT_GT(tLock, 1.5); EXPECT_LT(tLock, 4.0);                // clutch lock
+  EXPECT_GT(plateauTe, 160); EXPECT_LT(plateauTe, 186);        // torque plateau
+  EXPECT_GT(plateauAxMin, 0.25); EXPECT_LT(plateauAxMax, 0.36);// low-ratio acceleration
+  EXPECT_LT(peakAx, 0.5);
+  EXPECT_LE(maxAfterUpshift, 6500);
+  EXPECT_GT(tLeave, 5.0); EXPECT_LT(tLeave, 8.0);
+  // PECE and IDA agree on engine torque and vehicle speed.
+  ASSERT_EQ(recs[0].states.size(), recs[1].states.size());
+  double dT = 0, dV = 0;
+  for (std::size_t k = 0; k < S.size(); ++k) {
+    const State &a = S[k], &b = recs[1].states[k];
+    if (std::abs(a.t - tLock) < 0.02) continue;  // the event instant itself
+    dT = std::max(dT, std::abs(a.z[eng.stateIndex(1)] - b.z[eng.stateIndex(1)]) / 185.0);
+    dV = std::max(dV, std::abs(a.z[veh.stateIndex(0)] - b.z[veh.stateIndex(0)]) / std::max(1.0, std::abs(a.z[veh.stateIndex(0)])));
+  }
+  EXPECT_LT(dT, 1e-4);
+  EXPECT_LT(dV, 1e-4);
+  EXPECT_NEAR(res[0].events[0].t, res[1].events[0].t, 1e-5);
+}
+
+namespace {
+std::string buildError(const std::function<void(Model&)>& f) {
+  Model m;
+  try {
+    f(m);
+    m.finalize();
+  } catch (const ModelError& e) {
+    return e.what();
+  } catch (const std::invalid_argument& e) {
+    return std::string("invalid_argument: ") + e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(PowertrainValidation, BadParametersNameTheElementAndParameter) {
+  EXPECT_EQ(buildError([](Model& m) { m.add<Shaft>("flywheel", -0.1); }),
+            "shaft 'flywheel': inertia must be positive, got -0.100000 kg m^2");
+  EXPECT_NE(buildError([](Model& m) {
+              m.add<Shaft>("a", 0.1);
+              m.add<Shaft>("b", 0.1);
+              WetClutchParameters p;
+              p.faces = 0;
+              m.add<WetClutch>("clutch", p, "a", "b");
+            }).find("wet_clutch 'clutch': number of friction faces must be positive, got 0"),
+            std::string::npos);
+  EXPECT_NE(buildError([](Model& m) {
+              VariatorParameters p;
+              p.initialRatio = 3.0;
+              m.add<Variator>("cvt", p);
+            }).find("cvt_variator 'cvt': initial ratio 3.000000 is outside the limits"),
+            std::string::npos);
+  EXPECT_NE(buildError([](Model&) { Table2D({0, 0.5, 0.4}, {1000, 2000}, {{1, 2}, {3, 4}, {5, 6}}); })
+                .find("first axis is not strictly increasing at point 3"),
+            std::string::npos);
+  EXPECT_EQ(buildError([](Model& m) { m.add<TorqueSource>("t", "nowhere", constant(1)); }),
+            "torque_source 't': refers to shaft 'nowhere', which does not exist");
+}

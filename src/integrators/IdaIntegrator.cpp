@@ -154,6 +154,14 @@ class Dae {
       F[oz_ + k] = r;
     }
     for (std::size_t a = 0; a < ptRows_.size(); ++a) F[oz_ + nz_ + static_cast<int>(a)] = lin_.g[ptRows_[a]];
+    // Quadrature states: zdot - P(z, lambda_pt, zdot).
+    lamFull_.setZero(static_cast<int>(lin_.active.size()));
+    for (std::size_t a = 0; a < ptRows_.size(); ++a) lamFull_[ptRows_[a]] = lam[a];
+    zpv_ = Eigen::Map<const Vec>(yp + oz_, nz_);
+    const PowertrainContext solved = sys_.powertrain().context(t, zv_, sys_.modes(), &lamFull_, &zpv_, nullptr);
+    for (const auto& e : sys_.model().powertrain())
+      for (int k = 0; k < e->numStates(); ++k)
+        if (e->isQuadrature(k)) F[oz_ + e->stateIndex(k)] = yp[oz_ + e->stateIndex(k)] - e->quadratureRate(solved, k);
   }
 
   // State from y (q, v, z) at t, with the current modes.
@@ -372,7 +380,7 @@ class Dae {
   int nq_ = 0, nv_ = 0, nc_ = 0, nz_ = 0, oz_ = 0, n_ = 0;
   std::vector<int> ptRows_;
   PowertrainAssembly::Linearization lin_;
-  Vec zv_;
+  Vec zv_, zpv_, lamFull_;
   Vec qv_, vv_, qdot_, tmp_, tmpv_, Jv_;
   State probe_;
   std::vector<std::vector<int>> rowBodies_;

@@ -191,15 +191,20 @@ void Variator::initialize() {
     fail("fixed target ratio " + std::to_string(p_.fixedTarget) + " is outside the limits");
 }
 std::string Variator::stateName(int k) const {
-  static const char* const n[] = {"primary_speed", "secondary_speed", "ratio"};
+  static const char* const n[] = {"primary_speed", "secondary_speed", "ratio", "loss"};
   return n[k];
 }
-std::string Variator::stateUnit(int k) const { return k < 2 ? "rad/s" : "-"; }
+std::string Variator::stateUnit(int k) const { return k < 2 ? "rad/s" : k == 2 ? "-" : "J"; }
+double Variator::quadratureRate(const PowertrainContext& ctx, int) const {
+  // Power into the belt lambda w_p, out of it eta^s lambda w_p (w_p = i w_s).
+  return ctx.multiplier(rowIndex(0)) * ctx.state(stateIndex(0)) * (1 - efficiencyFactor(ctx));
+}
 double Variator::stateInertia(int k) const { return k == 0 ? p_.primaryInertia : k == 1 ? p_.secondaryInertia : 0.0; }
 void Variator::initialStates(double* z0) const {
   z0[0] = 0.0;
   z0[1] = 0.0;
   z0[2] = p_.initialRatio;
+  z0[3] = 0.0;
 }
 double Variator::ratioRate(const PowertrainContext& ctx) const {
   const double target = controller_ ? controller_->target(ctx) : p_.fixedTarget;
@@ -256,6 +261,9 @@ void FinalDrive::resolveReferences(const Model& model) {
 void FinalDrive::initialize() {
   if (!(ratio_ > 0)) fail("ratio must be positive, got " + std::to_string(ratio_));
   if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
+}
+double FinalDrive::quadratureRate(const PowertrainContext& ctx, int) const {
+  return ctx.multiplier(rowIndex(0)) * ctx.state(in_) * (1 - efficiencyFactor(ctx));
 }
 double FinalDrive::efficiencyFactor(const PowertrainContext& ctx) const {
   return ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;

@@ -114,17 +114,18 @@ void Engine::initialize() {
   if (!(p_.fuelDensity > 0)) fail("fuel density must be positive");
 }
 std::string Engine::stateName(int k) const {
-  static const char* const n[] = {"speed", "torque", "fuel_mass"};
+  static const char* const n[] = {"speed", "torque", "fuel_mass", "work"};
   return n[k];
 }
 std::string Engine::stateUnit(int k) const {
-  static const char* const u[] = {"rad/s", "N m", "g"};
+  static const char* const u[] = {"rad/s", "N m", "g", "J"};
   return u[k];
 }
 void Engine::initialStates(double* z0) const {
   z0[0] = p_.initialSpeedRpm * kRadPerSecPerRpm;
   z0[1] = 0.0;
   z0[2] = 0.0;
+  z0[3] = 0.0;
 }
 double Engine::speedRpm(const PowertrainContext& ctx) const { return speed(ctx) / kRadPerSecPerRpm; }
 

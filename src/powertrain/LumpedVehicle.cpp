@@ -28,12 +28,24 @@ void LumpedVehicle::initialize() {
 }
 
 std::string LumpedVehicle::stateName(int k) const {
-  static const char* const n[] = {"speed", "distance", "wheel_speed"};
+  static const char* const n[] = {"speed", "distance", "wheel_speed", "drag_energy", "rolling_energy",
+                                  "slip_energy", "brake_energy", "grade_energy"};
   return n[k];
 }
 std::string LumpedVehicle::stateUnit(int k) const {
-  static const char* const u[] = {"m/s", "m", "rad/s"};
+  static const char* const u[] = {"m/s", "m", "rad/s", "J", "J", "J", "J", "J"};
   return u[k];
+}
+double LumpedVehicle::quadratureRate(const PowertrainContext& ctx, int k) const {
+  const Forces F = forces(ctx);
+  const double v = ctx.state(stateIndex(0)), w = ctx.state(stateIndex(2));
+  switch (k) {
+    case 3: return F.drag * v;
+    case 4: return F.rolling * v;
+    case 5: return p_.rigidTire ? 0.0 : F.Fx * (w * p_.tireRadius - v);
+    case 6: return F.brake * w;
+    default: return F.grade * v;
+  }
 }
 double LumpedVehicle::stateInertia(int k) const {
   const double r = p_.tireRadius;
@@ -45,6 +57,7 @@ void LumpedVehicle::initialStates(double* z0) const {
   z0[0] = p_.initialSpeed;
   z0[1] = 0.0;
   z0[2] = p_.initialSpeed / p_.tireRadius;
+  for (int k = 3; k < 8; ++k) z0[k] = 0.0;
 }
 
 LumpedVehicle::Forces LumpedVehicle::forces(const PowertrainContext& ctx) const {

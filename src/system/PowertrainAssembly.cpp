@@ -107,6 +107,11 @@ void PowertrainAssembly::solve(double t, const Vec& z, const std::vector<int>& m
   const Vec x = ns + na > 0 ? Vec(lu.solve(b)) : Vec();
   for (int i = 0; i < ns; ++i) zdot[speedStates_[static_cast<std::size_t>(i)]] = x[i];
   for (int a = 0; a < na; ++a) lambda[rows[static_cast<std::size_t>(a)]] = x[ns + a];
+  // Quadratures (energy bookkeeping) from the solved system.
+  const PowertrainContext solved = context(t, z, modes, &lambda, &zdot, external);
+  for (const auto& e : model_.powertrain())
+    for (int k = 0; k < e->numStates(); ++k)
+      if (e->isQuadrature(k)) zdot[e->stateIndex(k)] = e->quadratureRate(solved, k);
 }
 
 void PowertrainAssembly::project(double t, Vec& z, const std::vector<int>& modes, const Vec* external) {

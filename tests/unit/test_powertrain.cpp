@@ -97,8 +97,9 @@ TEST_P(PowertrainIntegrators, SlippingClutchLocksAndBreaksAwayAtTheAnalyticTimes
   EXPECT_NEAR(r.events[0].t, tLock, 1e-9);
   EXPECT_EQ(r.events[1].name, "clutch#1");
   EXPECT_NEAR(r.events[1].t, 4.1, 1e-9);
+  const int iIn = element<Shaft>(m, "in").stateIndex(0), iOut = element<Shaft>(m, "out").stateIndex(0);
   for (const State& x : rec.states) {
-    const double dw = x.z[0] - x.z[1];
+    const double dw = x.z[iIn] - x.z[iOut];
     if (x.t < tLock - 1e-6) {
       EXPECT_NEAR(dw, 100 - 410 * x.t + 50 * x.t * x.t, 1e-7) << x.t;
     } else if (x.t > tLock + 1e-6 && x.t < 4.1 - 1e-6) {
@@ -219,6 +220,36 @@ TEST(Powertrain, WideOpenThrottleLaunchFallsInsideThePlausibilityBands) {
   EXPECT_LT(dT, 1e-4);
   EXPECT_LT(dV, 1e-4);
   EXPECT_NEAR(res[0].events[0].t, res[1].events[0].t, 1e-5);
+}
+
+TEST(Powertrain, EnergyClosesOverAWideOpenThrottleLaunch) {
+  // Engine work = kinetic energy of every shaft and of the car + clutch heat + variator and
+  // final-drive losses + tire slip + drag + rolling resistance (+ brakes, grade), all
+  // integrated as quadrature states, over 20 s, with both integrators.
+  auto model = models::cvtPowertrain();
+  const Model& m = *model;
+  for (int k : {0, 2}) {
+    DynamicSystem sys(m, LinearAlgebra::Sparse);
+    State s = m.initialState();
+    const Vec z0 = s.z;
+    const RunResult r = integrator(k, 1e-10)->run(sys, s, 20.0, 20.0, nullptr, {});
+    ASSERT_TRUE(r.completed) << r.message;
+    const Vec& J = sys.powertrain().inertia();
+    double ke = 0, ke0 = 0, work = 0, losses = 0;
+    for (int i = 0; i < J.size(); ++i) {
+      ke += 0.5 * J[i] * s.z[i] * s.z[i];
+      ke0 += 0.5 * J[i] * z0[i] * z0[i];
+    }
+    for (const auto& e : m.powertrain())
+      for (int q = 0; q < e->numStates(); ++q) {
+        if (!e->isQuadrature(q)) continue;
+        if (e->name() == "engine") work += s.z[e->stateIndex(q)];
+        else losses += s.z[e->stateIndex(q)];
+      }
+    EXPECT_GT(work, 1e6);
+    EXPECT_NEAR((ke - ke0 + losses) / work, 1.0, 1e-6) << "integrator " << k << ": work " << work << " J, KE "
+                                                        << ke - ke0 << " J, losses " << losses << " J";
+  }
 }
 
 namespace {

@@ -62,6 +62,11 @@ class WetClutch final : public PowertrainElement {
   void resolveReferences(const Model& model) override;
   void initialize() override;
   int numModes() const override { return 1; }
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "heat"; }
+  std::string stateUnit(int) const override { return "J"; }
+  bool isQuadrature(int) const override { return true; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override { return locked(ctx) ? 0.0 : torque(ctx) * slip(ctx); }
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int numRows() const override { return 1; }
   bool rowActive(const PowertrainContext& ctx, int) const override { return locked(ctx); }

@@ -64,11 +64,13 @@ class Variator final : public PowertrainElement, public SpeedSource {
   std::string_view kind() const override { return "cvt_variator"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
-  int numStates() const override { return 3; }
+  int numStates() const override { return 4; }
   std::string stateName(int k) const override;
   std::string stateUnit(int k) const override;
   double stateInertia(int k) const override;
   void initialStates(double* z0) const override;
+  bool isQuadrature(int k) const override { return k == 3; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
@@ -102,6 +104,11 @@ class FinalDrive final : public PowertrainElement {
   std::string_view kind() const override { return "final_drive"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "loss"; }
+  std::string stateUnit(int) const override { return "J"; }
+  bool isQuadrature(int) const override { return true; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
   int numModes() const override { return 1; }

@@ -24,11 +24,16 @@ class Shaft final : public PowertrainElement, public SpeedSource {
  public:
   Shaft(std::string name, double inertia, double viscousLoss = 0.0, double initialSpeed = 0.0);
   std::string_view kind() const override { return "shaft"; }
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "speed"; }
-  std::string stateUnit(int) const override { return "rad/s"; }
-  double stateInertia(int) const override { return J_; }
-  void initialStates(double* z0) const override { z0[0] = w0_; }
+  int numStates() const override { return 2; }
+  std::string stateName(int k) const override { return k == 0 ? "speed" : "loss"; }
+  std::string stateUnit(int k) const override { return k == 0 ? "rad/s" : "J"; }
+  double stateInertia(int k) const override { return k == 0 ? J_ : 0.0; }
+  void initialStates(double* z0) const override { z0[0] = w0_; z0[1] = 0.0; }
+  bool isQuadrature(int k) const override { return k == 1; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override {
+    const double w = ctx.state(stateIndex(0));
+    return c_ * w * w;
+  }
   void initialize() override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int speedIndex(const std::string&) const override { return stateIndex(0); }
@@ -42,6 +47,11 @@ class TorqueSource final : public PowertrainElement {
  public:
   TorqueSource(std::string name, std::string shaft, TimeFunctionPtr torque);
   std::string_view kind() const override { return "torque_source"; }
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "work"; }
+  std::string stateUnit(int) const override { return "J"; }
+  bool isQuadrature(int) const override { return true; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override { return T_->value(ctx.t) * ctx.state(index_); }
   void resolveReferences(const Model& model) override;
   void initialize() override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
@@ -63,6 +73,14 @@ class GearTie final : public PowertrainElement {
  public:
   GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency = 1.0);
   std::string_view kind() const override { return "gear"; }
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "loss"; }
+  std::string stateUnit(int) const override { return "J"; }
+  bool isQuadrature(int) const override { return true; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override {
+    const double eta = ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+    return ctx.multiplier(rowIndex(0)) * ctx.state(in_) * (1 - eta);
+  }
   void resolveReferences(const Model& model) override;
   void initialize() override;
   int numRows() const override { return 1; }

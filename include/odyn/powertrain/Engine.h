@@ -32,7 +32,9 @@ class Engine final : public PowertrainElement, public SpeedSource {
   std::string_view kind() const override { return "engine"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
-  int numStates() const override { return 3; }
+  int numStates() const override { return 4; }
+  bool isQuadrature(int k) const override { return k == 3; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override { return torque(ctx) * speed(ctx); }
   std::string stateName(int k) const override;
   std::string stateUnit(int k) const override;
   double stateInertia(int k) const override { return k == 0 ? p_.inertia : 0.0; }

@@ -34,7 +34,11 @@ class LumpedVehicle final : public PowertrainElement, public SpeedSource {
   std::string_view kind() const override { return "lumped_vehicle"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
-  int numStates() const override { return 3; }
+  int numStates() const override { return 8; }
+  /// States 3..7: energy dissipated by drag, rolling resistance, tire slip, brakes, and the
+  /// work done against the grade (J).
+  bool isQuadrature(int k) const override { return k >= 3; }
+  double quadratureRate(const PowertrainContext& ctx, int k) const override;
   std::string stateName(int k) const override;
   std::string stateUnit(int k) const override;
   double stateInertia(int k) const override;

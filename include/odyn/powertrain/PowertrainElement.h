@@ -74,6 +74,10 @@ class PowertrainElement : public PObject {
   /// (kg m^2 or kg); 0: a first-order state whose rate computeRates() gives.
   virtual double stateInertia(int /*k*/) const { return 0.0; }
   virtual void initialStates(double* z0) const;
+  /// A quadrature state (energy bookkeeping): its rate is given by quadratureRate() after the
+  /// solve, so it may use the multipliers and the other states' rates.
+  virtual bool isQuadrature(int /*k*/) const { return false; }
+  virtual double quadratureRate(const PowertrainContext& /*solved*/, int /*k*/) const { return 0.0; }
   /// Global index of local state k (assigned by the model).
   int stateIndex(int k) const { return stateOffset_ + k; }
 

@@ -18,6 +18,7 @@
 #include "odyn/io/CsvWriter.h"
 #include "odyn/io/ResultWriter.h"
 #include "odyn/math/Rotation.h"
+#include "odyn/models/CvtPowertrain.h"
 #include "odyn/models/ReferenceModels.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
@@ -41,6 +42,7 @@ const std::map<std::string, std::function<std::unique_ptr<Model>()>>& builtins()
       {"four-bar", [] { return models::parallelFourBar(); }},
       {"haug-slider-crank", [] { return models::haugSliderCrank(); }},
       {"simple-pendulum", [] { return models::simplePendulum(1.0); }},
+      {"cvt-powertrain", [] { return models::cvtPowertrain(); }},
   };
   return b;
 }
@@ -164,7 +166,7 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r);
   std::cout << (r.completed ? "completed" : "FAILED") << ": " << r.message << "\n"
             << "  " << writer.rows() << " rows in " << csvPath << "\n  summary in " << summary << "\n"
-            << "  steps " << r.stats.steps << ", evaluations " << r.stats.functionEvaluations << ", wall "
+            << "  events " << r.events.size() << ", steps " << r.stats.steps << ", evaluations " << r.stats.functionEvaluations << ", wall "
             << r.wallSeconds << " s, max |Phi| " << r.stats.maxPositionViolation << "\n";
   return r.completed ? kExitOk : kExitAnalysisFailed;
 }

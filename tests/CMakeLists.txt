@@ -40,3 +40,6 @@ add_test(NAME cli_run_slider_crank_pece
 set_tests_properties(cli_run_slider_crank_pece PROPERTIES PASS_REGULAR_EXPRESSION "completed: completed")
 add_test(NAME cli_run_bad_integrator COMMAND odyn_cli run andrews -o ${CMAKE_CURRENT_BINARY_DIR}/cli_bad --integrator rk4)
 set_tests_properties(cli_run_bad_integrator PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_run_cvt_powertrain_ida
+         COMMAND odyn_cli run cvt-powertrain -o ${CMAKE_CURRENT_BINARY_DIR}/cli_cvt --integrator ida --t-end 5 --quiet)
+set_tests_properties(cli_run_cvt_powertrain_ida PROPERTIES PASS_REGULAR_EXPRESSION "completed: completed.*events 1")

@@ -25,6 +25,12 @@ ResultWriter::ResultWriter(const std::string& path, const Model& model) : model_
     for (const char* k : {"fx", "fy", "fz"}) channels_.push_back({n + k, "N"});
     for (const char* k : {"tx", "ty", "tz"}) channels_.push_back({n + k, "N m"});
   }
+  for (const auto& e : model.powertrain()) {
+    for (int k = 0; k < e->numStates(); ++k) channels_.push_back({e->name() + "." + e->stateName(k), e->stateUnit(k)});
+    for (int k = 0; k < e->numChannels(); ++k) channels_.push_back({e->name() + "." + e->channelName(k), e->channelUnit(k)});
+  }
+  for (const auto& e : model.powertrain())
+    if (e->numModes() > 0) channels_.push_back({e->name() + ".mode", "-"});
   channels_.push_back({"violation.position", "m"});
   channels_.push_back({"violation.velocity", "m/s"});
   csv_ = std::make_unique<CsvWriter>(path, channels_);
@@ -37,6 +43,7 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
   const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
   // Accelerations and multipliers at the output point (eq. 7 with the active rows).
   Vec lamActive;
+  sys.setModes(s.modes);
   sys.accelerations(s.t, s.q, s.v, vdot_, lamActive);
   const Workspace& ws = sys.workspace();
   lambda_ = Vec::Zero(model_.numEquations());
@@ -52,6 +59,18 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
   for (const auto& r : computeReactions(model_, ws, lambda_)) {
     for (int i = 0; i < 3; ++i) row_.push_back(r.forceGlobal[i]);
     for (int i = 0; i < 3; ++i) row_.push_back(r.torqueGlobal[i]);
+  }
+  if (model_.numPowertrainStates() > 0) {
+    Vec zdot, lam;
+    sys.setModes(s.modes);
+    sys.powertrainRates(s.t, s.z, zdot, lam);
+    const PowertrainContext ctx = sys.powertrain().context(s.t, s.z, s.modes, &lam, &zdot, nullptr);
+    for (const auto& e : model_.powertrain()) {
+      for (int k = 0; k < e->numStates(); ++k) row_.push_back(s.z[e->stateIndex(k)]);
+      for (int k = 0; k < e->numChannels(); ++k) row_.push_back(e->channelValue(ctx, k));
+    }
+    for (const auto& e : model_.powertrain())
+      if (e->numModes() > 0) row_.push_back(s.modes[static_cast<std::size_t>(e->modeOffset())]);
   }
   row_.push_back(pv);
   row_.push_back(vv);

@@ -124,7 +124,7 @@ void WetClutch::validateLock(const PowertrainContext& ctx, std::vector<int>& mod
 }
 
 std::string WetClutch::channelName(int k) const {
-  static const char* const n[] = {"capacity", "torque", "slip", "locked", "pressure"};
+  static const char* const n[] = {"capacity", "torque", "slip", "locked", "applied_pressure"};
   return n[k];
 }
 std::string WetClutch::channelUnit(int k) const {

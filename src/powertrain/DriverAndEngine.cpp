@@ -146,19 +146,17 @@ void Engine::computeRates(const PowertrainContext& ctx, RateAccumulator& f) cons
 }
 
 std::string Engine::channelName(int k) const {
-  static const char* const n[] = {"speed_rpm", "torque", "fuel_mass", "fuel_volume", "fuel_rate"};
+  static const char* const n[] = {"speed_rpm", "fuel_volume", "fuel_rate"};
   return n[k];
 }
 std::string Engine::channelUnit(int k) const {
-  static const char* const u[] = {"rpm", "N m", "g", "L", "g/s"};
+  static const char* const u[] = {"rpm", "L", "g/s"};
   return u[k];
 }
 double Engine::channelValue(const PowertrainContext& ctx, int k) const {
   switch (k) {
     case 0: return speedRpm(ctx);
-    case 1: return torque(ctx);
-    case 2: return ctx.state(stateIndex(2));
-    case 3: return ctx.state(stateIndex(2)) / p_.fuelDensity;
+    case 1: return ctx.state(stateIndex(2)) / p_.fuelDensity;
     default: return fuelRate(ctx);
   }
 }

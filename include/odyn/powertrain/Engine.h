@@ -41,7 +41,7 @@ class Engine final : public PowertrainElement, public SpeedSource {
   void initialStates(double* z0) const override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int speedIndex(const std::string&) const override { return stateIndex(0); }
-  int numChannels() const override { return 5; }
+  int numChannels() const override { return 3; }
   std::string channelName(int k) const override;
   std::string channelUnit(int k) const override;
   double channelValue(const PowertrainContext& ctx, int k) const override;

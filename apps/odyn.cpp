@@ -16,6 +16,7 @@
 #include "odyn/integrators/IdaIntegrator.h"
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/io/CsvWriter.h"
+#include "odyn/io/ModelFile.h"
 #include "odyn/io/ResultWriter.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/models/CvtPowertrain.h"
@@ -47,6 +48,23 @@ const std::map<std::string, std::function<std::unique_ptr<Model>()>>& builtins()
   return b;
 }
 
+// A model from a file (a path ending in .yaml or .yml, or an existing file) or built in.
+LoadedModel loadAny(const std::string& name, const std::vector<ParameterOverride>& overrides) {
+  const bool file = name.ends_with(".yaml") || name.ends_with(".yml") || std::filesystem::is_regular_file(name);
+  if (file) return loadModelFile(name, overrides);
+  if (!overrides.empty()) throw Error("--set applies to model files, not to the built-in model '" + name + "'");
+  auto it = builtins().find(name);
+  if (it == builtins().end()) {
+    std::string list;
+    for (const auto& [k, v] : builtins()) list += " " + k;
+    throw Error("unknown model '" + name + "': not a file, and not a built-in model (" + list.substr(1) + ")");
+  }
+  LoadedModel lm;
+  lm.name = name;
+  lm.model = it->second();
+  return lm;
+}
+
 std::unique_ptr<Model> loadModel(const std::string& name) {
   auto it = builtins().find(name);
   if (it == builtins().end()) {
@@ -61,6 +79,7 @@ void usage(std::ostream& os) {
   os << "usage: odyn <command> [options]\n\n"
         "commands:\n"
         "  check MODEL                 assemble MODEL and report its degrees of freedom\n"
+        "  info MODEL                  the elements, their states and the output channels\n"
         "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
         "                              DIR/MODEL_summary.json\n"
         "      --integrator pece|ida|ida-dense   (pece)\n"
@@ -70,13 +89,16 @@ void usage(std::ostream& os) {
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
         "  --help                      this text\n\n"
-        "MODEL is a built-in model:";
+        "MODEL is a YAML model file (docs/model-format.md) or a built-in model; with a file,\n"
+        "  --set element.key=value  overrides a parameter (repeatable; simulation.t_end=2 too)\n"
+        "built-in models:";
   for (const auto& [k, v] : builtins()) os << " " << k;
   os << "\nexit codes: 0 success, 2 usage error, 3 bad model input, 4 analysis failed\n";
 }
 
-int check(const std::string& name) {
-  auto model = loadModel(name);
+int check(const std::string& name, const std::vector<ParameterOverride>& overrides) {
+  LoadedModel lm = loadAny(name, overrides);
+  auto& model = lm.model;
   Workspace ws(*model);
   State s = model->initialState();
   const AssemblyResult r = assemblePositions(*model, s, ws);
@@ -136,9 +158,35 @@ int kinematics(const std::string& name, const std::string& outDir, double tEnd, 
   return kExitOk;
 }
 
+int info(const std::string& name, const std::vector<ParameterOverride>& overrides) {
+  LoadedModel lm = loadAny(name, overrides);
+  const Model& m = *lm.model;
+  std::cout << "model: " << lm.name << "\n" << m.numBodies() << " moving bodies, " << m.constraints().size()
+            << " constraints (" << m.numEquations() << " equations), " << m.forces().size() << " forces, "
+            << m.powertrain().size() << " powertrain elements (" << m.numPowertrainStates() << " states)\n";
+  for (const auto& b : m.bodies()) {
+    if (b->isGround()) continue;
+    std::cout << "  body '" << b->name() << "': mass " << b->mass() << " kg, inertia diag " << b->inertia().diagonal().transpose()
+              << " kg m^2, " << b->markers().size() << " markers\n";
+  }
+  for (const auto& c : m.constraints())
+    std::cout << "  " << c->kind() << " '" << c->name() << "': " << c->markerRefI().str() << " -> " << c->markerRefJ().str() << "\n";
+  for (const auto& f : m.forces()) std::cout << "  " << f->kind() << " '" << f->name() << "'\n";
+  for (const auto& e : m.powertrain()) {
+    std::cout << "  " << e->kind() << " '" << e->name() << "':";
+    for (int k = 0; k < e->numStates(); ++k) std::cout << " " << e->stateName(k) << " [" << e->stateUnit(k) << "]";
+    std::cout << "\n";
+  }
+  std::cout << "output channels:\n";
+  ResultWriter writer("/dev/null", m);
+  for (const auto& c : writer.channels()) std::cout << "  " << c.name << " [" << c.unit << "]\n";
+  std::cout << "simulation: " << lm.simulation.integrator << ", t_end " << lm.simulation.tEnd << " s, output every "
+            << lm.simulation.outputInterval << " s, rtol " << lm.simulation.rtol << ", atol " << lm.simulation.atol << "\n";
+  return kExitOk;
+}
+
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
-        double dt, const IntegratorOptions& opt, bool quiet) {
-  auto model = loadModel(name);
+        double dt, const IntegratorOptions& opt, bool quiet, std::unique_ptr<Model> model) {
   std::filesystem::create_directories(outDir);
   std::unique_ptr<Integrator> integ;
   if (integrator == "pece") integ = std::make_unique<PeceIntegrator>(opt);
@@ -185,13 +233,26 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string cmd = args[0];
-    if (cmd == "check" && args.size() == 2) return check(args[1]);
+    // Options shared by the commands: parameter overrides.
+    std::vector<ParameterOverride> overrides;
+    for (std::size_t i = 2; i + 1 < args.size();) {
+      if (args[i] == "--set") {
+        overrides.push_back(ParameterOverride::parse(args[i + 1]));
+        args.erase(args.begin() + static_cast<std::ptrdiff_t>(i), args.begin() + static_cast<std::ptrdiff_t>(i) + 2);
+      } else {
+        ++i;
+      }
+    }
+    if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
+    if (cmd == "info" && args.size() == 2) return info(args[1], overrides);
     if (cmd == "run" && args.size() >= 2) {
-      std::string out = "out", integrator = "pece";
-      double tEnd = 1.0, dt = 0.01;
+      LoadedModel lm = loadAny(args[1], overrides);
+      std::string out = "out", integrator = lm.simulation.integrator;
+      double tEnd = lm.simulation.tEnd, dt = lm.simulation.outputInterval;
       bool quiet = false;
       IntegratorOptions opt;
-      opt.rtol = opt.atol = 1e-8;
+      opt.rtol = lm.simulation.rtol;
+      opt.atol = lm.simulation.atol;
       for (std::size_t i = 2; i < args.size(); ++i) {
         const bool hasValue = i + 1 < args.size();
         if (args[i] == "-o" && hasValue) out = args[++i];
@@ -210,7 +271,7 @@ int main(int argc, char** argv) {
         std::cerr << "odyn: --dt, --rtol and --atol must be > 0 and --t-end >= 0\n";
         return kExitUsage;
       }
-      return run(args[1], out, integrator, tEnd, dt, opt, quiet);
+      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, std::move(lm.model));
     }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";
@@ -234,6 +295,9 @@ int main(int argc, char** argv) {
     std::cerr << "odyn: bad command line\n";
     usage(std::cerr);
     return kExitUsage;
+  } catch (const InputError& e) {
+    std::cerr << "odyn: error: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const ModelError& e) {
     std::cerr << "odyn: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -43,3 +43,9 @@ target_link_libraries(odyn PUBLIC Eigen3::Eigen
   PRIVATE KLU::KLU SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
           SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu $<BUILD_INTERFACE:odyn_warnings>)
 set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Model files: a separate target, so the core never sees yaml-cpp.
+find_package(yaml-cpp REQUIRED)
+add_library(odyn_modelfile io/ModelFile.cpp)
+add_library(odyn::modelfile ALIAS odyn_modelfile)
+target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp $<BUILD_INTERFACE:odyn_warnings>)

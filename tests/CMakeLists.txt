@@ -43,3 +43,37 @@ set_tests_properties(cli_run_bad_integrator PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_run_cvt_powertrain_ida
          COMMAND odyn_cli run cvt-powertrain -o ${CMAKE_CURRENT_BINARY_DIR}/cli_cvt --integrator ida --t-end 5 --quiet)
 set_tests_properties(cli_run_cvt_powertrain_ida PROPERTIES PASS_REGULAR_EXPRESSION "completed: completed.*events 1")
+
+# Model files through the odyn binary, compared with independent reference data
+# (tests/data/*_reference.csv, written by tools/make_reference_data.py from published values).
+add_executable(odyn_compare ${PROJECT_SOURCE_DIR}/tools/compare_csv.cpp)
+target_link_libraries(odyn_compare PRIVATE odyn_warnings)
+function(odyn_model_regression name model reference channels)
+  get_filename_component(stem ${model} NAME_WE)  # the model's name, and its CSV's
+  string(REPLACE ";" " " opts "${ARGN}")
+  add_test(NAME model_${name}
+           COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DCOMPARE=$<TARGET_FILE:odyn_compare>
+                   -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/${name}
+                   -DNAME=${stem} -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/data/${reference}
+                   "-DCHANNELS=${channels}" "-DOPTIONS=${opts}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_model_regression.cmake)
+endfunction()
+odyn_model_regression(simple_pendulum simple_pendulum.yaml simple_pendulum_reference.csv "bob.x=1e-7;bob.y=1e-7")
+odyn_model_regression(simple_pendulum_ida simple_pendulum.yaml simple_pendulum_reference.csv "bob.x=1e-7;bob.y=1e-7"
+                      --integrator ida)
+# Printed to 5 significant digits: tolerances of half a unit in the last digit.
+odyn_model_regression(haug_slider_crank haug_slider_crank.yaml haug_slider_crank_reference.csv
+                      "crank.e0=3e-5;crank.e3=3e-5;rod.x=6e-5;rod.e0=3e-5;rod.e3=3e-5")
+odyn_model_regression(haug_slider_crank_ida haug_slider_crank.yaml haug_slider_crank_reference.csv
+                      "crank.e0=3e-5;crank.e3=3e-5;rod.x=6e-5;rod.e0=3e-5;rod.e3=3e-5" --integrator ida)
+odyn_model_regression(revolute_pendulum revolute_pendulum.yaml revolute_pendulum_reference.csv
+                      "pendulum.x=1e-7;pendulum.z=1e-7")
+
+# Bad model files: each names file, line and element, exits with code 3 and does not crash.
+file(GLOB bad_models ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_models/*.yaml)
+foreach(bad ${bad_models})
+  get_filename_component(stem ${bad} NAME_WE)
+  add_test(NAME bad_model_${stem}
+           COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DMODEL=${bad}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_model.cmake)
+endforeach()

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <exception>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -49,8 +50,21 @@ struct Sundials {
   }
 };
 
+// IDAGetReturnFlagName returns a malloc'ed string that the caller frees.
+std::string flagName(int flag) {
+  char* s = IDAGetReturnFlagName(flag);
+  std::string out = s ? s : "unknown flag";
+  std::free(s);
+  return out;
+}
+
 void check(int flag, const char* fn) {
-  if (flag < 0) throw AnalysisError(std::string(fn) + " failed: " + IDAGetReturnFlagName(flag));
+  if (flag < 0) throw AnalysisError(std::string(fn) + " failed: " + flagName(flag));
+}
+
+// IDA's own diagnostics go into the failure message rather than to stderr.
+void errorHandler(int, const char*, const char* function, char* msg, void* user) {
+  *static_cast<std::string*>(user) = std::string(function) + ": " + msg;
 }
 template <class T>
 T* checkPtr(T* p, const char* fn) {
@@ -444,6 +458,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   if (state.z.size() != sys.nz()) state.z = model.initialPowertrainStates();
   Dae dae(sys, form_, allEvents);
   Sundials s;
+  std::string idaMessage;
   long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
 
   auto collect = [&]() {
@@ -533,6 +548,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     s.mem = checkPtr(IDACreate(s.ctx), "IDACreate");
     check(IDAInit(s.mem, resFn, state.t, s.yy, s.yp), "IDAInit");
     check(IDASetUserData(s.mem, &dae), "IDASetUserData");
+    check(IDASetErrHandlerFn(s.mem, errorHandler, &idaMessage), "IDASetErrHandlerFn");
     // Algebraic variables are out of the error test; in the Newton convergence test they
     // get loose weights too, since index-2/3 multipliers carry errors of order 1/h that
     // would otherwise stall the corrector at small steps.
@@ -582,7 +598,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     double tret = state.t;
     const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
     if (flag < 0) {
-      std::string why = IDAGetReturnFlagName(flag);
+      std::string why = flagName(flag);
+      if (!idaMessage.empty()) why += " (" + idaMessage + ")";
       if (dae.error) {
         try {
           std::rethrow_exception(dae.error);

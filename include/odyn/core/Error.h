@@ -25,6 +25,20 @@ class ModelError : public Error {
   std::string element_;
 };
 
+/// A model input file is malformed or names something that does not exist. The message
+/// starts with "FILE:LINE:COLUMN: ".
+class InputError : public Error {
+ public:
+  InputError(const std::string& file, int line, int column, const std::string& what)
+      : Error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what), file_(file), line_(line) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+
+ private:
+  std::string file_;
+  int line_;
+};
+
 /// An analysis could not reach its answer: no convergence, a singular matrix.
 class AnalysisError : public Error {
  public:

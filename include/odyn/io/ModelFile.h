@@ -1,0 +1,37 @@
+#pragma once
+// Reading YAML model files (docs/model-format.md) into a finalized Model. This header does
+// not expose yaml-cpp; the reader lives in its own library target (odyn_modelfile).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+/// The run settings a model file may carry (the command line overrides them).
+struct SimulationSettings {
+  std::string integrator = "pece";  ///< pece, ida, ida-dense
+  double tEnd = 1.0;                ///< s
+  double outputInterval = 0.01;     ///< s
+  double rtol = 1e-8, atol = 1e-8;
+};
+
+struct LoadedModel {
+  std::string name;
+  std::unique_ptr<Model> model;
+  SimulationSettings simulation;
+};
+
+/// A "element.key=value" override applied to the file before it is read.
+struct ParameterOverride {
+  std::string element, key, value;
+  /// Parses "element.key=value"; throws std::invalid_argument otherwise.
+  static ParameterOverride parse(const std::string& text);
+};
+
+/// Reads, validates and builds a model. Throws InputError (file, line, column, element and
+/// what is wrong) for anything malformed, including element data the model rejects.
+LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides = {});
+
+}  // namespace odyn

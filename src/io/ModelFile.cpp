@@ -1,0 +1,570 @@
+// YAML model files -> Model. One reader for every element kind; each element's keys are
+// checked (unknown keys get a suggestion), values are type-checked, and every error names
+// the file, line, column and element.
+#include "odyn/io/ModelFile.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "odyn/core/Error.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/math/Tables.h"
+#include "odyn/multibody/constraints/Drivers.h"
+#include "odyn/multibody/constraints/Joints.h"
+#include "odyn/multibody/forces/Bushing.h"
+#include "odyn/multibody/forces/Gravity.h"
+#include "odyn/multibody/forces/PointLoads.h"
+#include "odyn/multibody/forces/RotationalSpringDamper.h"
+#include "odyn/multibody/forces/SpringDamper.h"
+#include "odyn/powertrain/Clutch.h"
+#include "odyn/powertrain/Cvt.h"
+#include "odyn/powertrain/Driver.h"
+#include "odyn/powertrain/Engine.h"
+#include "odyn/powertrain/LumpedVehicle.h"
+
+namespace odyn {
+
+ParameterOverride ParameterOverride::parse(const std::string& text) {
+  const auto eq = text.find('='), dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+    throw std::invalid_argument("override '" + text + "' is not of the form element.key=value");
+  return {text.substr(0, dot), text.substr(dot + 1, eq - dot - 1), text.substr(eq + 1)};
+}
+
+namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0]++;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    const YAML::Mark m = at.Mark();
+    throw InputError(file_, m.line + 1, m.column + 1, what);
+  }
+  [[noreturn]] void fail(const YAML::Mark& m, const std::string& what) const {
+    throw InputError(file_, m.line + 1, m.column + 1, what);
+  }
+
+  // An element's map: unknown keys are errors, with the nearest known key suggested.
+  void checkKeys(const YAML::Node& n, const std::string& who, const std::vector<std::string>& known) const {
+    if (!n.IsMap()) fail(n, who + ": expected a map of keys");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+      // Nearest by edit distance; ties go to the longer common prefix ("bodys" -> "bodies").
+      std::string best;
+      std::size_t bestD = 1000, bestPrefix = 0;
+      for (const auto& c : known) {
+        const std::size_t d = editDistance(k, c);
+        std::size_t prefix = 0;
+        while (prefix < k.size() && prefix < c.size() && k[prefix] == c[prefix]) ++prefix;
+        if (d < bestD || (d == bestD && prefix > bestPrefix)) {
+          bestD = d;
+          bestPrefix = prefix;
+          best = c;
+        }
+      }
+      fail(kv.first, who + ": unknown key '" + k + "'" + (bestD <= 3 ? "; did you mean '" + best + "'?" : ""));
+    }
+  }
+
+  double number(const YAML::Node& n, const std::string& key, const std::string& who, std::optional<double> def = {}) const {
+    const YAML::Node v = n[key];
+    if (!v) {
+      if (def) return *def;
+      fail(n, who + ": missing required key '" + key + "'");
+    }
+    if (!v.IsScalar()) fail(v, who + ": '" + key + "' must be a number");
+    try {
+      return v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(v, who + ": '" + key + "' must be a number, got '" + v.Scalar() + "'");
+    }
+  }
+  int integer(const YAML::Node& n, const std::string& key, const std::string& who, int def) const {
+    const YAML::Node v = n[key];
+    if (!v) return def;
+    try {
+      return v.as<int>();
+    } catch (const YAML::Exception&) {
+      fail(v, who + ": '" + key + "' must be an integer");
+    }
+  }
+  bool boolean(const YAML::Node& n, const std::string& key, const std::string& who, bool def) const {
+    const YAML::Node v = n[key];
+    if (!v) return def;
+    try {
+      return v.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(v, who + ": '" + key + "' must be true or false");
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& key, const std::string& who, std::optional<std::string> def = {}) const {
+    const YAML::Node v = n[key];
+    if (!v) {
+      if (def) return *def;
+      fail(n, who + ": missing required key '" + key + "'");
+    }
+    if (!v.IsScalar()) fail(v, who + ": '" + key + "' must be a string");
+    return v.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& v, const std::string& what) const {
+    if (!v.IsSequence()) fail(v, what + " must be a list of numbers");
+    std::vector<double> out;
+    for (const auto& e : v) {
+      try {
+        out.push_back(e.as<double>());
+      } catch (const YAML::Exception&) {
+        fail(e, what + " must be a list of numbers");
+      }
+    }
+    return out;
+  }
+  Vec3 vec3(const YAML::Node& n, const std::string& key, const std::string& who, std::optional<Vec3> def = {}) const {
+    const YAML::Node v = n[key];
+    if (!v) {
+      if (def) return *def;
+      fail(n, who + ": missing required key '" + key + "'");
+    }
+    const auto x = numbers(v, who + ": '" + key + "'");
+    if (x.size() != 3) fail(v, who + ": '" + key + "' must have 3 components, got " + std::to_string(x.size()));
+    return Vec3(x[0], x[1], x[2]);
+  }
+  MarkerRef marker(const YAML::Node& n, const std::string& key, const std::string& who) const {
+    const std::string s = text(n, key, who);
+    try {
+      return MarkerRef::parse(s);
+    } catch (const std::invalid_argument&) {
+      fail(n[key], who + ": '" + key + "' must name a marker as body.marker, got '" + s + "'");
+    }
+  }
+  // A function of time: a number, {constant}, {linear: [v0, rate]}, {polynomial: [...]},
+  // {table: {t: [...], value: [...]}} (smooth cubic spline), {step: [t0, v0, t1, v1]}.
+  TimeFunctionPtr function(const YAML::Node& n, const std::string& key, const std::string& who,
+                           TimeFunctionPtr def = nullptr) const {
+    const YAML::Node v = n[key];
+    if (!v) {
+      if (def) return def;
+      fail(n, who + ": missing required key '" + key + "'");
+    }
+    const std::string what = who + ": '" + key + "'";
+    if (v.IsScalar()) return constant(number(n, key, who));
+    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step");
+    const std::string kind = v.begin()->first.as<std::string>();
+    const YAML::Node a = v.begin()->second;
+    try {
+      if (kind == "constant") return constant(a.as<double>());
+      if (kind == "linear") {
+        const auto c = numbers(a, what + " linear");
+        if (c.size() != 2) fail(a, what + ": linear needs [value at 0, rate]");
+        return linear(c[0], c[1]);
+      }
+      if (kind == "polynomial") return std::make_shared<Polynomial>(numbers(a, what + " polynomial"));
+      if (kind == "step") {
+        const auto c = numbers(a, what + " step");
+        if (c.size() != 4) fail(a, what + ": step needs [t0, value0, t1, value1]");
+        return std::make_shared<SmoothStep>(c[0], c[1], c[2], c[3]);
+      }
+      if (kind == "table") {
+        checkKeys(a, what + " table", {"t", "value"});
+        return std::make_shared<CubicSpline>(numbers(a["t"], what + " table t"), numbers(a["value"], what + " table value"));
+      }
+    } catch (const std::invalid_argument& e) {
+      fail(a, what + ": " + e.what());
+    } catch (const YAML::Exception&) {
+      fail(a, what + ": malformed " + kind);
+    }
+    fail(v.begin()->first, what + ": unknown function '" + kind + "' (constant, linear, polynomial, table, step)");
+  }
+
+ private:
+  std::string file_;
+};
+
+Mat3 frameOf(const Reader& r, const YAML::Node& n, const std::string& who) {
+  if (!n["z_axis"]) return Mat3::Identity();
+  const Vec3 z = r.vec3(n, "z_axis", who);
+  if (z.norm() < 1e-12) r.fail(n["z_axis"], who + ": z_axis must not be zero");
+  return n["x_axis"] ? frameFromZX(z, r.vec3(n, "x_axis", who)) : frameFromZ(z);
+}
+
+Quat orientationOf(const Reader& r, const YAML::Node& n, const std::string& who) {
+  const YAML::Node o = n["orientation"];
+  if (!o) return Quat(1, 0, 0, 0);
+  if (o.IsSequence()) {
+    const auto p = r.numbers(o, who + ": 'orientation'");
+    if (p.size() != 4) r.fail(o, who + ": 'orientation' as Euler parameters needs 4 values");
+    return Quat(p[0], p[1], p[2], p[3]);
+  }
+  r.checkKeys(o, who + " orientation", {"axis", "angle"});
+  return quatFromAxisAngle(r.vec3(o, "axis", who), r.number(o, "angle", who));
+}
+
+Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
+  const YAML::Node v = n["inertia"];
+  if (!v) r.fail(n, who + ": missing required key 'inertia'");
+  const auto x = r.numbers(v, who + ": 'inertia'");
+  Mat3 J = Mat3::Zero();
+  if (x.size() == 3) {
+    J.diagonal() << x[0], x[1], x[2];
+  } else if (x.size() == 6) {  // Ixx Iyy Izz Ixy Ixz Iyz
+    J << x[0], x[3], x[4], x[3], x[1], x[5], x[4], x[5], x[2];
+  } else {
+    r.fail(v, who + ": 'inertia' needs 3 principal moments or 6 components (Ixx Iyy Izz Ixy Ixz Iyz)");
+  }
+  return J;
+}
+
+}  // namespace
+
+LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, 0, "cannot open the model file: it does not exist");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, 0, 0, std::string("cannot read the model file: ") + e.what());
+  }
+  Reader r(path);
+  if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
+  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "joints", "drivers", "forces",
+                              "powertrain", "simulation"});
+
+  // Overrides: element.key=value applied to the tree (simulation.key for the settings).
+  for (const auto& o : overrides) {
+    bool applied = false;
+    if (o.element == "simulation") {
+      root["simulation"][o.key] = YAML::Load(o.value);
+      applied = true;
+    }
+    for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
+      YAML::Node seq = root[section];
+      if (!seq || !seq.IsSequence()) continue;
+      for (YAML::Node e : seq)
+        if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
+          if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
+                                          "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
+          e[o.key] = YAML::Load(o.value);
+          applied = true;
+        }
+    }
+    if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
+  }
+
+  LoadedModel out;
+  out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
+  out.model = std::make_unique<Model>();
+  Model& m = *out.model;
+  std::map<std::string, YAML::Mark> where;  // element name -> its place in the file
+  std::set<std::string> names;
+  auto named = [&](const YAML::Node& e, const char* section) {
+    if (!e.IsMap()) r.fail(e, std::string(section) + ": each entry must be a map");
+    const std::string n = r.text(e, "name", std::string(section) + " entry");
+    if (!names.insert(n).second) r.fail(e["name"], std::string(section) + ": duplicate element name '" + n + "'");
+    where[n] = e.Mark();
+    return n;
+  };
+  auto sequence = [&](const char* key) {
+    const YAML::Node s = root[key];
+    if (s && !s.IsSequence()) r.fail(s, std::string("'") + key + "' must be a list");
+    return s;
+  };
+
+  auto addMarkers = [&](Body& b, const YAML::Node& list, const std::string& who) {
+    if (!list) return;
+    if (!list.IsSequence()) r.fail(list, who + ": 'markers' must be a list");
+    for (const auto& mk : list) {
+      const std::string mw = who + " marker";
+      r.checkKeys(mk, mw, {"name", "point", "point_global", "z_axis", "x_axis"});
+      const std::string n = r.text(mk, "name", mw);
+      try {
+        if (mk["point_global"])
+          b.addMarkerGlobal(n, r.vec3(mk, "point_global", mw), rotationMatrix(b.properties().orientation.normalized()) * frameOf(r, mk, mw));
+        else
+          b.addMarker(n, r.vec3(mk, "point", mw, Vec3::Zero()), frameOf(r, mk, mw));
+      } catch (const ModelError& e) {
+        r.fail(mk, e.what());
+      }
+    }
+  };
+
+  try {
+    if (root["ground"]) {
+      r.checkKeys(root["ground"], "ground", {"markers"});
+      addMarkers(m.ground(), root["ground"]["markers"], "ground");
+    }
+    if (const YAML::Node bodies = sequence("bodies"))
+      for (const auto& b : bodies) {
+        const std::string n = named(b, "bodies");
+        const std::string who = "body '" + n + "'";
+        r.checkKeys(b, who, {"name", "mass", "inertia", "position", "orientation", "velocity", "angular_velocity", "markers"});
+        BodyProperties p;
+        p.mass = r.number(b, "mass", who);
+        p.inertia = inertiaOf(r, b, who);
+        p.position = r.vec3(b, "position", who, Vec3::Zero());
+        p.orientation = orientationOf(r, b, who);
+        p.velocity = r.vec3(b, "velocity", who, Vec3::Zero());
+        p.angularVelocity = r.vec3(b, "angular_velocity", who, Vec3::Zero());
+        if (n.find('.') != std::string::npos) r.fail(b["name"], who + ": body names must not contain '.'");
+        Body& body = m.addBody(n, p);
+        addMarkers(body, b["markers"], who);
+      }
+    if (root["gravity"]) {
+      const auto g = r.numbers(root["gravity"], "gravity");
+      if (g.size() != 3) r.fail(root["gravity"], "gravity must have 3 components");
+      m.add<Gravity>("gravity", Vec3(g[0], g[1], g[2]));
+      where["gravity"] = root["gravity"].Mark();
+    }
+    if (const YAML::Node joints = sequence("joints"))
+      for (const auto& j : joints) {
+        const std::string n = named(j, "joints");
+        const std::string type = r.text(j, "type", "joint '" + n + "'");
+        const std::string who = type + " '" + n + "'";
+        r.checkKeys(j, who, type == "distance" ? std::vector<std::string>{"name", "type", "i", "j", "length"}
+                                               : std::vector<std::string>{"name", "type", "i", "j"});
+        const MarkerRef I = r.marker(j, "i", who), J = r.marker(j, "j", who);
+        if (type == "spherical") m.add<SphericalJoint>(n, I, J);
+        else if (type == "revolute") m.add<RevoluteJoint>(n, I, J);
+        else if (type == "cylindrical") m.add<CylindricalJoint>(n, I, J);
+        else if (type == "translational") m.add<TranslationalJoint>(n, I, J);
+        else if (type == "universal") m.add<UniversalJoint>(n, I, J);
+        else if (type == "fixed") m.add<FixedJoint>(n, I, J);
+        else if (type == "point_on_line") m.add<PointOnLineJoint>(n, I, J);
+        else if (type == "distance") m.add<DistanceConstraint>(n, I, J, r.number(j, "length", who));
+        else r.fail(j["type"], "joint '" + n + "': unknown type '" + type +
+                                   "' (spherical, revolute, cylindrical, translational, universal, fixed, point_on_line, distance)");
+      }
+    if (const YAML::Node drivers = sequence("drivers"))
+      for (const auto& d : drivers) {
+        const std::string n = named(d, "drivers");
+        const std::string type = r.text(d, "type", "driver '" + n + "'");
+        const std::string who = type + " driver '" + n + "'";
+        r.checkKeys(d, who, {"name", "type", "i", "j", "function"});
+        const MarkerRef I = r.marker(d, "i", who), J = r.marker(d, "j", who);
+        if (type == "rotation") m.add<RotationDriver>(n, I, J, r.function(d, "function", who));
+        else if (type == "translation") m.add<TranslationDriver>(n, I, J, r.function(d, "function", who));
+        else r.fail(d["type"], "driver '" + n + "': unknown type '" + type + "' (rotation, translation)");
+      }
+    if (const YAML::Node forces = sequence("forces"))
+      for (const auto& f : forces) {
+        const std::string n = named(f, "forces");
+        const std::string type = r.text(f, "type", "force '" + n + "'");
+        const std::string who = type + " '" + n + "'";
+        if (type == "spring_damper") {
+          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "free_length", "spring_table", "damper_table", "actuator"});
+          SpringDamperParameters p;
+          p.stiffness = r.number(f, "stiffness", who, 0.0);
+          p.damping = r.number(f, "damping", who, 0.0);
+          p.freeLength = r.number(f, "free_length", who, 0.0);
+          auto table = [&](const char* key, const char* x) -> TimeFunctionPtr {
+            const YAML::Node t = f[key];
+            if (!t) return nullptr;
+            r.checkKeys(t, who + " " + key, {x, "force"});
+            try {
+              return std::make_shared<CubicSpline>(r.numbers(t[x], who + " " + key), r.numbers(t["force"], who + " " + key));
+            } catch (const std::invalid_argument& e) {
+              r.fail(t, who + ": " + key + ": " + e.what());
+            }
+          };
+          p.springTable = table("spring_table", "length");
+          p.damperTable = table("damper_table", "velocity");
+          if (f["actuator"]) p.actuator = r.function(f, "actuator", who);
+          m.add<SpringDamper>(n, r.marker(f, "i", who), r.marker(f, "j", who), p);
+        } else if (type == "rotational_spring_damper") {
+          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "free_angle"});
+          m.add<RotationalSpringDamper>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.number(f, "stiffness", who, 0.0),
+                                        r.number(f, "damping", who, 0.0), r.number(f, "free_angle", who, 0.0));
+        } else if (type == "bushing") {
+          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "rotational_stiffness", "rotational_damping"});
+          BushingParameters p;
+          p.translationalStiffness = r.vec3(f, "stiffness", who, Vec3::Zero());
+          p.translationalDamping = r.vec3(f, "damping", who, Vec3::Zero());
+          p.rotationalStiffness = r.vec3(f, "rotational_stiffness", who, Vec3::Zero());
+          p.rotationalDamping = r.vec3(f, "rotational_damping", who, Vec3::Zero());
+          m.add<Bushing>(n, r.marker(f, "i", who), r.marker(f, "j", who), p);
+        } else if (type == "point_force" || type == "point_torque") {
+          r.checkKeys(f, who, {"name", "type", "marker", "direction", "magnitude", "frame"});
+          const std::string frame = r.text(f, "frame", who, std::string("global"));
+          if (frame != "global" && frame != "marker") r.fail(f["frame"], who + ": 'frame' must be global or marker");
+          const LoadFrame lf = frame == "global" ? LoadFrame::Global : LoadFrame::Marker;
+          if (type == "point_force")
+            m.add<PointForce>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
+          else
+            m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
+        } else if (type == "joint_torque") {
+          r.checkKeys(f, who, {"name", "type", "i", "j", "torque"});
+          m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
+        } else {
+          r.fail(f["type"], "force '" + n + "': unknown type '" + type +
+                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque)");
+        }
+      }
+    if (const YAML::Node pt = sequence("powertrain"))
+      for (const auto& e : pt) {
+        const std::string n = named(e, "powertrain");
+        const std::string type = r.text(e, "type", "powertrain element '" + n + "'");
+        const std::string who = type + " '" + n + "'";
+        auto keys = [&](std::vector<std::string> k) {
+          k.push_back("name");
+          k.push_back("type");
+          r.checkKeys(e, who, k);
+        };
+        if (type == "shaft") {
+          keys({"inertia", "viscous_loss", "initial_speed"});
+          m.add<Shaft>(n, r.number(e, "inertia", who), r.number(e, "viscous_loss", who, 0.0), r.number(e, "initial_speed", who, 0.0));
+        } else if (type == "torque_source") {
+          keys({"shaft", "torque"});
+          m.add<TorqueSource>(n, r.text(e, "shaft", who), r.function(e, "torque", who));
+        } else if (type == "gear") {
+          keys({"input", "output", "ratio", "efficiency"});
+          m.add<GearTie>(n, r.text(e, "input", who), r.text(e, "output", who), r.number(e, "ratio", who), r.number(e, "efficiency", who, 1.0));
+        } else if (type == "driver") {
+          keys({"pedal", "brake", "speed_target", "kp", "ki", "vehicle"});
+          DriverParameters p;
+          if (e["pedal"]) p.pedal = r.function(e, "pedal", who);
+          if (e["brake"]) p.brake = r.function(e, "brake", who);
+          if (e["speed_target"]) p.speedTarget = r.function(e, "speed_target", who);
+          p.kp = r.number(e, "kp", who, p.kp);
+          p.ki = r.number(e, "ki", who, p.ki);
+          p.vehicle = r.text(e, "vehicle", who, std::string(""));
+          m.add<Driver>(n, p);
+        } else if (type == "throttle") {
+          keys({"driver", "engine", "time_constant", "idle_speed_rpm"});
+          ThrottleParameters p;
+          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
+          p.idleSpeedRpm = r.number(e, "idle_speed_rpm", who, p.idleSpeedRpm);
+          m.add<ThrottleActuator>(n, p, r.text(e, "driver", who), r.text(e, "engine", who));
+        } else if (type == "engine") {
+          keys({"throttle", "inertia", "torque_time_constant", "displacement", "initial_speed_rpm", "torque_map"});
+          EngineParameters p;
+          p.inertia = r.number(e, "inertia", who, p.inertia);
+          p.torqueTimeConstant = r.number(e, "torque_time_constant", who, p.torqueTimeConstant);
+          p.displacement = r.number(e, "displacement", who, p.displacement);
+          p.initialSpeedRpm = r.number(e, "initial_speed_rpm", who, p.initialSpeedRpm);
+          if (const YAML::Node tm = e["torque_map"]) {
+            r.checkKeys(tm, who + " torque_map", {"throttle", "speed_rpm", "torque"});
+            std::vector<std::vector<double>> z;
+            if (!tm["torque"] || !tm["torque"].IsSequence()) r.fail(tm, who + ": torque_map needs a 'torque' list of rows");
+            for (const auto& row : tm["torque"]) z.push_back(r.numbers(row, who + ": torque_map row"));
+            try {
+              p.torqueMap = Table2D(r.numbers(tm["throttle"], who + ": torque_map throttle"),
+                                    r.numbers(tm["speed_rpm"], who + ": torque_map speed_rpm"), z);
+            } catch (const std::invalid_argument& ex) {
+              r.fail(tm, who + ": torque_map: " + ex.what());
+            }
+          }
+          m.add<Engine>(n, p, r.text(e, "throttle", who));
+        } else if (type == "clutch_actuator") {
+          keys({"engine", "clutch", "time_constant", "max_pressure"});
+          ClutchActuatorParameters p;
+          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
+          p.maxPressure = r.number(e, "max_pressure", who, p.maxPressure);
+          m.add<ClutchActuator>(n, p, r.text(e, "engine", who), r.text(e, "clutch", who));
+        } else if (type == "wet_clutch") {
+          keys({"input", "output", "input_port", "output_port", "mu", "faces", "outer_radius", "inner_radius", "actuator", "pressure"});
+          WetClutchParameters p;
+          p.friction = r.number(e, "mu", who, p.friction);
+          p.faces = r.integer(e, "faces", who, p.faces);
+          p.outerRadius = r.number(e, "outer_radius", who, p.outerRadius);
+          p.innerRadius = r.number(e, "inner_radius", who, p.innerRadius);
+          p.actuator = r.text(e, "actuator", who, std::string(""));
+          p.fixedPressure = r.number(e, "pressure", who, 0.0);
+          m.add<WetClutch>(n, p, r.text(e, "input", who), r.text(e, "output", who), r.text(e, "input_port", who, std::string("")),
+                           r.text(e, "output_port", who, std::string("")));
+        } else if (type == "ratio_controller") {
+          keys({"driver", "clutch", "variator", "min_ratio", "max_ratio"});
+          RatioControllerParameters p = defaultRatioController();
+          p.minRatio = r.number(e, "min_ratio", who, p.minRatio);
+          p.maxRatio = r.number(e, "max_ratio", who, p.maxRatio);
+          m.add<RatioController>(n, p, r.text(e, "driver", who), r.text(e, "clutch", who), r.text(e, "variator", who));
+        } else if (type == "cvt_variator") {
+          keys({"controller", "primary_inertia", "secondary_inertia", "time_constant", "efficiency", "min_ratio", "max_ratio",
+                "initial_ratio", "target_ratio"});
+          VariatorParameters p;
+          p.controller = r.text(e, "controller", who, std::string(""));
+          p.primaryInertia = r.number(e, "primary_inertia", who, p.primaryInertia);
+          p.secondaryInertia = r.number(e, "secondary_inertia", who, p.secondaryInertia);
+          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
+          p.efficiency = r.number(e, "efficiency", who, p.efficiency);
+          p.minRatio = r.number(e, "min_ratio", who, p.minRatio);
+          p.maxRatio = r.number(e, "max_ratio", who, p.maxRatio);
+          p.initialRatio = r.number(e, "initial_ratio", who, p.initialRatio);
+          p.fixedTarget = r.number(e, "target_ratio", who, p.fixedTarget);
+          m.add<Variator>(n, p);
+        } else if (type == "final_drive") {
+          keys({"input", "input_port", "wheels", "ratio", "efficiency"});
+          m.add<FinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), r.text(e, "wheels", who),
+                            r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
+        } else if (type == "lumped_vehicle") {
+          keys({"driver", "mass", "drag_coefficient", "frontal_area", "rolling_resistance", "grade", "tire_radius",
+                "wheel_inertia", "road_mu", "rigid_tire", "initial_speed"});
+          LumpedVehicleParameters p;
+          p.mass = r.number(e, "mass", who, p.mass);
+          p.dragCoefficient = r.number(e, "drag_coefficient", who, p.dragCoefficient);
+          p.frontalArea = r.number(e, "frontal_area", who, p.frontalArea);
+          p.rollingResistance = r.number(e, "rolling_resistance", who, p.rollingResistance);
+          p.grade = r.number(e, "grade", who, p.grade);
+          p.tireRadius = r.number(e, "tire_radius", who, p.tireRadius);
+          p.wheelInertia = r.number(e, "wheel_inertia", who, p.wheelInertia);
+          p.D = r.number(e, "road_mu", who, p.D);
+          p.rigidTire = r.boolean(e, "rigid_tire", who, false);
+          p.initialSpeed = r.number(e, "initial_speed", who, 0.0);
+          m.add<LumpedVehicle>(n, p, r.text(e, "driver", who, std::string("")));
+        } else {
+          r.fail(e["type"], "powertrain element '" + n + "': unknown type '" + type + "'");
+        }
+      }
+    if (const YAML::Node s = root["simulation"]) {
+      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol"});
+      SimulationSettings& ss = out.simulation;
+      ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
+      if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
+        r.fail(s["integrator"], "simulation: integrator must be pece, ida or ida-dense, got '" + ss.integrator + "'");
+      ss.tEnd = r.number(s, "t_end", "simulation", ss.tEnd);
+      ss.outputInterval = r.number(s, "output_interval", "simulation", ss.outputInterval);
+      ss.rtol = r.number(s, "rtol", "simulation", ss.rtol);
+      ss.atol = r.number(s, "atol", "simulation", ss.atol);
+      if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || !(ss.rtol > 0) || !(ss.atol > 0))
+        r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
+    }
+  } catch (const ModelError& e) {
+    // Element data the model rejects while it is being built (a duplicate marker, ...).
+    const auto it = where.find(e.element());
+    if (it != where.end()) r.fail(it->second, e.what());
+    throw InputError(path, 0, 0, e.what());
+  }
+  // The model's own validation pass (references, parameters), placed at the element.
+  try {
+    m.finalize();
+  } catch (const ModelError& e) {
+    const auto it = where.find(e.element());
+    if (it != where.end()) r.fail(it->second, e.what());
+    throw InputError(path, 0, 0, e.what());
+  }
+  return out;
+}
+
+}  // namespace odyn

@@ -46,6 +46,8 @@ set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Model files: a separate target, so the core never sees yaml-cpp.
 find_package(yaml-cpp REQUIRED)
-add_library(odyn_modelfile io/ModelFile.cpp)
+find_package(urdfdom REQUIRED)
+add_library(odyn_modelfile io/ModelFile.cpp io/UrdfImport.cpp)
 add_library(odyn::modelfile ALIAS odyn_modelfile)
-target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp $<BUILD_INTERFACE:odyn_warnings>)
+target_include_directories(odyn_modelfile PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp ${urdfdom_LIBRARIES} $<BUILD_INTERFACE:odyn_warnings>)

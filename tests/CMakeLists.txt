@@ -77,3 +77,17 @@ foreach(bad ${bad_models})
            COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DMODEL=${bad}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_model.cmake)
 endforeach()
+
+# URDF import: the arm of models/arm6.urdf must fall exactly as the same arm written in YAML.
+set(_arm_channels "")
+foreach(k 1 2 3 4 5 6)
+  foreach(c x y z e0 e1 e2 e3)
+    list(APPEND _arm_channels "link${k}.${c}=1e-9")
+  endforeach()
+endforeach()
+add_test(NAME urdf_matches_yaml
+         COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DCOMPARE=$<TARGET_FILE:odyn_compare>
+                 -DMODEL_A=${PROJECT_SOURCE_DIR}/models/arm6_urdf.yaml -DNAME_A=arm6_urdf
+                 -DMODEL_B=${PROJECT_SOURCE_DIR}/models/arm6_yaml.yaml -DNAME_B=arm6_yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/arm6 "-DCHANNELS=${_arm_channels}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_model_pair.cmake)

@@ -2,6 +2,7 @@
 // checked (unknown keys get a suggestion), values are type-checked, and every error names
 // the file, line, column and element.
 #include "odyn/io/ModelFile.h"
+#include "odyn/io/UrdfImport.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -250,7 +251,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
   }
   Reader r(path);
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
-  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "joints", "drivers", "forces",
+  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "urdf", "joints", "drivers", "forces",
                               "powertrain", "simulation"});
 
   // Overrides: element.key=value applied to the tree (simulation.key for the settings).
@@ -331,6 +332,28 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         if (n.find('.') != std::string::npos) r.fail(b["name"], who + ": body names must not contain '.'");
         Body& body = m.addBody(n, p);
         addMarkers(body, b["markers"], who);
+      }
+    // URDF mechanisms, placed on a body of this file (ground by default).
+    if (const YAML::Node urdfs = sequence("urdf"))
+      for (const auto& u : urdfs) {
+        r.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits"});
+        UrdfPlacement pl;
+        pl.prefix = r.text(u, "prefix", "urdf entry", std::string(""));
+        pl.base = r.text(u, "base", "urdf entry", std::string("ground"));
+        pl.position = r.vec3(u, "position", "urdf entry", Vec3::Zero());
+        pl.orientation = orientationOf(r, u, "urdf entry");
+        const std::string limits = r.text(u, "limits", "urdf entry", std::string("reject"));
+        if (limits != "reject" && limits != "ignore") r.fail(u["limits"], "urdf entry: 'limits' must be reject or ignore");
+        pl.ignoreLimits = limits == "ignore";
+        std::filesystem::path f = r.text(u, "file", "urdf entry");
+        if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
+        try {
+          addUrdf(m, f.string(), pl);
+        } catch (const InputError& e) {
+          r.fail(u, std::string("urdf entry: ") + e.what());
+        } catch (const ModelError& e) {
+          r.fail(u, std::string("urdf entry '") + f.string() + "': " + e.what());
+        }
       }
     if (root["gravity"]) {
       const auto g = r.numbers(root["gravity"], "gravity");

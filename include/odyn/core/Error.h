@@ -30,7 +30,8 @@ class ModelError : public Error {
 class InputError : public Error {
  public:
   InputError(const std::string& file, int line, int column, const std::string& what)
-      : Error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what), file_(file), line_(line) {}
+      : Error(line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what : file + ": " + what),
+        file_(file), line_(line) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
 

@@ -91,3 +91,8 @@ add_test(NAME urdf_matches_yaml
                  -DMODEL_B=${PROJECT_SOURCE_DIR}/models/arm6_yaml.yaml -DNAME_B=arm6_yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/arm6 "-DCHANNELS=${_arm_channels}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_model_pair.cmake)
+
+# The library API's worked example (docs/api.md) builds and runs.
+add_executable(docs_api_example ${PROJECT_SOURCE_DIR}/docs/examples/pendulum_api.cpp)
+target_link_libraries(docs_api_example PRIVATE odyn odyn_warnings)
+add_test(NAME docs_api_example COMMAND docs_api_example)

@@ -11,8 +11,10 @@ add_executable(odyn_unit_tests
   unit/test_integrators.cpp
   unit/test_integrator_events.cpp
   unit/test_powertrain.cpp
+  unit/test_model_files.cpp
 )
-target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(odyn_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package works for a downstream project.
@@ -96,3 +98,8 @@ add_test(NAME urdf_matches_yaml
 add_executable(docs_api_example ${PROJECT_SOURCE_DIR}/docs/examples/pendulum_api.cpp)
 target_link_libraries(docs_api_example PRIVATE odyn odyn_warnings)
 add_test(NAME docs_api_example COMMAND docs_api_example)
+
+# The Table 1 car's multibody model: the DOF analysis of vehicle.md section 1.
+add_test(NAME vehicle14_dof COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_multibody.yaml)
+set_tests_properties(vehicle14_dof PROPERTIES PASS_REGULAR_EXPRESSION
+  "Gruebler count: +12\nrank of Phi_q: +52\ndegrees of freedom: +14\nredundant equations: +2\n  - spherical 'spindle_l_uca': spherical x[^\n]*\n  - spherical 'spindle_r_uca': spherical x")

@@ -237,22 +237,196 @@ Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
   return J;
 }
 
-}  // namespace
-
-LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+YAML::Node loadYaml(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, 0, "cannot open the model file: it does not exist");
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw InputError(path, 0, 0, std::string("cannot read the model file: ") + e.what());
   }
+}
+
+// Composition: an included part's elements get a name prefix, its geometry is mirrored in y
+// (optionally) and placed, and its references to bodies it does not define go to the bodies
+// the include's `connect` map names (or keep their names). Done on the YAML tree, so the
+// part then reads exactly like the including file's own elements.
+struct Placement {
+  std::string prefix;
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
+  bool mirror = false;
+  std::map<std::string, std::string> connect;  // part body name -> model body name
+  std::set<std::string> ownBodies;             // bodies the part defines
+  std::set<std::string> ownElements;           // powertrain elements the part defines
+};
+
+YAML::Node seq3(const Vec3& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  for (int k = 0; k < 3; ++k) n.push_back(v[k]);
+  return n;
+}
+
+class Composer {
+ public:
+  Composer(const Reader& r) : r_(r) {}
+
+  // Expands root's `include` entries (recursively) into its sections.
+  void expand(YAML::Node root, const std::string& file, std::vector<std::string>& stack) {
+    const YAML::Node inc = root["include"];
+    if (!inc) return;
+    if (!inc.IsSequence()) r_.fail(inc, "'include' must be a list");
+    for (const auto& entry : inc) {
+      const Reader here(file);
+      here.checkKeys(entry, "include entry", {"file", "prefix", "position", "orientation", "mirror_y", "connect"});
+      std::filesystem::path f = here.text(entry, "file", "include entry");
+      if (f.is_relative()) f = std::filesystem::path(file).parent_path() / f;
+      const std::string abs = std::filesystem::weakly_canonical(f).string();
+      if (std::find(stack.begin(), stack.end(), abs) != stack.end())
+        here.fail(entry, "include entry: '" + f.string() + "' includes itself (cycle: " + [&] {
+          std::string c;
+          for (const auto& s : stack) c += std::filesystem::path(s).filename().string() + " -> ";
+          return c + f.filename().string();
+        }() + ")");
+      if (!std::filesystem::exists(f)) here.fail(entry["file"], "include entry: '" + f.string() + "' does not exist");
+      YAML::Node part = loadYaml(f.string());
+      if (!part.IsMap()) Reader(f.string()).fail(part, "an included part must be a map");
+      Reader(f.string()).checkKeys(part, "included part", {"odyn", "name", "ground", "bodies", "external_markers", "urdf",
+                                                          "joints", "drivers", "forces", "powertrain", "include"});
+      stack.push_back(abs);
+      expand(part, f.string(), stack);  // nested parts first, in their own frame
+      stack.pop_back();
+      Placement pl;
+      pl.prefix = here.text(entry, "prefix", "include entry", std::string(""));
+      pl.p = here.vec3(entry, "position", "include entry", Vec3::Zero());
+      pl.R = rotationMatrix(orientationOf(here, entry, "include entry").normalized());
+      pl.mirror = here.boolean(entry, "mirror_y", "include entry", false);
+      if (const YAML::Node c = entry["connect"]) {
+        if (!c.IsMap()) here.fail(c, "include entry: 'connect' must map part bodies to model bodies");
+        for (const auto& kv : c) pl.connect[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      }
+      if (part["bodies"])
+        for (const auto& b : part["bodies"])
+          if (b["name"]) pl.ownBodies.insert(b["name"].Scalar());
+      if (part["powertrain"])
+        for (const auto& e : part["powertrain"])
+          if (e["name"]) pl.ownElements.insert(e["name"].Scalar());
+      transform(part, pl);
+      for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "powertrain"}) {
+        if (!part[section]) continue;
+        if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
+        for (const auto& e : part[section]) root[section].push_back(YAML::Node(e));
+      }
+      if (part["ground"] && part["ground"]["markers"]) {
+        YAML::Node gm = part["ground"]["markers"];
+        for (const auto& mk : gm) {
+          YAML::Node em;
+          em["body"] = "ground";
+          em["marker"] = YAML::Node(mk);
+          if (!root["external_markers"]) root["external_markers"] = YAML::Node(YAML::NodeType::Sequence);
+          root["external_markers"].push_back(em);
+        }
+      }
+    }
+    root.remove("include");
+  }
+
+ private:
+  Vec3 mirror(const Placement& pl, const Vec3& v) const { return pl.mirror ? Vec3(v.x(), -v.y(), v.z()) : v; }
+  Vec3 point(const Placement& pl, const Vec3& v) const { return pl.R * mirror(pl, v) + pl.p; }
+  Vec3 direction(const Placement& pl, const Vec3& v) const { return pl.R * mirror(pl, v); }
+
+  std::string body(const Placement& pl, const std::string& b) const {
+    if (b == "ground") return b;
+    if (pl.ownBodies.count(b)) return pl.prefix + b;
+    const auto it = pl.connect.find(b);
+    return it == pl.connect.end() ? b : it->second;
+  }
+  std::string markerRef(const Placement& pl, const std::string& ref) const {
+    const auto dot = ref.find('.');
+    if (dot == std::string::npos) return ref;  // malformed: left for the reader to report
+    const std::string b = ref.substr(0, dot), m = ref.substr(dot + 1);
+    // Markers the part puts on bodies it does not own carry its prefix.
+    return body(pl, b) + "." + (pl.ownBodies.count(b) ? m : pl.prefix + m);
+  }
+
+  void transformMarker(YAML::Node mk, const Placement& pl, bool global) const {
+    if (mk["name"]) mk["name"] = (global ? pl.prefix : std::string()) + mk["name"].Scalar();
+    const Reader& r = r_;
+    if (mk["point_global"]) mk["point_global"] = seq3(point(pl, r.vec3(mk, "point_global", "marker")));
+    if (mk["point"]) mk["point"] = seq3(global ? point(pl, r.vec3(mk, "point", "marker")) : mirror(pl, r.vec3(mk, "point", "marker")));
+    const bool globalAxes = global || mk["point_global"];
+    for (const char* ax : {"z_axis", "x_axis"})
+      if (mk[ax]) mk[ax] = seq3(globalAxes ? direction(pl, r.vec3(mk, ax, "marker")) : mirror(pl, r.vec3(mk, ax, "marker")));
+  }
+
+  void transform(YAML::Node part, const Placement& pl) const {
+    const Mat3 M = pl.mirror ? Vec3(1, -1, 1).asDiagonal().toDenseMatrix() : Mat3::Identity();
+    if (part["bodies"])
+      for (YAML::Node b : part["bodies"]) {
+        b["name"] = pl.prefix + b["name"].Scalar();
+        if (b["position"]) b["position"] = seq3(point(pl, r_.vec3(b, "position", "body")));
+        if (b["velocity"]) b["velocity"] = seq3(direction(pl, r_.vec3(b, "velocity", "body")));
+        const Mat3 A = rotationMatrix(orientationOf(r_, b, "body").normalized());
+        const Quat q = quatFromMatrix(pl.R * M * A * M);  // a mirrored rotation is M A M
+        YAML::Node o(YAML::NodeType::Sequence);
+        o.SetStyle(YAML::EmitterStyle::Flow);
+        for (int k = 0; k < 4; ++k) o.push_back(q[k]);
+        b["orientation"] = o;
+        if (b["inertia"] && pl.mirror) {
+          const Mat3 J = M * inertiaOf(r_, b, "body") * M;
+          YAML::Node in(YAML::NodeType::Sequence);
+          in.SetStyle(YAML::EmitterStyle::Flow);
+          for (double v : {J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2)}) in.push_back(v);
+          b["inertia"] = in;
+        }
+        if (b["angular_velocity"] && pl.mirror)  // a pseudovector: -M w
+          b["angular_velocity"] = seq3(-(M * r_.vec3(b, "angular_velocity", "body")));
+        if (b["markers"])
+          for (YAML::Node mk : b["markers"]) transformMarker(mk, pl, false);
+      }
+    if (part["ground"] && part["ground"]["markers"])
+      for (YAML::Node mk : part["ground"]["markers"]) transformMarker(mk, pl, true);
+    if (part["external_markers"])
+      for (YAML::Node em : part["external_markers"]) {
+        if (em["body"]) em["body"] = body(pl, em["body"].Scalar());
+        if (em["marker"]) transformMarker(em["marker"], pl, true);
+      }
+    for (const char* section : {"joints", "drivers", "forces"})
+      if (part[section])
+        for (YAML::Node e : part[section]) {
+          if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
+          for (const char* k : {"i", "j", "marker"})
+            if (e[k] && e[k].IsScalar()) e[k] = markerRef(pl, e[k].Scalar());
+          if (e["direction"] && (!e["frame"] || e["frame"].Scalar() == "global"))
+            e["direction"] = seq3(direction(pl, r_.vec3(e, "direction", "force")));
+        }
+    if (part["powertrain"])
+      for (YAML::Node e : part["powertrain"]) {
+        if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
+        for (const char* k : {"driver", "engine", "throttle", "clutch", "variator", "controller", "actuator", "input",
+                              "output", "shaft", "wheels", "vehicle"})
+          if (e[k] && e[k].IsScalar() && pl.ownElements.count(e[k].Scalar())) e[k] = pl.prefix + e[k].Scalar();
+      }
+  }
+
+  const Reader& r_;
+};
+
+}  // namespace
+
+LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  YAML::Node root = loadYaml(path);
   Reader r(path);
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
-  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "urdf", "joints", "drivers", "forces",
-                              "powertrain", "simulation"});
+  {
+    std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
+    Composer(r).expand(root, path, stack);
+  }
+  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
+                              "drivers", "forces", "powertrain", "simulation"});
 
   // Overrides: element.key=value applied to the tree (simulation.key for the settings).
   for (const auto& o : overrides) {
@@ -332,6 +506,17 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         if (n.find('.') != std::string::npos) r.fail(b["name"], who + ": body names must not contain '.'");
         Body& body = m.addBody(n, p);
         addMarkers(body, b["markers"], who);
+      }
+    // Markers a part puts on bodies it does not own (hardpoints on the chassis, ground points).
+    if (const YAML::Node ext = sequence("external_markers"))
+      for (const auto& em : ext) {
+        r.checkKeys(em, "external marker", {"body", "marker"});
+        const std::string bn = r.text(em, "body", "external marker");
+        Body* b = bn == "ground" ? &m.ground() : m.findBody(bn);
+        if (!b) r.fail(em, "external marker: body '" + bn + "' does not exist (connect it in the include entry)");
+        YAML::Node list(YAML::NodeType::Sequence);
+        list.push_back(em["marker"]);
+        addMarkers(*b, list, "body '" + bn + "'");
       }
     // URDF mechanisms, placed on a body of this file (ground by default).
     if (const YAML::Node urdfs = sequence("urdf"))

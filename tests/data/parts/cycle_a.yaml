@@ -1,0 +1,2 @@
+include:
+  - {file: cycle_b.yaml, prefix: b_}

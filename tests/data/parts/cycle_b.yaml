@@ -1,0 +1,2 @@
+include:
+  - {file: cycle_a.yaml, prefix: a_}

@@ -1,0 +1,72 @@
+// Model files: composition (prefix, mirroring, placement), overrides, and a file that must
+// build exactly the model the code builds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "odyn/core/Error.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/io/ModelFile.h"
+#include "odyn/models/CvtPowertrain.h"
+
+using namespace odyn;
+
+#ifndef ODYN_SOURCE_DIR
+#error "ODYN_SOURCE_DIR must be defined"
+#endif
+
+namespace {
+const std::string kData = std::string(ODYN_SOURCE_DIR) + "/tests/data/";
+const std::string kModels = std::string(ODYN_SOURCE_DIR) + "/models/";
+
+State runToEnd(const Model& m, double tEnd) {
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  State s = m.initialState();
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-11;
+  const RunResult r = PeceIntegrator(o).run(sys, s, tEnd, tEnd, nullptr, {});
+  EXPECT_TRUE(r.completed) << r.message;
+  return s;
+}
+}  // namespace
+
+TEST(ModelFiles, MirroredAndPlacedPartsMoveAsTheirImages) {
+  LoadedModel lm = loadModelFile(kData + "parts/two_arms.yaml");
+  const Model& m = *lm.model;
+  const State s = runToEnd(m, 2.0);
+  const int L = m.findBody("left_arm")->coordinateOffset(), R = m.findBody("right_arm")->coordinateOffset(),
+            P = m.findBody("moved_arm")->coordinateOffset();
+  // Mirror y -> -y: positions (x, -y, z), Euler parameters (e0, -e1, e2, -e3).
+  const double sign[7] = {1, -1, 1, 1, -1, 1, -1};
+  for (int k = 0; k < 7; ++k) EXPECT_NEAR(s.q[R + k], sign[k] * s.q[L + k], 1e-10) << k;
+  // Placement: the same motion 2 m along x.
+  EXPECT_NEAR(s.q[P], s.q[L] + 2.0, 1e-10);
+  for (int k = 1; k < 7; ++k) EXPECT_NEAR(s.q[P + k], s.q[L + k], 1e-10) << k;
+  // The arm did swing (a non-trivial check).
+  EXPECT_GT(std::abs(s.q[L + 1] - 0.8), 0.1);
+  // Names carry the prefixes.
+  EXPECT_NE(m.findBody("right_arm"), nullptr);
+  EXPECT_EQ(m.findBody("arm"), nullptr);
+}
+
+TEST(ModelFiles, OverridesChangeNamedParameters) {
+  LoadedModel a = loadModelFile(kModels + "cvt_powertrain.yaml");
+  LoadedModel b = loadModelFile(kModels + "cvt_powertrain.yaml",
+                                {ParameterOverride::parse("clutch.mu=0.05"), ParameterOverride::parse("simulation.t_end=3")});
+  EXPECT_DOUBLE_EQ(b.simulation.tEnd, 3.0);
+  const State sa = runToEnd(*a.model, 3.0), sb = runToEnd(*b.model, 3.0);
+  // Less friction: the clutch has not locked yet at 3 s and the car is slower.
+  EXPECT_EQ(sa.modes[1], 1);  // clutch mode slot (after the actuator's latch)
+  EXPECT_NE(sb.modes[1], 1);
+  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("clutch.colour=red")}), InputError);
+  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("nobody.mu=1")}), InputError);
+}
+
+TEST(ModelFiles, CvtPowertrainFileBuildsTheTable2Model) {
+  // The file and the code-built model must give the same launch, state by state.
+  LoadedModel f = loadModelFile(kModels + "cvt_powertrain.yaml");
+  auto c = models::cvtPowertrain();
+  ASSERT_EQ(f.model->numPowertrainStates(), c->numPowertrainStates());
+  const State sf = runToEnd(*f.model, 5.0), sc = runToEnd(*c, 5.0);
+  EXPECT_LT((sf.z - sc.z).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, sc.z.cwiseAbs().maxCoeff()));
+}

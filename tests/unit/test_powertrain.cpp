@@ -252,6 +252,49 @@ TEST(Powertrain, EnergyClosesOverAWideOpenThrottleLaunch) {
   }
 }
 
+TEST(Powertrain, SpeedFollowingDriverHoldsTheTargetWithoutWindup) {
+  // The Table 2 car with the PI driver following 0 -> 60 km/h: the pedal saturates during
+  // the launch; with conditional integration the speed then settles on the target instead
+  // of overshooting by the wound-up integral.
+  Model m;
+  DriverParameters dp;
+  dp.speedTarget = std::make_shared<SmoothStep>(0.0, 0.0, 1.0, 60 / 3.6);
+  dp.vehicle = "vehicle";
+  m.add<Driver>("driver", dp);
+  m.add<ThrottleActuator>("throttle", ThrottleParameters{}, "driver", "engine");
+  m.add<Engine>("engine", EngineParameters{}, "throttle");
+  m.add<ClutchActuator>("clutch_actuator", ClutchActuatorParameters{}, "engine", "clutch");
+  WetClutchParameters cp;
+  cp.actuator = "clutch_actuator";
+  m.add<WetClutch>("clutch", cp, "engine", "cvt", "", "primary");
+  m.add<RatioController>("tcu", defaultRatioController(), "driver", "clutch", "cvt");
+  VariatorParameters vp;
+  vp.controller = "tcu";
+  m.add<Variator>("cvt", vp);
+  m.add<FinalDrive>("final_drive", "cvt", "secondary", "vehicle");
+  m.add<LumpedVehicle>("vehicle", LumpedVehicleParameters{}, "driver");
+  m.finalize();
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  State s = m.initialState();
+  Recorder rec;
+  const RunResult r = integrator(0, 1e-8)->run(sys, s, 40.0, 0.1, &rec, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  const auto& veh = element<LumpedVehicle>(m, "vehicle");
+  const auto& drv = element<Driver>(m, "driver");
+  double vmax = 0, pedalMax = 0;
+  for (const State& x : rec.states) {
+    vmax = std::max(vmax, x.z[veh.stateIndex(0)]);
+    Vec zdot, lam;
+    sys.setModes(x.modes);
+    sys.powertrainRates(x.t, x.z, zdot, lam);
+    pedalMax = std::max(pedalMax, drv.pedal(sys.powertrain().context(x.t, x.z, x.modes, &lam, &zdot, nullptr)));
+  }
+  const double target = 60 / 3.6;
+  EXPECT_NEAR(pedalMax, 1.0, 1e-12);                            // it did saturate
+  EXPECT_LT(vmax, target * 1.10);                               // no wind-up overshoot
+  EXPECT_NEAR(s.z[veh.stateIndex(0)], target, 0.01 * target);   // settled on the target
+}
+
 namespace {
 std::string buildError(const std::function<void(Model&)>& f) {
   Model m;

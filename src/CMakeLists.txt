@@ -24,6 +24,8 @@ add_library(odyn
   integrators/IdaIntegrator.cpp
   models/ReferenceModels.cpp
   models/CvtPowertrain.cpp
+  vehicle/MagicFormula.cpp
+  vehicle/Tire.cpp
   powertrain/PowertrainElement.cpp
   powertrain/Driveline.cpp
   powertrain/LumpedVehicle.cpp

@@ -12,6 +12,7 @@ add_executable(odyn_unit_tests
   unit/test_integrator_events.cpp
   unit/test_powertrain.cpp
   unit/test_model_files.cpp
+  unit/test_tire.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,39 @@
+#pragma once
+// Pacejka's Magic Formula (Tyre and Vehicle Dynamics, 2nd ed. 2006, section 4.3.2, the
+// book's equations with camber 0): pure and combined longitudinal and lateral slip.
+// Aligning moment, camber and turn slip are not included yet.
+namespace odyn {
+
+struct MagicFormulaCoefficients {
+  double FNOMIN = 4000;  ///< N
+  // Longitudinal
+  double PCX1 = 1.685, PDX1 = 1.210, PDX2 = -0.037, PEX1 = 0.344, PEX2 = 0.095, PEX3 = -0.020, PEX4 = 0;
+  double PKX1 = 21.51, PKX2 = -0.163, PKX3 = 0.245, PHX1 = -0.002, PHX2 = 0.002, PVX1 = 0, PVX2 = 0;
+  // Lateral
+  double PCY1 = 1.193, PDY1 = -0.990, PDY2 = 0.145, PEY1 = -1.003, PEY2 = -0.537;
+  double PKY1 = -14.95, PKY2 = 2.130, PHY1 = 0.003, PHY2 = -0.001, PVY1 = 0.045, PVY2 = -0.024;
+  // Combined slip
+  double RBX1 = 12.35, RBX2 = -10.77, RCX1 = 1.092, RHX1 = 0.007;
+  double RBY1 = 6.461, RBY2 = 4.196, RBY3 = -0.015, RCY1 = 1.081, RHY1 = 0.009;
+  double RVY1 = 0.053, RVY2 = -0.073, RVY4 = 35.44, RVY5 = 1.9, RVY6 = -10.71;
+  // Friction scaling
+  double LMUX = 1.0, LMUY = 1.0;
+};
+
+/// The 205/60R15 data of Pacejka 2006 Table A3.1 (vehicle.md section 4), friction scaled so
+/// the peak is `mu` at FNOMIN in both directions (LMUX = mu/1.210, LMUY = mu/0.990).
+MagicFormulaCoefficients pacejka2006_205_60R15(double mu = 0.85);
+
+struct SlipForces {
+  double Fx = 0, Fy = 0;
+};
+
+/// Steady-state forces at load Fz (N, >= 0), longitudinal slip kappa and slip angle alpha
+/// (rad). `offsets` in [0, 1] scales the shifts (SH, SV) that act at zero slip; the tire
+/// element fades them at standstill.
+SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets = 1.0);
+/// Slip stiffnesses dFx/dkappa and dFy/dalpha at zero slip (N, N/rad).
+double longitudinalSlipStiffness(const MagicFormulaCoefficients& c, double Fz);
+double corneringStiffness(const MagicFormulaCoefficients& c, double Fz);
+
+}  // namespace odyn

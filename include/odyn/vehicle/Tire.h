@@ -1,0 +1,52 @@
+#pragma once
+// Tire: a force element on a wheel body. The wheel's marker `hub` is at the wheel centre
+// with its z axis along the spin axis. Road: the plane z = roadHeight (global z up).
+// Vertical: a spring-damper on the radial deflection R0 - rho (rho: distance from the
+// centre to the road in the wheel plane), zero when the tire leaves the road. In-plane:
+// Magic Formula forces from the slip of the contact point (kappa = -V_sx / V_ref,
+// alpha = atan(V_cy / V_ref), V_ref = max(|V_cx|, lowSpeed)), so slip stays finite at rest;
+// the zero-slip shifts fade in below lowSpeed. Rolling resistance: a torque f_r Fz rho
+// opposing the spin (smoothed through zero spin).
+#include "odyn/multibody/Force.h"
+#include "odyn/vehicle/MagicFormula.h"
+
+namespace odyn {
+
+struct TireParameters {
+  MagicFormulaCoefficients mf = pacejka2006_205_60R15(0.85);
+  double freeRadius = 0.3414;        ///< R0, m
+  double verticalStiffness = 200e3;  ///< N/m
+  double verticalDamping = 300;      ///< N s/m
+  double rollingResistance = 0.01144053;
+  double lowSpeed = 1.0;             ///< m/s
+  double roadHeight = 0.0;           ///< m
+};
+
+class Tire final : public Force {
+ public:
+  Tire(std::string name, MarkerRef hub, TireParameters p);
+  std::string_view kind() const override { return "tire"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  bool couplesAllBodies() const override { return false; }
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+  /// Vertical spring energy (J).
+  double potentialEnergy(const KinematicsView& kin, double t) const override;
+
+  /// Contact quantities at the current state (for outputs and tests).
+  struct Contact {
+    bool inContact = false;
+    double deflection = 0, rho = 0;  ///< m
+    double Fz = 0, Fx = 0, Fy = 0;   ///< N, in the contact frame (x forward, y left, z up)
+    double kappa = 0, alpha = 0;     ///< -, rad
+    Vec3 point = Vec3::Zero();       ///< contact point, global
+  };
+  Contact contact(const KinematicsView& kin) const;
+
+ private:
+  MarkerRef ref_;
+  const Marker* hub_ = nullptr;
+  TireParameters p_;
+};
+
+}  // namespace odyn

@@ -1,0 +1,78 @@
+#include "odyn/vehicle/Tire.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "odyn/multibody/Body.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+Tire::Tire(std::string name, MarkerRef hub, TireParameters p)
+    : Force(std::move(name)), ref_(std::move(hub)), p_(p) {}
+
+void Tire::resolveReferences(const Model& model) {
+  hub_ = &model.resolveMarker(ref_, *this);
+  if (hub_->body->isGround()) fail("the hub marker must be on a wheel body, not on ground");
+}
+
+void Tire::initialize() {
+  if (!(p_.freeRadius > 0)) fail("free radius must be positive");
+  if (!(p_.verticalStiffness > 0)) fail("vertical stiffness must be positive");
+  if (p_.verticalDamping < 0) fail("vertical damping must be >= 0");
+  if (!(p_.lowSpeed > 0)) fail("low-speed threshold must be positive");
+  if (!(p_.mf.FNOMIN > 0)) fail("FNOMIN must be positive");
+}
+
+Tire::Contact Tire::contact(const KinematicsView& kin) const {
+  Contact c;
+  const BodyKinematics& w = kin.of(*hub_->body);
+  const Vec3 C = w.pointPosition(hub_->point);
+  const Vec3 a = (w.A * hub_->axisH()).normalized();  // spin axis
+  const Vec3 n = Vec3::UnitZ();                       // road normal
+  // Downward direction in the wheel plane, towards the road.
+  Vec3 d = n - n.dot(a) * a;
+  if (d.norm() < 1e-9) return c;  // wheel lying flat: no rolling contact
+  d.normalize();
+  const double height = C.z() - p_.roadHeight;
+  c.rho = height / d.dot(n);
+  c.deflection = p_.freeRadius - c.rho;
+  if (!(c.deflection > 0)) return c;
+  c.point = C - c.rho * d;
+  const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
+  const Vec3 vC = w.pointVelocity(hub_->point);
+  const Vec3 vP = vC + w.omegaGlobal().cross(c.point - C);  // material point at the contact
+  const double deflectionRate = -vC.dot(n) / d.dot(n);
+  c.Fz = std::max(0.0, p_.verticalStiffness * c.deflection + p_.verticalDamping * deflectionRate);
+  if (c.Fz == 0.0) return c;
+  c.inContact = true;
+  const double Vcx = vC.dot(xc), Vcy = vC.dot(yc), Vsx = vP.dot(xc);
+  const double Vref = std::max(std::abs(Vcx), p_.lowSpeed);
+  c.kappa = -Vsx / Vref;
+  c.alpha = std::atan(Vcy / Vref);
+  const double fade = std::min(1.0, std::abs(Vcx) / p_.lowSpeed);
+  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, c.alpha, fade * fade);
+  c.Fx = f.Fx;
+  c.Fy = f.Fy;
+  return c;
+}
+
+void Tire::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) const {
+  const Contact c = contact(kin);
+  if (!c.inContact) return;
+  const BodyKinematics& w = kin.of(*hub_->body);
+  const Vec3 a = (w.A * hub_->axisH()).normalized(), n = Vec3::UnitZ();
+  const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
+  const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
+  acc.addForceAtPoint(w, w.A.transpose() * (c.point - w.r), F);
+  // Rolling resistance opposes the spin about the axle.
+  const double spin = (w.omegaGlobal()).dot(a);
+  acc.addTorqueGlobal(w, -p_.rollingResistance * c.Fz * c.rho * std::tanh(spin / 0.5) * a);
+}
+
+double Tire::potentialEnergy(const KinematicsView& kin, double) const {
+  const Contact c = contact(kin);
+  return c.deflection > 0 ? 0.5 * p_.verticalStiffness * c.deflection * c.deflection : 0.0;
+}
+
+}  // namespace odyn

@@ -29,6 +29,7 @@
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/vehicle/Tire.h"
 
 namespace odyn {
 
@@ -622,12 +623,24 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
             m.add<PointForce>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
           else
             m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
+        } else if (type == "tire") {
+          r.checkKeys(f, who, {"name", "type", "hub", "free_radius", "vertical_stiffness", "vertical_damping",
+                               "rolling_resistance", "road_mu", "low_speed", "road_height"});
+          TireParameters p;
+          p.mf = pacejka2006_205_60R15(r.number(f, "road_mu", who, 0.85));
+          p.freeRadius = r.number(f, "free_radius", who, p.freeRadius);
+          p.verticalStiffness = r.number(f, "vertical_stiffness", who, p.verticalStiffness);
+          p.verticalDamping = r.number(f, "vertical_damping", who, p.verticalDamping);
+          p.rollingResistance = r.number(f, "rolling_resistance", who, p.rollingResistance);
+          p.lowSpeed = r.number(f, "low_speed", who, p.lowSpeed);
+          p.roadHeight = r.number(f, "road_height", who, 0.0);
+          m.add<Tire>(n, r.marker(f, "hub", who), p);
         } else if (type == "joint_torque") {
           r.checkKeys(f, who, {"name", "type", "i", "j", "torque"});
           m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
         } else {
           r.fail(f["type"], "force '" + n + "': unknown type '" + type +
-                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque)");
+                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire)");
         }
       }
     if (const YAML::Node pt = sequence("powertrain"))

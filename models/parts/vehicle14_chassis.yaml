@@ -1,0 +1,122 @@
+# 14-DOF vehicle of the paper (Table 1), multibody part only: chassis, two SLA front corners
+# (LCA, UCA, spindle, wheel per side) and a rigid rear axle (rear wheels on chassis revolutes).
+# Data and joint list: /work/shared/spec/vehicle.md (sections 1-3). Only Table 1 values are the
+# paper's; the hardpoints/arm masses are the reconstructed set of vehicle.md, section 2.
+# Frame: x forward, y left, z up; origin on the ground under the front wheel-centre midpoint,
+# design = static ride height. Right side = left side with y -> -y (axis y components flipped,
+# Ixy and Iyz signs flipped). All bodies start unrotated, so marker axes are global axes.
+#
+# Joint set (54 equations, Gruebler 66 - 54 = 12): per front corner LCA-chassis revolute (5),
+# UCA-chassis revolute (5), spindle-LCA cylindrical along the kingpin k (4), spindle-UCA
+# spherical at the UBJ (3), wheel-spindle revolute (5); rear wheel-chassis revolutes (5 each).
+# The UBJ lies on k, the LCA/UCA axes are parallel to x and k is perpendicular to x, so one
+# x-direction equation per side is redundant: rank 52, 14 DOF (6 chassis + 4 spins + 2 bounce
+# + 2 steer). Steering is left free here (no steer driver yet).
+#
+# Included by models/vehicle14_multibody.yaml (DOF analysis) and models/vehicle14.yaml (with tires).
+bodies:
+  - name: chassis                 # Table 1; products of inertia 0 [assumed in vehicle.md]
+    mass: 1310.84
+    inertia: [331.06, 1396.4, 1638.7]
+    position: [-1.0186, 0, 0.550]
+    markers:
+      - {name: lca_l, point_global: [0, 0.33, 0.19], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}   # midpoint of LCA inner points x = +-0.200
+      - {name: uca_l, point_global: [0, 0.35, 0.3729], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}   # midpoint of UCA inner points x = +-0.120
+      - {name: spring_l, point_global: [0, 0.5, 0.75]}
+      - {name: lca_r, point_global: [0, -0.33, 0.19], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}   # midpoint of LCA inner points x = +-0.200
+      - {name: uca_r, point_global: [0, -0.35, 0.3729], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}   # midpoint of UCA inner points x = +-0.120
+      - {name: spring_r, point_global: [0, -0.5, 0.75]}
+      - {name: rear_l, point_global: [-2.57, 0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+      - {name: rear_r, point_global: [-2.57, -0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+  # ---- front left corner (vehicle.md section 2) ----
+  - name: lca_l
+    mass: 4.5
+    inertia: [0.051, 0.061, 0.11, 0, 0, 0.0069]    # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] tensor entries
+    position: [0, 0.5127, 0.165]
+    markers:
+      - {name: pivot, point_global: [0, 0.33, 0.19], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}
+      - {name: lbj, point_global: [0, 0.6953, 0.14], z_axis: [0, -0.13917, 0.99027], x_axis: [1, 0, 0]}   # cylinder axis k
+  - name: uca_l
+    mass: 2.0
+    inertia: [0.0165, 0.0112, 0.0245, 0, 0, -0.0048]
+    position: [0, 0.4995, 0.4214]
+    markers:
+      - {name: pivot, point_global: [0, 0.35, 0.3729], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}
+      - {name: ubj, point_global: [0, 0.6489226483686268, 0.47]}
+  - name: spindle_l
+    mass: 15.0
+    inertia: [0.10, 0.07, 0.05]
+    position: [0, 0.68, 0.31]
+    markers:
+      - {name: kingpin, point_global: [0, 0.6953, 0.14], z_axis: [0, -0.13917, 0.99027], x_axis: [1, 0, 0]}
+      - {name: ubj, point_global: [0, 0.6489226483686268, 0.47]}       # UBJ exactly on k: 0.6953 - 0.33*0.13917/0.99027 (vehicle.md rounds to 0.6489)
+      - {name: hub, point_global: [0, 0.73, 0.32], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+      - {name: spring, point_global: [0, 0.6869, 0.2]}     # on k: no steer coupling
+  - name: fl_wheel                # Table 1
+    mass: 19.2
+    inertia: [0.517, 0.91, 0.517]
+    position: [0, 0.73, 0.32]
+    markers:
+      - {name: hub, point_global: [0, 0.73, 0.32], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+  # ---- front right corner (vehicle.md section 2, mirrored) ----
+  - name: lca_r
+    mass: 4.5
+    inertia: [0.051, 0.061, 0.11, 0, 0, -0.0069]    # [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] tensor entries
+    position: [0, -0.5127, 0.165]
+    markers:
+      - {name: pivot, point_global: [0, -0.33, 0.19], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}
+      - {name: lbj, point_global: [0, -0.6953, 0.14], z_axis: [0, 0.13917, 0.99027], x_axis: [1, 0, 0]}   # cylinder axis k
+  - name: uca_r
+    mass: 2.0
+    inertia: [0.0165, 0.0112, 0.0245, 0, 0, 0.0048]
+    position: [0, -0.4995, 0.4214]
+    markers:
+      - {name: pivot, point_global: [0, -0.35, 0.3729], z_axis: [1, 0, 0], x_axis: [0, 1, 0]}
+      - {name: ubj, point_global: [0, -0.6489226483686268, 0.47]}
+  - name: spindle_r
+    mass: 15.0
+    inertia: [0.10, 0.07, 0.05]
+    position: [0, -0.68, 0.31]
+    markers:
+      - {name: kingpin, point_global: [0, -0.6953, 0.14], z_axis: [0, 0.13917, 0.99027], x_axis: [1, 0, 0]}
+      - {name: ubj, point_global: [0, -0.6489226483686268, 0.47]}       # UBJ exactly on k: 0.6953 - 0.33*0.13917/0.99027 (vehicle.md rounds to 0.6489)
+      - {name: hub, point_global: [0, -0.73, 0.32], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+      - {name: spring, point_global: [0, -0.6869, 0.2]}     # on k: no steer coupling
+  - name: fr_wheel                # Table 1
+    mass: 19.2
+    inertia: [0.517, 0.91, 0.517]
+    position: [0, -0.73, 0.32]
+    markers:
+      - {name: hub, point_global: [0, -0.73, 0.32], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+  # ---- rear axle: wheels on chassis revolutes (rigid rear of the paper) ----
+  - name: rl_wheel                # Table 1; centre z 0.3277 (vehicle.md section 3, option A)
+    mass: 19.2
+    inertia: [0.517, 0.91, 0.517]
+    position: [-2.57, 0.73, 0.3277]
+    markers:
+      - {name: hub, point_global: [-2.57, 0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+  - name: rr_wheel                # Table 1; centre z 0.3277 (vehicle.md section 3, option A)
+    mass: 19.2
+    inertia: [0.517, 0.91, 0.517]
+    position: [-2.57, -0.73, 0.3277]
+    markers:
+      - {name: hub, point_global: [-2.57, -0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+joints:
+  - {name: lca_l_chassis, type: revolute, i: chassis.lca_l, j: lca_l.pivot}
+  - {name: uca_l_chassis, type: revolute, i: chassis.uca_l, j: uca_l.pivot}
+  - {name: spindle_l_lca, type: cylindrical, i: lca_l.lbj, j: spindle_l.kingpin}
+  - {name: spindle_l_uca, type: spherical, i: uca_l.ubj, j: spindle_l.ubj}
+  - {name: fl_wheel_spindle, type: revolute, i: spindle_l.hub, j: fl_wheel.hub}
+  - {name: lca_r_chassis, type: revolute, i: chassis.lca_r, j: lca_r.pivot}
+  - {name: uca_r_chassis, type: revolute, i: chassis.uca_r, j: uca_r.pivot}
+  - {name: spindle_r_lca, type: cylindrical, i: lca_r.lbj, j: spindle_r.kingpin}
+  - {name: spindle_r_uca, type: spherical, i: uca_r.ubj, j: spindle_r.ubj}
+  - {name: fr_wheel_spindle, type: revolute, i: spindle_r.hub, j: fr_wheel.hub}
+  - {name: rl_wheel_chassis, type: revolute, i: chassis.rear_l, j: rl_wheel.hub}
+  - {name: rr_wheel_chassis, type: revolute, i: chassis.rear_r, j: rr_wheel.hub}
+forces:
+  # Coil-over spindle-to-chassis (vehicle.md section 2): k 33.5 kN/m, free length 0.7044 m
+  # (design length 0.5809 m, static force 4138 N). Damping is the mean 2144 N s/m: the bilinear
+  # damper (compression 1300, rebound 3000 N s/m) is not available in the format yet.
+  - {name: coilover_l, type: spring_damper, i: chassis.spring_l, j: spindle_l.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}
+  - {name: coilover_r, type: spring_damper, i: chassis.spring_r, j: spindle_r.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}

@@ -25,13 +25,6 @@ namespace odyn {
 
 namespace {
 
-std::string at(double t) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "at t = " << t << " s: ";
-  return os.str();
-}
-
 // RAII owners of the SUNDIALS objects; every return code is checked by name.
 struct Sundials {
   SUNContext ctx = nullptr;
@@ -586,12 +579,12 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   try {
     setup();
   } catch (const Error& e) {
-    return finish(at(state.t) + e.what());
+    return finish(atTime(state.t) + e.what());
   }
   track(state);
   if (sink) sink->output(state, sys);
   if (!(outputInterval > 0) || !(tEnd >= state.t))
-    return finish(at(state.t) + "the output interval must be positive and the end time not before the start");
+    return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
   while (!schedule.done()) {
     const double tout = schedule.next();
@@ -611,7 +604,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
       const std::string sing = sys.diagnoseSingularity(state.t, state.q);
       if (!sing.empty()) why += "; " + sing;
-      return finish(at(state.t) + "IDASolve failed: " + why);
+      return finish(atTime(state.t) + "IDASolve failed: " + why);
     }
     dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
     if (flag == IDA_ROOT_RETURN) {
@@ -636,7 +629,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
         collect();
         setup();
       } catch (const Error& e) {
-        return finish(at(state.t) + e.what());
+        return finish(atTime(state.t) + e.what());
       }
       continue;
     }

@@ -13,13 +13,6 @@ namespace odyn {
 
 namespace {
 
-std::string at(double t) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "at t = " << t << " s: ";
-  return os.str();
-}
-
 // Generalized coordinate partitioning. The Adams history is kept for all of y = [q; qdot],
 // but only the independent components w, wdot are error-controlled and taken as
 // integrated; the dependent ones are recomputed from the constraints at every evaluation,
@@ -102,7 +95,7 @@ class Partition {
   // The failure message: what happened, and the equation behind a singular Jacobian.
   std::string diagnose(double t, const Vec& q, const std::string& what) {
     const std::string sing = sys_.diagnoseSingularity(t, q);
-    return at(t) + what + (sing.empty() ? "" : "; " + sing);
+    return atTime(t) + what + (sing.empty() ? "" : "; " + sing);
   }
 
  private:
@@ -142,7 +135,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     assemblePositions(model, state, sys.workspace());
     solveVelocities(model, state, sys.workspace());
   } catch (const AnalysisError& e) {
-    return finish(at(state.t) + e.what());
+    return finish(atTime(state.t) + e.what());
   }
 
   const int nz = sys.nz();
@@ -190,9 +183,9 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     sys.qdotFromV(state.q, state.v, qd0);
     y.segment(nq, nq) = qd0;
     y.tail(nz) = state.z;
-    if (!rhs(state.t, y, f)) throw AnalysisError(at(state.t) + "cannot evaluate the initial accelerations");
+    if (!rhs(state.t, y, f)) throw AnalysisError(atTime(state.t) + "cannot evaluate the initial accelerations");
     if (!stepper.start(state.t, y, f, opt_.initialStep, rhs))
-      throw AnalysisError(at(state.t) + "the starting step could not be evaluated");
+      throw AnalysisError(atTime(state.t) + "the starting step could not be evaluated");
   };
   // The consistent state at t inside the last step (for outputs and events).
   auto stateAt = [&](double t, State& s) -> bool {
@@ -225,7 +218,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   track(state);
   if (sink) sink->output(state, sys);
   if (!(outputInterval > 0) || !(tEnd >= state.t))
-    return finish(at(state.t) + "the output interval must be positive and the end time not before the start");
+    return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
   const std::vector<EventFunction*>& evs = allEvents;
   std::vector<double> gPrev(evs.size());
@@ -233,7 +226,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   long rejectedBefore = 0;
 
   while (state.t < tEnd) {
-    if (st.steps >= opt_.maxSteps) return finish(at(state.t) + "the step limit was reached");
+    if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
     const auto status = stepper.step(rhs, tEnd);
     if (status != AdamsStepper::Status::Ok) {
       st.rejectedSteps = rejectedBefore + stepper.rejections();

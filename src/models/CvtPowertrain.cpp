@@ -11,8 +11,10 @@ std::unique_ptr<Model> cvtPowertrain(const CvtPowertrainOptions& o) {
   auto model = std::make_unique<Model>();
   Model& m = *model;
   DriverParameters dp;
-  dp.pedal = o.pedal;
+  dp.pedal = o.speedTarget ? nullptr : o.pedal;
   dp.brake = o.brake;
+  dp.speedTarget = o.speedTarget;
+  dp.vehicle = "vehicle";
   m.add<Driver>("driver", dp);
   m.add<ThrottleActuator>("throttle", ThrottleParameters{}, "driver", "engine");
   m.add<Engine>("engine", EngineParameters{}, "throttle");

@@ -256,24 +256,10 @@ TEST(Powertrain, SpeedFollowingDriverHoldsTheTargetWithoutWindup) {
   // The Table 2 car with the PI driver following 0 -> 60 km/h: the pedal saturates during
   // the launch; with conditional integration the speed then settles on the target instead
   // of overshooting by the wound-up integral.
-  Model m;
-  DriverParameters dp;
-  dp.speedTarget = std::make_shared<SmoothStep>(0.0, 0.0, 1.0, 60 / 3.6);
-  dp.vehicle = "vehicle";
-  m.add<Driver>("driver", dp);
-  m.add<ThrottleActuator>("throttle", ThrottleParameters{}, "driver", "engine");
-  m.add<Engine>("engine", EngineParameters{}, "throttle");
-  m.add<ClutchActuator>("clutch_actuator", ClutchActuatorParameters{}, "engine", "clutch");
-  WetClutchParameters cp;
-  cp.actuator = "clutch_actuator";
-  m.add<WetClutch>("clutch", cp, "engine", "cvt", "", "primary");
-  m.add<RatioController>("tcu", defaultRatioController(), "driver", "clutch", "cvt");
-  VariatorParameters vp;
-  vp.controller = "tcu";
-  m.add<Variator>("cvt", vp);
-  m.add<FinalDrive>("final_drive", "cvt", "secondary", "vehicle");
-  m.add<LumpedVehicle>("vehicle", LumpedVehicleParameters{}, "driver");
-  m.finalize();
+  models::CvtPowertrainOptions o;
+  o.speedTarget = std::make_shared<SmoothStep>(0.0, 0.0, 1.0, 60 / 3.6);
+  auto model = models::cvtPowertrain(o);
+  const Model& m = *model;
   DynamicSystem sys(m, LinearAlgebra::Sparse);
   State s = m.initialState();
   Recorder rec;

@@ -68,6 +68,9 @@ struct RunResult {
   double wallSeconds = 0.0;
 };
 
+/// "at t = <t> s: ", the prefix of every integrator failure message.
+std::string atTime(double t);
+
 /// Output times t0 + k dt for k = 1..N, the N-th exactly tEnd (N = ceil((tEnd - t0)/dt)).
 class OutputSchedule {
  public:

@@ -12,6 +12,8 @@ namespace odyn::models {
 struct CvtPowertrainOptions {
   TimeFunctionPtr pedal = constant(1.0);  ///< wide open throttle from t = 0
   TimeFunctionPtr brake;                  ///< none
+  /// When set, the driver follows this speed (m/s) with its PI controller instead of a pedal.
+  TimeFunctionPtr speedTarget;
   LumpedVehicleParameters vehicle;        ///< Table 2 defaults
 };
 

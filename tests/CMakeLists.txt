@@ -105,3 +105,29 @@ add_test(NAME docs_api_example COMMAND docs_api_example)
 add_test(NAME vehicle14_dof COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_multibody.yaml)
 set_tests_properties(vehicle14_dof PROPERTIES PASS_REGULAR_EXPRESSION
   "Gruebler count: +12\nrank of Phi_q: +52\ndegrees of freedom: +14\nredundant equations: +2\n  - spherical 'spindle_l_uca': spherical x[^\n]*\n  - spherical 'spindle_r_uca': spherical x")
+
+# Andrews' mechanism from its model file against the published q(0.03) (Euler parameters of
+# the published absolute body angles, tests/data/andrews_reference.csv).
+set(_andrews_channels "")
+foreach(k 1 2 3 4 5 6 7)
+  list(APPEND _andrews_channels "b${k}.e0=1e-7" "b${k}.e3=1e-7")
+endforeach()
+odyn_model_regression(andrews andrews.yaml andrews_reference.csv "${_andrews_channels}")
+odyn_model_regression(andrews_ida andrews.yaml andrews_reference.csv "${_andrews_channels}" --integrator ida)
+
+# The parallel four-bar: its DOF report, and PECE against IDA on the same file.
+add_test(NAME four_bar_dof COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/four_bar.yaml)
+set_tests_properties(four_bar_dof PROPERTIES PASS_REGULAR_EXPRESSION
+  "Gruebler count: +-2\nrank of Phi_q: +17\ndegrees of freedom: +1\nredundant equations: +3")
+function(odyn_integrator_pair name model channels)
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DCOMPARE=$<TARGET_FILE:odyn_compare>
+                   -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DSTEM=${stem}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/${name} "-DCHANNELS=${channels}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_integrator_pair.cmake)
+endfunction()
+odyn_integrator_pair(four_bar_pece_vs_ida four_bar.yaml
+  "crank.x=1e-6;crank.y=1e-6;coupler.x=1e-6;coupler.y=1e-6;rocker.x=1e-6;rocker.y=1e-6")
+odyn_integrator_pair(cvt_powertrain_pece_vs_ida cvt_powertrain.yaml
+  "engine.torque=2e-2;vehicle.speed=1e-3;cvt.ratio=1e-4")

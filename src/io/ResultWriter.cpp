@@ -25,6 +25,8 @@ ResultWriter::ResultWriter(const std::string& path, const Model& model) : model_
     for (const char* k : {"fx", "fy", "fz"}) channels_.push_back({n + k, "N"});
     for (const char* k : {"tx", "ty", "tz"}) channels_.push_back({n + k, "N m"});
   }
+  for (const auto& f : model.forces())
+    for (int k = 0; k < f->numChannels(); ++k) channels_.push_back({f->name() + "." + f->channelName(k), f->channelUnit(k)});
   for (const auto& e : model.powertrain()) {
     for (int k = 0; k < e->numStates(); ++k) channels_.push_back({e->name() + "." + e->stateName(k), e->stateUnit(k)});
     for (int k = 0; k < e->numChannels(); ++k) channels_.push_back({e->name() + "." + e->channelName(k), e->channelUnit(k)});
@@ -59,6 +61,11 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
   for (const auto& r : computeReactions(model_, ws, lambda_)) {
     for (int i = 0; i < 3; ++i) row_.push_back(r.forceGlobal[i]);
     for (int i = 0; i < 3; ++i) row_.push_back(r.torqueGlobal[i]);
+  }
+  {
+    const KinematicsView kin(ws.kin, ws.modes);
+    for (const auto& f : model_.forces())
+      for (int k = 0; k < f->numChannels(); ++k) row_.push_back(f->channelValue(kin, s.t, k));
   }
   if (model_.numPowertrainStates() > 0) {
     Vec zdot, lam;

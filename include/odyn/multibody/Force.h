@@ -1,5 +1,6 @@
 #pragma once
 // Force: an element that applies generalized forces Q to bodies.
+#include <string>
 #include <vector>
 
 #include "odyn/core/PObject.h"
@@ -54,6 +55,12 @@ class Force : public PObject {
   /// The default, for elements that do not say, couples every body with every other.
   virtual bool couplesAllBodies() const { return true; }
   virtual std::vector<const Body*> coupledBodies() const { return {}; }
+
+  /// Output channels (the element's own quantities, written to the results).
+  virtual int numChannels() const { return 0; }
+  virtual std::string channelName(int /*k*/) const { return ""; }
+  virtual std::string channelUnit(int /*k*/) const { return ""; }
+  virtual double channelValue(const KinematicsView& /*kin*/, double /*t*/, int /*k*/) const { return 0.0; }
 };
 
 /// A force element acting between two markers (spring-dampers, bushings, joint torques).

@@ -7,6 +7,8 @@
 // alpha = atan(V_cy / V_ref), V_ref = max(|V_cx|, lowSpeed)), so slip stays finite at rest;
 // the zero-slip shifts fade in below lowSpeed. Rolling resistance: a torque f_r Fz rho
 // opposing the spin (smoothed through zero spin).
+#include <algorithm>
+
 #include "odyn/multibody/Force.h"
 #include "odyn/vehicle/MagicFormula.h"
 
@@ -42,6 +44,20 @@ class Tire final : public Force {
     Vec3 point = Vec3::Zero();       ///< contact point, global
   };
   Contact contact(const KinematicsView& kin) const;
+  int numChannels() const override { return 6; }
+  std::string channelName(int k) const override {
+    static const char* const n[] = {"Fx", "Fy", "Fz", "slip_ratio", "slip_angle", "deflection"};
+    return n[k];
+  }
+  std::string channelUnit(int k) const override {
+    static const char* const u[] = {"N", "N", "N", "-", "rad", "m"};
+    return u[k];
+  }
+  double channelValue(const KinematicsView& kin, double, int k) const override {
+    const Contact c = contact(kin);
+    const double v[] = {c.Fx, c.Fy, c.Fz, c.kappa, c.alpha, std::max(c.deflection, 0.0)};
+    return v[k];
+  }
 
  private:
   MarkerRef ref_;

@@ -52,6 +52,10 @@ class JointTorque final : public MarkerPairForce {
   JointTorque(std::string name, MarkerRef markerI, MarkerRef markerJ, TimeFunctionPtr torque);
   std::string_view kind() const override { return "joint_torque"; }
   void initialize() override;
+  int numChannels() const override { return 1; }
+  std::string channelName(int) const override { return "torque"; }
+  std::string channelUnit(int) const override { return "N m"; }
+  double channelValue(const KinematicsView&, double t, int) const override { return torque_->value(t); }
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
 
  private:

@@ -16,6 +16,10 @@ class RotationalSpringDamper final : public MarkerPairForce {
   double potentialEnergy(const KinematicsView& kin, double t) const override;
   /// Relative angle minus the free angle, wrapped to (-pi, pi].
   double deflection(const KinematicsView& kin) const;
+  int numChannels() const override { return 1; }
+  std::string channelName(int) const override { return "deflection"; }
+  std::string channelUnit(int) const override { return "rad"; }
+  double channelValue(const KinematicsView& kin, double, int) const override { return deflection(kin); }
 
  private:
   double k_, c_, theta0_;

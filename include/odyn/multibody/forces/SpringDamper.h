@@ -29,6 +29,13 @@ class SpringDamper final : public MarkerPairForce {
   /// Length, rate and tension at the current state.
   struct Values { double length, rate, tension; };
   Values values(const KinematicsView& kin, double t) const;
+  int numChannels() const override { return 3; }
+  std::string channelName(int k) const override { return k == 0 ? "length" : k == 1 ? "rate" : "tension"; }
+  std::string channelUnit(int k) const override { return k == 0 ? "m" : k == 1 ? "m/s" : "N"; }
+  double channelValue(const KinematicsView& kin, double t, int k) const override {
+    const Values v = values(kin, t);
+    return k == 0 ? v.length : k == 1 ? v.rate : v.tension;
+  }
 
  private:
   SpringDamperParameters p_;

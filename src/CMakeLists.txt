@@ -31,6 +31,7 @@ add_library(odyn
   powertrain/LumpedVehicle.cpp
   powertrain/DriverAndEngine.cpp
   powertrain/ClutchAndCvt.cpp
+  powertrain/WheelDrive.cpp
   io/CsvWriter.cpp
   io/ResultWriter.cpp
 )

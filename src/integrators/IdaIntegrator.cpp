@@ -101,6 +101,12 @@ class Dae {
 
   // F(t, y, yp).
   void residual(double t, const double* y, const double* yp, double* F) {
+    if (nq_ > 0) {
+      // Body kinematics first: coupling rows of the powertrain read them.
+      qv_ = Eigen::Map<const Vec>(y, nq_);
+      vv_ = Eigen::Map<const Vec>(y + nq_, nv_);
+      updateKinematics(sys_.model(), qv_, vv_, sys_.workspace());
+    }
     if (nz_ > 0) powertrainResidual(t, y, yp, F);
     if (nq_ == 0) return;
     const Eigen::Map<const Vec> q(y, nq_), v(y + nq_, nv_), lam(y + nq_ + nv_, nc_);
@@ -125,6 +131,12 @@ class Dae {
     Fv -= ws.Q;
     tmpv_ = Fv;
     addJacobianTransposeTimes(m, ws, Vec(lam), tmpv_);
+    if (nz_ > 0 && sys_.coupled()) {
+      // Coupling rows' reactions R_q^T lambda_pt on the bodies (eq. 9).
+      for (std::size_t a = 0; a < ptRows_.size(); ++a)
+        if (lin_.coupled[static_cast<std::size_t>(ptRows_[a])])
+          tmpv_ += lin_.RQ.row(ptRows_[a]).transpose() * y[oz_ + nz_ + static_cast<int>(a)];
+    }
     Fv = tmpv_;
     if (ggl()) {
       const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
@@ -486,8 +498,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
 
   // Consistent y, yp at the current state (assembled, rows selected): eq. 7 gives vdot, lambda.
   auto consistent = [&]() {
-    Vec vdot, lambda, qdot;
-    sys.accelerations(state.t, state.q, state.v, vdot, lambda);
+    Vec vdot, lambda, qdot, zdot0, lamPt0;
+    if (dae.nz() > 0) sys.projectPowertrain(state.t, state.q, state.v, state.z);
+    sys.rates(state.t, state.q, state.v, state.z, vdot, lambda, zdot0, lamPt0);
     sys.qdotFromV(state.q, state.v, qdot);
     double* y = N_VGetArrayPointer(s.yy);
     double* yp = N_VGetArrayPointer(s.yp);
@@ -499,12 +512,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     Eigen::Map<Vec>(yp, dae.nq()) = qdot;
     Eigen::Map<Vec>(yp + dae.nq(), dae.nv()) = vdot;
     if (dae.nz() > 0) {
-      sys.projectPowertrain(state.t, state.z);
-      Vec zdot, lamPt;
-      sys.powertrainRates(state.t, state.z, zdot, lamPt);
       Eigen::Map<Vec>(y + dae.zOffset(), dae.nz()) = state.z;
-      Eigen::Map<Vec>(yp + dae.zOffset(), dae.nz()) = zdot;
-      for (std::size_t a = 0; a < dae.ptRows().size(); ++a) y[dae.zOffset() + dae.nz() + static_cast<int>(a)] = lamPt[dae.ptRows()[a]];
+      Eigen::Map<Vec>(yp + dae.zOffset(), dae.nz()) = zdot0;
+      for (std::size_t a = 0; a < dae.ptRows().size(); ++a) y[dae.zOffset() + dae.nz() + static_cast<int>(a)] = lamPt0[dae.ptRows()[a]];
     }
   };
 
@@ -562,7 +572,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     if (std::isfinite(opt_.maxStep)) check(IDASetMaxStep(s.mem, opt_.maxStep), "IDASetMaxStep");
     if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
     check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
-    if (la_ == LinearAlgebra::Dense) {
+    // The structural pattern does not yet cover rows coupling the powertrain with the bodies:
+    // such models use the dense iteration matrix (docs/integrators.md).
+    if (la_ == LinearAlgebra::Dense || sys.coupled()) {
       s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
       s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");

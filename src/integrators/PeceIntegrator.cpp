@@ -150,11 +150,8 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     z = y.tail(nz);
     try {
       sys.vFromQdot(q, qd, v);
-      if (nq > 0) sys.accelerations(t, q, v, vdot, lambda);
-      if (nz > 0) {
-        sys.projectPowertrain(t, z);
-        sys.powertrainRates(t, z, zdot, lambdaPt);
-      }
+      if (nz > 0) sys.projectPowertrain(t, q, v, z);
+      sys.rates(t, q, v, z, vdot, lambda, zdot, lambdaPt);
     } catch (const AnalysisError&) {
       return false;
     }
@@ -177,7 +174,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     sys.selectIndependentRows(state.t, state.q);
     part.choose(state.t, state.q);
     stepper.setErrorMask(part.errorMask(nz));
-    if (nz > 0) sys.projectPowertrain(state.t, state.z);
+    if (nz > 0) sys.projectPowertrain(state.t, state.q, state.v, state.z);
     y.head(nq) = state.q;
     Vec qd0;
     sys.qdotFromV(state.q, state.v, qd0);
@@ -197,7 +194,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     sys.vFromQdot(q, qd, s.v);
     s.modes = state.modes;
     s.z = yy.tail(nz);
-    if (nz > 0) sys.projectPowertrain(t, s.z);
+    if (nz > 0) sys.projectPowertrain(t, s.q, s.v, s.z);
     return true;
   };
   auto track = [&](const State& s) {

@@ -44,9 +44,9 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
   row_.push_back(s.t);
   const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
   // Accelerations and multipliers at the output point (eq. 7 with the active rows).
-  Vec lamActive;
+  Vec lamActive, zdot, lamPt;
   sys.setModes(s.modes);
-  sys.accelerations(s.t, s.q, s.v, vdot_, lamActive);
+  sys.rates(s.t, s.q, s.v, s.z, vdot_, lamActive, zdot, lamPt);
   const Workspace& ws = sys.workspace();
   lambda_ = Vec::Zero(model_.numEquations());
   for (int r = 0; r < model_.numEquations(); ++r)
@@ -68,10 +68,7 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
       for (int k = 0; k < f->numChannels(); ++k) row_.push_back(f->channelValue(kin, s.t, k));
   }
   if (model_.numPowertrainStates() > 0) {
-    Vec zdot, lam;
-    sys.setModes(s.modes);
-    sys.powertrainRates(s.t, s.z, zdot, lam);
-    const PowertrainContext ctx = sys.powertrain().context(s.t, s.z, s.modes, &lam, &zdot, nullptr);
+    const PowertrainContext ctx = sys.powertrain().context(s.t, s.z, s.modes, &lamPt, &zdot, nullptr);
     for (const auto& e : model_.powertrain()) {
       for (int k = 0; k < e->numStates(); ++k) row_.push_back(s.z[e->stateIndex(k)]);
       for (int k = 0; k < e->numChannels(); ++k) row_.push_back(e->channelValue(ctx, k));

@@ -19,7 +19,96 @@ Eigen::Matrix<double, 3, 4> Gmat(const Quat& p) {
 }  // namespace
 
 DynamicSystem::DynamicSystem(const Model& model, LinearAlgebra linearAlgebra)
-    : model_(model), ws_(model), pt_(model), solver_(makeAugmentedSolver(linearAlgebra)) {}
+    : model_(model), ws_(model), pt_(model), solver_(makeAugmentedSolver(linearAlgebra)) {
+  kinView_ = std::make_unique<KinematicsView>(ws_.kin, ws_.modes);
+  pt_.setBodies(nv() > 0 ? kinView_.get() : nullptr, nv());
+}
+
+void DynamicSystem::projectPowertrain(double t, const Vec& q, const Vec& v, Vec& z) {
+  if (nv() > 0) updateKinematics(model_, q, v, ws_);
+  pt_.project(t, z, ws_.modes, nullptr);
+}
+
+void DynamicSystem::addCouplingReactions(const Vec& lambdaPt, Vec& out) const {
+  for (int r = 0; r < static_cast<int>(lin_.coupled.size()); ++r)
+    if (lin_.active[static_cast<std::size_t>(r)] && lin_.coupled[static_cast<std::size_t>(r)])
+      out += lin_.RQ.row(r).transpose() * lambdaPt[r];
+}
+
+void DynamicSystem::rates(double t, const Vec& q, const Vec& v, const Vec& z, Vec& vdot, Vec& lambda, Vec& zdot,
+                          Vec& lambdaPt) {
+  if (!coupled()) {
+    if (nv() > 0) accelerations(t, q, v, vdot, lambda);
+    else { vdot.resize(0); lambda.resize(0); }
+    if (nz() > 0) powertrainRates(t, z, zdot, lambdaPt);
+    else { zdot.resize(0); lambdaPt.resize(0); }
+    return;
+  }
+  // Base solutions: eq. 7 with the applied loads, eq. 8 with its internal rows.
+  accelerations(t, q, v, vdot, lambda);  // leaves the kinematics of (q, v) in ws_ and K_mb factored
+  pt_.linearize(t, z, ws_.modes, nullptr, lin_);
+  const Vec& J = pt_.inertia();
+  const auto& sp = pt_.speedStates();
+  const int ns = static_cast<int>(sp.size()), nr = pt_.nRows();
+  std::vector<int> internal, coupling;
+  for (int r = 0; r < nr; ++r)
+    if (lin_.active[static_cast<std::size_t>(r)]) (lin_.coupled[static_cast<std::size_t>(r)] ? coupling : internal).push_back(r);
+  const int ni = static_cast<int>(internal.size()), nc = static_cast<int>(coupling.size());
+  Mat K = Mat::Zero(ns + ni, ns + ni);
+  Vec b(ns + ni);
+  for (int i = 0; i < ns; ++i) {
+    K(i, i) = J[sp[static_cast<std::size_t>(i)]];
+    b[i] = lin_.f[sp[static_cast<std::size_t>(i)]];
+  }
+  for (int a = 0; a < ni; ++a)
+    for (int i = 0; i < ns; ++i) {
+      K(ns + a, i) = lin_.Psi(internal[static_cast<std::size_t>(a)], sp[static_cast<std::size_t>(i)]);
+      K(i, ns + a) = lin_.R(internal[static_cast<std::size_t>(a)], sp[static_cast<std::size_t>(i)]);
+    }
+  for (int a = 0; a < ni; ++a) b[ns + a] = lin_.gamma[internal[static_cast<std::size_t>(a)]];
+  Eigen::PartialPivLU<Mat> lu(K);
+  Vec y0 = lu.solve(b);
+  // Influence of each coupling multiplier on both systems.
+  Mat Xq(nv() + ws_.numActive, nc), Xz(ns + ni, nc);
+  for (int c = 0; c < nc; ++c) {
+    const int r = coupling[static_cast<std::size_t>(c)];
+    Vec rq = Vec::Zero(nv() + ws_.numActive);
+    rq.head(nv()) = lin_.RQ.row(r).transpose();
+    solver_->solve(rq);
+    Xq.col(c) = rq;
+    Vec rz = Vec::Zero(ns + ni);
+    for (int i = 0; i < ns; ++i) rz[i] = lin_.R(r, sp[static_cast<std::size_t>(i)]);
+    Xz.col(c) = lu.solve(rz);
+  }
+  Mat A(nc, nc);
+  Vec rhs(nc);
+  for (int a = 0; a < nc; ++a) {
+    const int r = coupling[static_cast<std::size_t>(a)];
+    double base = lin_.PsiQ.row(r).dot(vdot) - lin_.gamma[r];
+    for (int i = 0; i < ns; ++i) base += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * y0[i];
+    rhs[a] = base;
+    for (int c = 0; c < nc; ++c) {
+      double v1 = lin_.PsiQ.row(r).dot(Xq.col(c).head(nv()));
+      for (int i = 0; i < ns; ++i) v1 += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * Xz(i, c);
+      A(a, c) = v1;
+    }
+  }
+  const Vec lc = Eigen::PartialPivLU<Mat>(A).solve(rhs);
+  vdot -= Xq.topRows(nv()) * lc;
+  lambda -= Xq.bottomRows(ws_.numActive) * lc;
+  const Vec y = y0 - Xz * lc;
+  zdot.resize(nz());
+  lambdaPt.setZero(nr);
+  for (int k = 0; k < nz(); ++k)
+    if (!(J[k] > 0)) zdot[k] = lin_.f[k];
+  for (int i = 0; i < ns; ++i) zdot[sp[static_cast<std::size_t>(i)]] = y[i];
+  for (int a = 0; a < ni; ++a) lambdaPt[internal[static_cast<std::size_t>(a)]] = y[ns + a];
+  for (int c = 0; c < nc; ++c) lambdaPt[coupling[static_cast<std::size_t>(c)]] = lc[c];
+  const PowertrainContext solved = pt_.context(t, z, ws_.modes, &lambdaPt, &zdot, nullptr);
+  for (const auto& e : model_.powertrain())
+    for (int k = 0; k < e->numStates(); ++k)
+      if (e->isQuadrature(k)) zdot[e->stateIndex(k)] = e->quadratureRate(solved, k);
+}
 
 DynamicSystem::~DynamicSystem() = default;
 
@@ -34,27 +123,27 @@ class DynamicSystem::ElementEvent final : public EventFunction {
   ElementEvent(DynamicSystem& sys, const PowertrainElement& e, int k) : sys_(sys), e_(e), k_(k) {}
   std::string name() const override { return e_.name() + "#" + std::to_string(k_); }
   double value(const State& s, const DynamicSystem&) const override {
-    Vec zdot, lambda;
-    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    Vec vdot, lmb, zdot, lambda;
+    sys_.rates(s.t, s.q, s.v, s.z, vdot, lmb, zdot, lambda);
     const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &lambda, &zdot, nullptr);
     return e_.switchingFunction(ctx, k_);
   }
   bool handle(State& s) override {
-    Vec zdot, lambda;
-    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    Vec vdot, lmb, zdot, lambda;
+    sys_.rates(s.t, s.q, s.v, s.z, vdot, lmb, zdot, lambda);
     const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &lambda, &zdot, nullptr);
     std::vector<int> modes = s.modes;
     e_.handleEvent(ctx, k_, modes);
     // Let every element check the new modes against the system solved with them.
     sys_.setModes(modes);
-    sys_.projectPowertrain(s.t, s.z);
-    sys_.powertrainRates(s.t, s.z, zdot, lambda);
+    sys_.projectPowertrain(s.t, s.q, s.v, s.z);
+    sys_.rates(s.t, s.q, s.v, s.z, vdot, lmb, zdot, lambda);
     const PowertrainContext after = sys_.pt_.context(s.t, s.z, modes, &lambda, &zdot, nullptr);
     std::vector<int> checked = modes;
     for (const auto& e : sys_.model().powertrain()) e->validateModes(after, checked);
     if (checked != modes) {
       sys_.setModes(checked);
-      sys_.projectPowertrain(s.t, s.z);
+      sys_.projectPowertrain(s.t, s.q, s.v, s.z);
     }
     const bool changed = checked != s.modes;
     s.modes = checked;

@@ -17,6 +17,12 @@ class Writer final : public PowertrainRowWriter {
   }
   void gamma(int row, double value) override { l_.gamma[off_ + row] = value; }
   void value(int row, double g) override { l_.g[off_ + row] = g; }
+  void bodyCoefficient(int row, const Body& body, const Row6& psi, const Row6& reaction) override {
+    if (body.isGround()) return;
+    l_.PsiQ.block<1, 6>(off_ + row, body.velocityOffset()) += psi;
+    l_.RQ.block<1, 6>(off_ + row, body.velocityOffset()) += reaction;
+    l_.coupled[static_cast<std::size_t>(off_ + row)] = 1;
+  }
 
  private:
   PowertrainAssembly::Linearization& l_;
@@ -32,6 +38,7 @@ PowertrainAssembly::PowertrainAssembly(const Model& model)
     for (int k = 0; k < e->numStates(); ++k) inertia_[e->stateIndex(k)] = e->stateInertia(k);
   for (int k = 0; k < nz_; ++k)
     if (inertia_[k] > 0) speedStates_.push_back(k);
+  for (const auto& e : model.powertrain()) hasCoupling_ = hasCoupling_ || e->couplesBodies();
 }
 
 PowertrainContext PowertrainAssembly::context(double t, const Vec& z, const std::vector<int>& modes,
@@ -43,6 +50,7 @@ PowertrainContext PowertrainAssembly::context(double t, const Vec& z, const std:
   c.lambda = lambda;
   c.zdot = zdot;
   c.external = external;
+  c.bodies = bodies_;
   return c;
 }
 
@@ -54,6 +62,9 @@ void PowertrainAssembly::linearize(double t, const Vec& z, const std::vector<int
   l.Psi.setZero(nRows_, nz_);
   l.R.setZero(nRows_, nz_);
   l.active.assign(static_cast<std::size_t>(nRows_), 0);
+  l.coupled.assign(static_cast<std::size_t>(nRows_), 0);
+  l.PsiQ.setZero(nRows_, nv_);
+  l.RQ.setZero(nRows_, nv_);
   const PowertrainContext ctx = context(t, z, modes, nullptr, nullptr, external);
   RateAccumulator acc(l.f);
   for (const auto& e : model_.powertrain()) {
@@ -68,6 +79,9 @@ void PowertrainAssembly::linearize(double t, const Vec& z, const std::vector<int
 void PowertrainAssembly::solve(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Vec& zdot,
                                Vec& lambda) {
   linearize(t, z, modes, external, lin_);
+  for (int r = 0; r < nRows_; ++r)
+    if (lin_.active[static_cast<std::size_t>(r)] && lin_.coupled[static_cast<std::size_t>(r)])
+      throw AnalysisError("powertrain rows coupled with bodies must be solved with the bodies (DynamicSystem::rates)");
   zdot.resize(nz_);
   lambda.setZero(nRows_);
   // First-order states: their rate is f.

@@ -14,6 +14,7 @@
 
 #include "odyn/core/PObject.h"
 #include "odyn/core/Types.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -30,6 +31,8 @@ struct PowertrainContext {
   const Vec* zdot = nullptr;     ///< state rates of the last solve (may be null)
   /// Multibody-supplied quantities for coupled models (wheel spin rates etc.), by slot.
   const Vec* external = nullptr;
+  /// The bodies' kinematics, in a model with bodies (null otherwise).
+  const KinematicsView* bodies = nullptr;
 
   double state(int index) const { return (*z)[index]; }
   int mode(int slot) const { return (*modes)[static_cast<std::size_t>(slot)]; }
@@ -57,6 +60,10 @@ class PowertrainRowWriter {
   virtual void gamma(int row, double value) = 0;
   /// The row's position-level value g (Psi z = 0 in rate form; its drift is projected out).
   virtual void value(int row, double g) = 0;
+  /// Coefficients of a body's velocities (rdot, omega') in the row: psi in the kinematic
+  /// row, reaction in the body's equations of motion. Such a row couples the powertrain with
+  /// the multibody system (eq. 9).
+  virtual void bodyCoefficient(int row, const Body& body, const Row6& psi, const Row6& reaction) = 0;
 
  protected:
   ~PowertrainRowWriter() = default;
@@ -91,6 +98,9 @@ class PowertrainElement : public PObject {
   virtual void writeRows(const PowertrainContext& /*ctx*/, PowertrainRowWriter& /*w*/) const {}
   /// Global index of local row k.
   int rowIndex(int k) const { return rowOffset_ + k; }
+
+  /// Whether the element's rows involve body velocities (a final drive tied to wheels).
+  virtual bool couplesBodies() const { return false; }
 
   // ---- Events ---------------------------------------------------------------------------
   /// Switching functions; an event is a sign change. Evaluated with the multipliers of the

@@ -39,10 +39,22 @@ class DynamicSystem {
   /// Powertrain states (eq. 8), after the multibody coordinates in the integrators' vectors.
   int nz() const { return pt_.nz(); }
   PowertrainAssembly& powertrain() { return pt_; }
-  /// zdot and the powertrain multipliers (by global row) at (t, z) with the current modes.
+  /// zdot and the powertrain multipliers (by global row) at (t, z) with the current modes
+  /// (a model without rows coupled to bodies).
   void powertrainRates(double t, const Vec& z, Vec& zdot, Vec& lambda);
-  /// Removes the drift of the active powertrain rows from the speed states.
+  /// Removes the drift of the active powertrain rows from the speed states (rows coupled to
+  /// bodies read the bodies' kinematics last evaluated).
   void projectPowertrain(double t, Vec& z);
+  /// Same, at the bodies' state (q, v).
+  void projectPowertrain(double t, const Vec& q, const Vec& v, Vec& z);
+
+  /// Everything at once, eq. 9: body accelerations and active multipliers, powertrain rates
+  /// and multipliers (by global row). Rows that tie powertrain speeds to body velocities are
+  /// solved by block elimination over the factorizations of eq. 7 and eq. 8.
+  void rates(double t, const Vec& q, const Vec& v, const Vec& z, Vec& vdot, Vec& lambda, Vec& zdot, Vec& lambdaPt);
+  bool coupled() const { return pt_.hasCouplingRows() && nv() > 0; }
+  /// The coupling rows' reaction on the bodies, R_q^T lambda_pt (nv entries), from the last rates() or linearization.
+  void addCouplingReactions(const Vec& lambdaPt, Vec& out) const;
 
   /// One switching function of a powertrain element, as an integrator event.
   class ElementEvent;
@@ -88,6 +100,8 @@ class DynamicSystem {
   const Model& model_;
   Workspace ws_;
   PowertrainAssembly pt_;
+  std::unique_ptr<KinematicsView> kinView_;
+  PowertrainAssembly::Linearization lin_;
   std::vector<std::unique_ptr<EventFunction>> elementEvents_;
   std::unique_ptr<AugmentedSolver> solver_;
   Vec rhs_, Jv_;

@@ -29,17 +29,28 @@ class PowertrainAssembly {
   /// (inactive rows have zero coefficients and are flagged).
   struct Linearization {
     Vec f, gamma, g;
-    Mat Psi, R;
-    std::vector<char> active;
+    Mat Psi, R;        ///< over the powertrain states
+    Mat PsiQ, RQ;      ///< over the body velocities (coupling rows only)
+    std::vector<char> active, coupled;
   };
+  /// The body kinematics coupling rows read (set by DynamicSystem; nv velocities).
+  void setBodies(const KinematicsView* bodies, int nv) { bodies_ = bodies; nv_ = nv; }
+  /// Whether any row may couple with the bodies (then solve() is not enough: DynamicSystem
+  /// solves eq. 9 as a whole).
+  bool hasCouplingRows() const { return hasCoupling_; }
   void linearize(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Linearization& out);
 
+  /// The speed states (inertia > 0), in order.
+  const std::vector<int>& speedStates() const { return speedStates_; }
   /// Context for element queries (switching functions, channels).
   PowertrainContext context(double t, const Vec& z, const std::vector<int>& modes, const Vec* lambda,
                             const Vec* zdot, const Vec* external) const;
 
  private:
   const Model& model_;
+  const KinematicsView* bodies_ = nullptr;
+  int nv_ = 0;
+  bool hasCoupling_ = false;
   int nz_ = 0, nRows_ = 0;
   Vec inertia_;
   std::vector<int> speedStates_;  // indices of states with inertia

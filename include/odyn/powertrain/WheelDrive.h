@@ -1,0 +1,57 @@
+#pragma once
+// The monolithic coupling of the paper's eq. 9 (powertrain.md section 4, coupling b): a final
+// drive with open differential whose output is the driven wheels' spin, a body velocity:
+//   w_s - (i_f / 2) (phi'_L + phi'_R) = 0,   phi' = h . (omega_wheel - omega_carrier),
+// h the wheel's spin axis (its hub marker's z axis). The multiplier is the final-drive input
+// torque; each wheel receives eta^s i_f / 2 of it about h and the reaction body (the chassis
+// for inboard half-shafts, by default the carrier) the opposite of i_f / 2 of it. The
+// driveline inertia behind the differential is then carried exactly.
+#include "odyn/multibody/Marker.h"
+#include "odyn/powertrain/Driveline.h"
+
+namespace odyn {
+
+struct DrivenWheel {
+  MarkerRef hub;          ///< on the wheel; z axis = spin axis
+  MarkerRef carrier;      ///< on the body the wheel spins relative to (spindle, or chassis)
+  std::string reaction;   ///< body taking the drive reaction ("" = the carrier's body)
+};
+
+class WheelFinalDrive final : public PowertrainElement {
+ public:
+  WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
+                  double ratio = 3.611, double efficiency = 0.97);
+  std::string_view kind() const override { return "wheel_final_drive"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  bool couplesBodies() const override { return true; }
+  int numRows() const override { return 1; }
+  void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
+  int numModes() const override { return 1; }
+  int numSwitchingFunctions() const override { return 1; }
+  double switchingFunction(const PowertrainContext& ctx, int) const override;
+  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
+  int numStates() const override { return 1; }
+  std::string stateName(int) const override { return "loss"; }
+  std::string stateUnit(int) const override { return "J"; }
+  bool isQuadrature(int) const override { return true; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override;
+  int numChannels() const override { return 2; }
+  std::string channelName(int k) const override { return k == 0 ? "input_torque" : "mean_wheel_spin"; }
+  std::string channelUnit(int k) const override { return k == 0 ? "N m" : "rad/s"; }
+  double channelValue(const PowertrainContext& ctx, int k) const override;
+  /// phi' of wheel k (0 left, 1 right) at the context's body kinematics.
+  double wheelSpin(const PowertrainContext& ctx, int k) const;
+
+ private:
+  double eta(const PowertrainContext& ctx) const;
+  std::string inName_, inPort_;
+  DrivenWheel w_[2];
+  double ratio_, eta_;
+  int in_ = -1;
+  const Marker* hub_[2] = {nullptr, nullptr};
+  const Marker* carrier_[2] = {nullptr, nullptr};
+  const Body* reaction_[2] = {nullptr, nullptr};
+};
+
+}  // namespace odyn

@@ -1,0 +1,90 @@
+// Eq. 9: powertrain rows tied to body velocities, solved in one system. A shaft (J_s) driven
+// by a constant torque T is tied through a final drive (ratio n, efficiency e) to two wheel
+// bodies spinning on revolutes (J_w each about the axle):
+//   J_s w_s' = T - lambda,  J_w phi'' = e (n/2) lambda,  w_s = n phi'
+//   => phi'' = e n T / (2 J_w + e n^2 J_s),  lambda = T - J_s n phi''.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/multibody/constraints/Joints.h"
+#include "odyn/powertrain/WheelDrive.h"
+
+using namespace odyn;
+
+namespace {
+struct Recorder final : OutputSink {
+  std::vector<State> states;
+  std::vector<double> torque;
+  const WheelFinalDrive* fd = nullptr;
+  void output(const State& s, DynamicSystem& sys) override {
+    states.push_back(s);
+    Vec vdot, lam, zdot, lamPt;
+    sys.rates(s.t, s.q, s.v, s.z, vdot, lam, zdot, lamPt);
+    torque.push_back(lamPt[fd->rowIndex(0)]);
+  }
+};
+
+std::unique_ptr<Model> drivenWheels(double e, const WheelFinalDrive** fd) {
+  auto m = std::make_unique<Model>();
+  const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitX());
+  for (int k = 0; k < 2; ++k) {
+    BodyProperties p;
+    p.mass = 19.2;
+    p.inertia = Vec3(0.517, 0.91, 0.517).asDiagonal();
+    p.position = Vec3(0, k == 0 ? 0.73 : -0.73, 0.32);
+    const std::string n = k == 0 ? "left" : "right";
+    m->addBody(n, p).addMarker("hub", Vec3::Zero(), axisY);
+    m->ground().addMarker(n, p.position, axisY);
+    m->add<RevoluteJoint>("axle_" + n, MarkerRef{"ground", n}, MarkerRef{n, "hub"});
+  }
+  m->add<Shaft>("shaft", 0.3);
+  m->add<TorqueSource>("motor", "shaft", constant(40.0));
+  *fd = &m->add<WheelFinalDrive>("final_drive", "shaft", "", DrivenWheel{{"left", "hub"}, {"ground", "left"}, ""},
+                                 DrivenWheel{{"right", "hub"}, {"ground", "right"}, ""}, 3.611, e);
+  m->finalize();
+  return m;
+}
+}  // namespace
+
+class Coupling : public ::testing::TestWithParam<int> {};
+
+TEST_P(Coupling, FinalDriveTiedToWheelBodiesMatchesClosedForm) {
+  for (double e : {1.0, 0.97}) {
+    const WheelFinalDrive* fd = nullptr;
+    auto m = drivenWheels(e, &fd);
+    DynamicSystem sys(*m, LinearAlgebra::Sparse);
+    ASSERT_TRUE(sys.coupled());
+    State s = m->initialState();
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-10;
+    std::unique_ptr<Integrator> integ;
+    if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
+    else integ = std::make_unique<IdaIntegrator>(o);
+    Recorder rec;
+    rec.fd = fd;
+    const RunResult r = integ->run(sys, s, 2.0, 0.1, &rec, {});
+    ASSERT_TRUE(r.completed) << r.message;
+    const double n = 3.611, T = 40.0, Js = 0.3, Jw = 0.91;
+    const double acc = e * n * T / (2 * Jw + e * n * n * Js);
+    const int iw = m->findBody("left")->velocityOffset() + 4;  // omega'_y of the left wheel
+    const int is = findPowertrainElement(*m, "shaft")->stateIndex(0);
+    for (std::size_t k = 0; k < rec.states.size(); ++k) {
+      const State& x = rec.states[k];
+      EXPECT_NEAR(x.v[iw], acc * x.t, 1e-8 * std::max(1.0, acc * x.t)) << "e " << e << " t " << x.t;
+      EXPECT_NEAR(x.z[is], n * acc * x.t, 1e-7 * std::max(1.0, acc * x.t)) << x.t;  // shaft speed
+      EXPECT_NEAR(rec.torque[k], T - Js * n * acc, 1e-8) << x.t;
+    }
+    // The tie holds: w_s = (n/2)(phi'_L + phi'_R).
+    const State& last = rec.states.back();
+    const int ir = m->findBody("right")->velocityOffset() + 4;
+    EXPECT_NEAR(last.z[is], 0.5 * n * (last.v[iw] + last.v[ir]), 1e-9);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, Coupling, ::testing::Values(0, 1), [](const ::testing::TestParamInfo<int>& i) {
+  return std::string(i.param == 0 ? "pece" : "ida");
+});

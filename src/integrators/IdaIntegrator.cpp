@@ -519,8 +519,13 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   };
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
+  double restartStep = 0.0;
   auto setup = [&]() {
     if (s.mem) {
+      // Restart at the step size IDA had reached: from a tiny first step the index-2
+      // iteration matrix is ill conditioned (cj ~ 1/h).
+      sunrealtype h = 0;
+      if (IDAGetLastStep(s.mem, &h) == IDA_SUCCESS && h > 0) restartStep = 0.1 * h;
       collect();
       accSteps = st.steps; accRes = st.functionEvaluations; accJac = st.jacobianEvaluations;
       accSetups = st.factorizations; accFails = st.rejectedSteps;
@@ -570,7 +575,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     check(IDASetSuppressAlg(s.mem, SUNTRUE), "IDASetSuppressAlg");
     check(IDASetMaxNumSteps(s.mem, opt_.maxSteps), "IDASetMaxNumSteps");
     if (std::isfinite(opt_.maxStep)) check(IDASetMaxStep(s.mem, opt_.maxStep), "IDASetMaxStep");
-    if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
+    if (restartStep > 0) check(IDASetInitStep(s.mem, restartStep), "IDASetInitStep");
+    else if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
     check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
     // The structural pattern does not yet cover rows coupling the powertrain with the bodies:
     // such models use the dense iteration matrix (docs/integrators.md).

@@ -29,6 +29,7 @@
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/powertrain/WheelDrive.h"
 #include "odyn/vehicle/Tire.h"
 
 namespace odyn {
@@ -739,6 +740,16 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           keys({"input", "input_port", "wheels", "ratio", "efficiency"});
           m.add<FinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), r.text(e, "wheels", who),
                             r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
+        } else if (type == "wheel_final_drive") {
+          keys({"input", "input_port", "ratio", "efficiency", "left_hub", "left_carrier", "left_reaction", "right_hub",
+                "right_carrier", "right_reaction"});
+          auto wheel = [&](const char* side) {
+            const std::string s = side;
+            return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
+                               r.text(e, s + "_reaction", who, std::string(""))};
+          };
+          m.add<WheelFinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
+                                 wheel("right"), r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
         } else if (type == "lumped_vehicle") {
           keys({"driver", "mass", "drag_coefficient", "frontal_area", "rolling_resistance", "grade", "tire_radius",
                 "wheel_inertia", "road_mu", "rigid_tire", "initial_speed"});

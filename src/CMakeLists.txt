@@ -27,6 +27,7 @@ add_library(odyn
   vehicle/MagicFormula.cpp
   vehicle/Tire.cpp
   powertrain/PowertrainElement.cpp
+  powertrain/LossyTie.cpp
   powertrain/Driveline.cpp
   powertrain/LumpedVehicle.cpp
   powertrain/DriverAndEngine.cpp

@@ -174,7 +174,7 @@ double RatioController::target(const PowertrainContext& ctx) const {
 
 // ---- Variator ------------------------------------------------------------------------------
 
-Variator::Variator(std::string name, VariatorParameters p) : PowertrainElement(std::move(name)), p_(std::move(p)) {}
+Variator::Variator(std::string name, VariatorParameters p) : LossyTie(std::move(name), p.efficiency), p_(std::move(p)) {}
 
 void Variator::resolveReferences(const Model& model) {
   if (!p_.controller.empty()) controller_ = &require<RatioController>(model, p_.controller, "ratio controller");
@@ -195,10 +195,6 @@ std::string Variator::stateName(int k) const {
   return n[k];
 }
 std::string Variator::stateUnit(int k) const { return k < 2 ? "rad/s" : k == 2 ? "-" : "J"; }
-double Variator::quadratureRate(const PowertrainContext& ctx, int) const {
-  // Power into the belt lambda w_p, out of it eta^s lambda w_p (w_p = i w_s).
-  return ctx.multiplier(rowIndex(0)) * ctx.state(stateIndex(0)) * (1 - efficiencyFactor(ctx));
-}
 double Variator::stateInertia(int k) const { return k == 0 ? p_.primaryInertia : k == 1 ? p_.secondaryInertia : 0.0; }
 void Variator::initialStates(double* z0) const {
   z0[0] = 0.0;
@@ -210,9 +206,6 @@ double Variator::ratioRate(const PowertrainContext& ctx) const {
   const double target = controller_ ? controller_->target(ctx) : p_.fixedTarget;
   return std::clamp((target - ratio(ctx)) / p_.timeConstant, -p_.maxRatioRate, p_.maxRatioRate);
 }
-double Variator::efficiencyFactor(const PowertrainContext& ctx) const {
-  return ctx.mode(modeOffset()) == 0 ? p_.efficiency : 1.0 / p_.efficiency;
-}
 void Variator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const { f.add(stateIndex(2), ratioRate(ctx)); }
 
 void Variator::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
@@ -221,14 +214,6 @@ void Variator::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) c
   w.coefficient(0, stateIndex(1), -i, -efficiencyFactor(ctx) * i);
   w.gamma(0, ratioRate(ctx) * ws);  // d/dt(w_p - i w_s) = 0 keeps the term i' w_s
   w.value(0, ctx.state(stateIndex(0)) - i * ws);
-}
-double Variator::switchingFunction(const PowertrainContext& ctx, int) const {
-  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(stateIndex(0));
-  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
-}
-std::string Variator::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
-  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
-  return "belt power flow reversed";
 }
 std::string Variator::channelName(int k) const {
   static const char* const n[] = {"belt_torque", "ratio_rate", "loss_power"};
@@ -243,7 +228,7 @@ double Variator::channelValue(const PowertrainContext& ctx, int k) const {
   switch (k) {
     case 0: return lam;
     case 1: return ratioRate(ctx);
-    default: return lam * ratio(ctx) * secondarySpeed(ctx) * (1 - efficiencyFactor(ctx));
+    default: return lossPower(ctx);
   }
 }
 
@@ -251,8 +236,8 @@ double Variator::channelValue(const PowertrainContext& ctx, int k) const {
 
 FinalDrive::FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels, double ratio,
                        double efficiency)
-    : PowertrainElement(std::move(name)), inName_(std::move(input)), inPort_(std::move(inputPort)),
-      wheelName_(std::move(wheels)), ratio_(ratio), eta_(efficiency) {}
+    : LossyTie(std::move(name), efficiency), inName_(std::move(input)), inPort_(std::move(inputPort)),
+      wheelName_(std::move(wheels)), ratio_(ratio) {}
 
 void FinalDrive::resolveReferences(const Model& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
@@ -260,27 +245,13 @@ void FinalDrive::resolveReferences(const Model& model) {
 }
 void FinalDrive::initialize() {
   if (!(ratio_ > 0)) fail("ratio must be positive, got " + std::to_string(ratio_));
-  if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
-}
-double FinalDrive::quadratureRate(const PowertrainContext& ctx, int) const {
-  return ctx.multiplier(rowIndex(0)) * ctx.state(in_) * (1 - efficiencyFactor(ctx));
-}
-double FinalDrive::efficiencyFactor(const PowertrainContext& ctx) const {
-  return ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+  checkEfficiency();
 }
 void FinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
   w.coefficient(0, in_, 1.0, 1.0);
   w.coefficient(0, wheel_, -ratio_, -efficiencyFactor(ctx) * ratio_);
   w.gamma(0, 0.0);
   w.value(0, ctx.state(in_) - ratio_ * ctx.state(wheel_));
-}
-double FinalDrive::switchingFunction(const PowertrainContext& ctx, int) const {
-  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(in_);
-  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
-}
-std::string FinalDrive::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
-  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
-  return "final-drive power flow reversed";
 }
 double FinalDrive::channelValue(const PowertrainContext& ctx, int k) const {
   const double lam = ctx.multiplier(rowIndex(0));

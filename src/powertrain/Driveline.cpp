@@ -50,7 +50,7 @@ void TorqueSource::initialize() {
 void TorqueSource::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const { f.add(index_, T_->value(ctx.t)); }
 
 GearTie::GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency)
-    : PowertrainElement(std::move(name)), inName_(std::move(input)), outName_(std::move(output)), ratio_(ratio), eta_(efficiency) {}
+    : LossyTie(std::move(name), efficiency), inName_(std::move(input)), outName_(std::move(output)), ratio_(ratio) {}
 
 void GearTie::resolveReferences(const Model& model) {
   in_ = resolveSpeed(model, *this, inName_, "");
@@ -58,22 +58,14 @@ void GearTie::resolveReferences(const Model& model) {
 }
 void GearTie::initialize() {
   if (!(ratio_ > 0) || !std::isfinite(ratio_)) fail("ratio must be positive, got " + std::to_string(ratio_));
-  if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
+  checkEfficiency();
 }
 void GearTie::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
-  const double eta = ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+  const double eta = efficiencyFactor(ctx);
   w.coefficient(0, in_, 1.0, 1.0);
   w.coefficient(0, out_, -ratio_, -eta * ratio_);
   w.gamma(0, 0.0);
   w.value(0, ctx.state(in_) - ratio_ * ctx.state(out_));
-}
-double GearTie::switchingFunction(const PowertrainContext& ctx, int) const {
-  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(in_);
-  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
-}
-std::string GearTie::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
-  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
-  return "power flow reversed";
 }
 
 }  // namespace odyn

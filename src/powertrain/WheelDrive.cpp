@@ -7,8 +7,8 @@ namespace odyn {
 
 WheelFinalDrive::WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left,
                                  DrivenWheel right, double ratio, double efficiency)
-    : PowertrainElement(std::move(name)), inName_(std::move(input)), inPort_(std::move(inputPort)),
-      w_{std::move(left), std::move(right)}, ratio_(ratio), eta_(efficiency) {}
+    : LossyTie(std::move(name), efficiency), inName_(std::move(input)), inPort_(std::move(inputPort)),
+      w_{std::move(left), std::move(right)}, ratio_(ratio) {}
 
 void WheelFinalDrive::resolveReferences(const Model& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
@@ -27,11 +27,7 @@ void WheelFinalDrive::resolveReferences(const Model& model) {
 
 void WheelFinalDrive::initialize() {
   if (!(ratio_ > 0)) fail("ratio must be positive, got " + std::to_string(ratio_));
-  if (!(eta_ > 0 && eta_ <= 1)) fail("efficiency must be in (0, 1], got " + std::to_string(eta_));
-}
-
-double WheelFinalDrive::eta(const PowertrainContext& ctx) const {
-  return ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
+  checkEfficiency();
 }
 
 double WheelFinalDrive::wheelSpin(const PowertrainContext& ctx, int k) const {
@@ -42,7 +38,7 @@ double WheelFinalDrive::wheelSpin(const PowertrainContext& ctx, int k) const {
 }
 
 void WheelFinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& wr) const {
-  const double half = 0.5 * ratio_, e = eta(ctx);
+  const double half = 0.5 * ratio_, e = efficiencyFactor(ctx);
   wr.coefficient(0, in_, 1.0, 1.0);
   double g = ctx.state(in_), gamma = 0.0;
   for (int k = 0; k < 2; ++k) {
@@ -67,20 +63,6 @@ void WheelFinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWrite
   }
   wr.gamma(0, gamma);
   wr.value(0, g);
-}
-
-double WheelFinalDrive::switchingFunction(const PowertrainContext& ctx, int) const {
-  const double P = ctx.multiplier(rowIndex(0)) * ctx.state(in_);
-  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
-}
-
-std::string WheelFinalDrive::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {
-  modes[static_cast<std::size_t>(modeOffset())] = 1 - ctx.mode(modeOffset());
-  return "final-drive power flow reversed";
-}
-
-double WheelFinalDrive::quadratureRate(const PowertrainContext& ctx, int) const {
-  return ctx.multiplier(rowIndex(0)) * ctx.state(in_) * (1 - eta(ctx));
 }
 
 double WheelFinalDrive::channelValue(const PowertrainContext& ctx, int k) const {

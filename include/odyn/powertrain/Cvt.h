@@ -58,7 +58,7 @@ struct VariatorParameters {
 /// Row (belt): w_p - i w_s = 0 with Psi = [1, -i], R = [1, -eta^s i], gamma = i' w_s (the
 /// rheonomic term of a changing ratio). Mode: power-flow direction s, switched by an event on
 /// the belt power lambda w_p.
-class Variator final : public PowertrainElement, public SpeedSource {
+class Variator final : public LossyTie, public SpeedSource {
  public:
   Variator(std::string name, VariatorParameters p);
   std::string_view kind() const override { return "cvt_variator"; }
@@ -70,14 +70,9 @@ class Variator final : public PowertrainElement, public SpeedSource {
   double stateInertia(int k) const override;
   void initialStates(double* z0) const override;
   bool isQuadrature(int k) const override { return k == 3; }
-  double quadratureRate(const PowertrainContext& ctx, int) const override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
-  int numModes() const override { return 1; }
-  int numSwitchingFunctions() const override { return 1; }
-  double switchingFunction(const PowertrainContext& ctx, int) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
   int speedIndex(const std::string& port) const override { return port == "secondary" ? stateIndex(1) : stateIndex(0); }
   int numChannels() const override { return 3; }
   std::string channelName(int k) const override;
@@ -87,7 +82,9 @@ class Variator final : public PowertrainElement, public SpeedSource {
   double ratio(const PowertrainContext& ctx) const { return ctx.state(stateIndex(2)); }
   double ratioRate(const PowertrainContext& ctx) const;
   double secondarySpeed(const PowertrainContext& ctx) const { return ctx.state(stateIndex(1)); }
-  double efficiencyFactor(const PowertrainContext& ctx) const;
+
+ protected:
+  int inputState() const override { return stateIndex(0); }
 
  private:
   VariatorParameters p_;
@@ -97,34 +94,27 @@ class Variator final : public PowertrainElement, public SpeedSource {
 /// Final drive with open differential, straight line: w_s - i_f w_wheel = 0, the wheel side
 /// receiving eta_fd^s i_f times the torque. The wheel speed is another element's state
 /// (the lumped vehicle's driven wheels).
-class FinalDrive final : public PowertrainElement {
+class FinalDrive final : public LossyTie {
  public:
   FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels, double ratio = 3.611,
              double efficiency = 0.97);
   std::string_view kind() const override { return "final_drive"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "loss"; }
-  std::string stateUnit(int) const override { return "J"; }
-  bool isQuadrature(int) const override { return true; }
-  double quadratureRate(const PowertrainContext& ctx, int) const override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
-  int numModes() const override { return 1; }
-  int numSwitchingFunctions() const override { return 1; }
-  double switchingFunction(const PowertrainContext& ctx, int) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
   int numChannels() const override { return 2; }
   std::string channelName(int k) const override { return k == 0 ? "input_torque" : "wheel_torque"; }
   std::string channelUnit(int) const override { return "N m"; }
   double channelValue(const PowertrainContext& ctx, int k) const override;
   double ratio() const { return ratio_; }
-  double efficiencyFactor(const PowertrainContext& ctx) const;
+
+ protected:
+  int inputState() const override { return in_; }
 
  private:
   std::string inName_, inPort_, wheelName_;
-  double ratio_, eta_;
+  double ratio_;
   int in_ = -1, wheel_ = -1;
 };
 

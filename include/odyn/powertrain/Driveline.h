@@ -3,6 +3,7 @@
 // efficiency, and a final drive with open differential (straight-line: both driven wheels
 // at one speed).
 #include "odyn/math/TimeFunction.h"
+#include "odyn/powertrain/LossyTie.h"
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {
@@ -69,34 +70,25 @@ class TorqueSource final : public PowertrainElement {
 /// A rigid gear tie w_in - ratio w_out = 0 between two shafts; the output receives
 /// eta * ratio times the tie torque when power flows from input to output (1/eta otherwise,
 /// the flow direction being a mode switched by an event on the transmitted power).
-class GearTie final : public PowertrainElement {
+class GearTie final : public LossyTie {
  public:
   GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency = 1.0);
   std::string_view kind() const override { return "gear"; }
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "loss"; }
-  std::string stateUnit(int) const override { return "J"; }
-  bool isQuadrature(int) const override { return true; }
-  double quadratureRate(const PowertrainContext& ctx, int) const override {
-    const double eta = ctx.mode(modeOffset()) == 0 ? eta_ : 1.0 / eta_;
-    return ctx.multiplier(rowIndex(0)) * ctx.state(in_) * (1 - eta);
-  }
   void resolveReferences(const Model& model) override;
   void initialize() override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
-  int numModes() const override { return 1; }
-  int numSwitchingFunctions() const override { return 1; }
-  double switchingFunction(const PowertrainContext& ctx, int) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
   int numChannels() const override { return 1; }
   std::string channelName(int) const override { return "torque"; }
   std::string channelUnit(int) const override { return "N m"; }
   double channelValue(const PowertrainContext& ctx, int) const override { return ctx.multiplier(rowIndex(0)); }
 
+ protected:
+  int inputState() const override { return in_; }
+
  private:
   std::string inName_, outName_;
-  double ratio_, eta_;
+  double ratio_;
   int in_ = -1, out_ = -1;
 };
 

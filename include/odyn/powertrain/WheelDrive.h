@@ -17,7 +17,7 @@ struct DrivenWheel {
   std::string reaction;   ///< body taking the drive reaction ("" = the carrier's body)
 };
 
-class WheelFinalDrive final : public PowertrainElement {
+class WheelFinalDrive final : public LossyTie {
  public:
   WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
                   double ratio = 3.611, double efficiency = 0.97);
@@ -27,15 +27,6 @@ class WheelFinalDrive final : public PowertrainElement {
   bool couplesBodies() const override { return true; }
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
-  int numModes() const override { return 1; }
-  int numSwitchingFunctions() const override { return 1; }
-  double switchingFunction(const PowertrainContext& ctx, int) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "loss"; }
-  std::string stateUnit(int) const override { return "J"; }
-  bool isQuadrature(int) const override { return true; }
-  double quadratureRate(const PowertrainContext& ctx, int) const override;
   int numChannels() const override { return 2; }
   std::string channelName(int k) const override { return k == 0 ? "input_torque" : "mean_wheel_spin"; }
   std::string channelUnit(int k) const override { return k == 0 ? "N m" : "rad/s"; }
@@ -43,11 +34,13 @@ class WheelFinalDrive final : public PowertrainElement {
   /// phi' of wheel k (0 left, 1 right) at the context's body kinematics.
   double wheelSpin(const PowertrainContext& ctx, int k) const;
 
+ protected:
+  int inputState() const override { return in_; }
+
  private:
-  double eta(const PowertrainContext& ctx) const;
   std::string inName_, inPort_;
   DrivenWheel w_[2];
-  double ratio_, eta_;
+  double ratio_;
   int in_ = -1;
   const Marker* hub_[2] = {nullptr, nullptr};
   const Marker* carrier_[2] = {nullptr, nullptr};

@@ -54,18 +54,9 @@ void DynamicSystem::rates(double t, const Vec& q, const Vec& v, const Vec& z, Ve
   for (int r = 0; r < nr; ++r)
     if (lin_.active[static_cast<std::size_t>(r)]) (lin_.coupled[static_cast<std::size_t>(r)] ? coupling : internal).push_back(r);
   const int ni = static_cast<int>(internal.size()), nc = static_cast<int>(coupling.size());
-  Mat K = Mat::Zero(ns + ni, ns + ni);
-  Vec b(ns + ni);
-  for (int i = 0; i < ns; ++i) {
-    K(i, i) = J[sp[static_cast<std::size_t>(i)]];
-    b[i] = lin_.f[sp[static_cast<std::size_t>(i)]];
-  }
-  for (int a = 0; a < ni; ++a)
-    for (int i = 0; i < ns; ++i) {
-      K(ns + a, i) = lin_.Psi(internal[static_cast<std::size_t>(a)], sp[static_cast<std::size_t>(i)]);
-      K(i, ns + a) = lin_.R(internal[static_cast<std::size_t>(a)], sp[static_cast<std::size_t>(i)]);
-    }
-  for (int a = 0; a < ni; ++a) b[ns + a] = lin_.gamma[internal[static_cast<std::size_t>(a)]];
+  Mat K;
+  Vec b;
+  pt_.speedSystem(lin_, internal, K, b);
   Eigen::PartialPivLU<Mat> lu(K);
   Vec y0 = lu.solve(b);
   // Influence of each coupling multiplier on both systems.

@@ -76,6 +76,25 @@ void PowertrainAssembly::linearize(double t, const Vec& z, const std::vector<int
   }
 }
 
+void PowertrainAssembly::speedSystem(const Linearization& l, const std::vector<int>& rows, Mat& K, Vec& b) const {
+  const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(rows.size());
+  K.setZero(ns + na, ns + na);
+  b.resize(ns + na);
+  for (int i = 0; i < ns; ++i) {
+    K(i, i) = inertia_[speedStates_[static_cast<std::size_t>(i)]];
+    b[i] = l.f[speedStates_[static_cast<std::size_t>(i)]];
+  }
+  for (int a = 0; a < na; ++a) {
+    const int r = rows[static_cast<std::size_t>(a)];
+    for (int i = 0; i < ns; ++i) {
+      const int k = speedStates_[static_cast<std::size_t>(i)];
+      K(ns + a, i) = l.Psi(r, k);
+      K(i, ns + a) = l.R(r, k);
+    }
+    b[ns + a] = l.gamma[r];
+  }
+}
+
 void PowertrainAssembly::solve(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Vec& zdot,
                                Vec& lambda) {
   linearize(t, z, modes, external, lin_);
@@ -91,21 +110,9 @@ void PowertrainAssembly::solve(double t, const Vec& z, const std::vector<int>& m
   for (int r = 0; r < nRows_; ++r)
     if (lin_.active[static_cast<std::size_t>(r)]) rows.push_back(r);
   const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(rows.size());
-  Mat K = Mat::Zero(ns + na, ns + na);
-  Vec b(ns + na);
-  for (int i = 0; i < ns; ++i) {
-    K(i, i) = inertia_[speedStates_[static_cast<std::size_t>(i)]];
-    b[i] = lin_.f[speedStates_[static_cast<std::size_t>(i)]];
-  }
-  for (int a = 0; a < na; ++a) {
-    const int r = rows[static_cast<std::size_t>(a)];
-    for (int i = 0; i < ns; ++i) {
-      const int k = speedStates_[static_cast<std::size_t>(i)];
-      K(ns + a, i) = lin_.Psi(r, k);
-      K(i, ns + a) = lin_.R(r, k);
-    }
-    b[ns + a] = lin_.gamma[r];
-  }
+  Mat K;
+  Vec b;
+  speedSystem(lin_, rows, K, b);
   Eigen::PartialPivLU<Mat> lu(K);
   if (na > 0 && !(lu.rcond() > 1e-14)) {
     std::ostringstream os;

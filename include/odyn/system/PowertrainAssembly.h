@@ -40,6 +40,9 @@ class PowertrainAssembly {
   bool hasCouplingRows() const { return hasCoupling_; }
   void linearize(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Linearization& out);
 
+  /// The inertia-weighted system over the speed states and the given rows of l:
+  /// K = [M_s R^T; Psi 0], b = [f_s; gamma] (speed states first, in speedStates() order).
+  void speedSystem(const Linearization& l, const std::vector<int>& rows, Mat& K, Vec& b) const;
   /// The speed states (inertia > 0), in order.
   const std::vector<int>& speedStates() const { return speedStates_; }
   /// Context for element queries (switching functions, channels).

@@ -1,11 +1,57 @@
 #include "odyn/system/DofAnalysis.h"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <sstream>
 
 #include "odyn/system/Evaluation.h"
 
 namespace odyn {
+
+namespace {
+
+// Greedy Gram-Schmidt over the rows in model order: a row adds rank when what is left of it
+// after removing its projection on the accepted rows is not negligible relative to its own
+// norm (two passes keep the basis orthonormal). With R, the kept rows K satisfy K^T = Q R.
+struct RowBasis {
+  std::vector<int> kept, dependent;
+  Mat Q, R;
+};
+
+RowBasis gramSchmidt(const Mat& J, double tolerance, bool keepR) {
+  const int n = static_cast<int>(J.cols()), m = static_cast<int>(J.rows());
+  RowBasis b;
+  const int cap = std::min(n, m);
+  b.Q.resize(n, cap);
+  if (keepR) b.R = Mat::Zero(cap, cap);
+  Vec c;
+  for (int row = 0; row < m; ++row) {
+    Vec x = J.row(row).transpose();
+    const double norm0 = x.norm();
+    const int r = static_cast<int>(b.kept.size());
+    c = Vec::Zero(r);
+    if (norm0 > 0 && r > 0) {
+      for (int pass = 0; pass < 2; ++pass) {
+        const Vec d = b.Q.leftCols(r).transpose() * x;
+        x -= b.Q.leftCols(r) * d;
+        c += d;
+      }
+    }
+    if (norm0 > 0 && x.norm() > tolerance * norm0 && r < n) {
+      b.Q.col(r) = x / x.norm();
+      if (keepR) {
+        b.R.col(r).head(r) = c;
+        b.R(r, r) = x.norm();
+      }
+      b.kept.push_back(row);
+    } else {
+      b.dependent.push_back(row);
+    }
+  }
+  return b;
+}
+
+}  // namespace
 
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
   DofReport rep;
@@ -15,30 +61,58 @@ DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
   rep.equations = model.numEquations();
   rep.gruebler = rep.velocities - rep.equations;
 
-  // Greedy Gram-Schmidt over the rows in model order: a row is independent when what is
-  // left of it after removing its projection on the accepted rows is not negligible
-  // relative to its own norm. Two passes of orthogonalisation keep the basis orthonormal.
   const Mat J = denseConstraintJacobian(model, ws, false);
-  const int n = rep.velocities, m = rep.equations;
-  Mat basis(n, std::min(n, m));
+  const int m = rep.equations;
+  RowBasis basis = gramSchmidt(J, tolerance, false);
   std::vector<char> keep(static_cast<std::size_t>(m), 0);
-  int r = 0;
-  for (int row = 0; row < m; ++row) {
-    Vec x = J.row(row).transpose();
-    const double norm0 = x.norm();
-    if (norm0 > 0 && r > 0) {
-      for (int pass = 0; pass < 2; ++pass) x -= basis.leftCols(r) * (basis.leftCols(r).transpose() * x);
+  for (int r : basis.kept) keep[static_cast<std::size_t>(r)] = 1;
+  std::vector<int> dropped = basis.dependent;
+  if (!dropped.empty()) {
+    // Which member of a dependent group to drop is chosen from the group's left null vector
+    // n (sum_i n_i J_i = 0), not from the model order: dropping the row with the largest
+    // weight |n_i| |J_i| leaves the best-conditioned set. (In order, the last member can carry
+    // a tiny weight once the body frames have turned slightly, and keeping the others would
+    // make the solve nearly singular.) Several groups: Gaussian elimination with row pivoting
+    // on the weighted null vectors.
+    basis = gramSchmidt(J, tolerance, true);
+    const int r = static_cast<int>(basis.kept.size());
+    std::vector<int> zeroRows, groups;
+    for (int row : basis.dependent) (J.row(row).norm() > 0 ? groups : zeroRows).push_back(row);
+    const int d = static_cast<int>(groups.size());
+    Mat W = Mat::Zero(m, d);
+    const Mat R = basis.R.topLeftCorner(r, r);
+    for (int k = 0; k < d; ++k) {
+      const Vec x = J.row(groups[static_cast<std::size_t>(k)]).transpose();
+      const Vec a = R.triangularView<Eigen::Upper>().solve(Vec(basis.Q.leftCols(r).transpose() * x));
+      for (int i = 0; i < r; ++i) W(basis.kept[static_cast<std::size_t>(i)], k) = a[i];
+      W(groups[static_cast<std::size_t>(k)], k) = -1.0;
     }
-    if (norm0 > 0 && x.norm() > tolerance * norm0 && r < n) {
-      basis.col(r++) = x / x.norm();
-      keep[static_cast<std::size_t>(row)] = 1;
-    } else {
-      const auto [c, k] = model.rowOwner(row);
-      rep.redundant.push_back({c->name(), std::string(c->kind()), c->equationName(k), row});
+    for (int i = 0; i < m; ++i) W.row(i) *= J.row(i).norm();
+    dropped = zeroRows;
+    std::vector<char> used(static_cast<std::size_t>(m), 0);
+    for (int k = 0; k < d; ++k) {
+      // Largest weight; among near-ties the later row, so that symmetric groups resolve as
+      // in model order.
+      double best = 0;
+      for (int i = 0; i < m; ++i)
+        if (!used[static_cast<std::size_t>(i)]) best = std::max(best, std::abs(W(i, k)));
+      int piv = -1;
+      for (int i = 0; i < m; ++i)
+        if (!used[static_cast<std::size_t>(i)] && std::abs(W(i, k)) >= (1 - 1e-6) * best) piv = i;
+      used[static_cast<std::size_t>(piv)] = 1;
+      dropped.push_back(piv);
+      for (int j = k + 1; j < d; ++j) W.col(j) -= (W(piv, j) / W(piv, k)) * W.col(k);
     }
+    std::sort(dropped.begin(), dropped.end());
+    std::fill(keep.begin(), keep.end(), 1);
+    for (int row : dropped) keep[static_cast<std::size_t>(row)] = 0;
   }
-  rep.rank = r;
-  rep.dof = n - r;
+  for (int row : dropped) {
+    const auto [c, k] = model.rowOwner(row);
+    rep.redundant.push_back({c->name(), std::string(c->kind()), c->equationName(k), row});
+  }
+  rep.rank = static_cast<int>(basis.kept.size());
+  rep.dof = rep.velocities - rep.rank;
   ws.setActiveRows(keep);
   return rep;
 }

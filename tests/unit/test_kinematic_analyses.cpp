@@ -150,7 +150,9 @@ TEST(ParallelFourBar, ReportsMobilityOneAndThreeRedundantEquations) {
   }
   EXPECT_NE(r.str().find("redundant equations:  3"), std::string::npos);
   EXPECT_LT((dense.vdot - sparse.vdot).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, dense.vdot.cwiseAbs().maxCoeff()));
-  EXPECT_GT(dense.vdot.norm(), 1.0);  // gravity does accelerate it
+  // Gravity accelerates it. (The pose assembled from the perturbed start, and so the size of
+  // vdot, depends on which rows are active; the residuals below hold for every row.)
+  EXPECT_GT(dense.vdot.norm(), 0.1);
   // Residual of the equations of motion, with the full (redundant) Jacobian.
   const Mat M = denseMassMatrix(*dense.model);
   const Mat J = denseConstraintJacobian(*dense.model, *dense.ws, false);

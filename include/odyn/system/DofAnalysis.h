@@ -29,9 +29,10 @@ struct DofReport {
 };
 
 /// Analyses Phi_q in ws.eqs (evaluate the constraints first) and makes the independent rows
-/// the active set of ws. Rows are kept in model order as long as they add rank, so the
-/// equations named redundant are the later members of each dependent group. tolerance is
-/// relative to the largest pivot.
+/// the active set of ws. The rank comes from Gram-Schmidt in model order (a row counts when
+/// more than tolerance of its norm is independent of the rows before it); from each dependent
+/// group the row with the largest weight in the group's left null vector is dropped, which
+/// leaves the best-conditioned set (near-ties go to the later row).
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance = 1e-9);
 
 /// Among the active rows, the equation closest to depending on the others: the one whose

@@ -23,6 +23,7 @@
 #include "odyn/models/ReferenceModels.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
+#include "odyn/system/StaticEquilibrium.h"
 #include "odyn/version.h"
 
 namespace {
@@ -85,6 +86,7 @@ void usage(std::ostream& os) {
         "      --integrator pece|ida|ida-dense   (pece)\n"
         "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R (1e-8)  --atol A (1e-8)\n"
         "      --quiet        no progress display\n"
+        "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
@@ -186,7 +188,7 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
 }
 
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
-        double dt, const IntegratorOptions& opt, bool quiet, std::unique_ptr<Model> model) {
+        double dt, const IntegratorOptions& opt, bool quiet, bool settle, std::unique_ptr<Model> model) {
   std::filesystem::create_directories(outDir);
   std::unique_ptr<Integrator> integ;
   if (integrator == "pece") integ = std::make_unique<PeceIntegrator>(opt);
@@ -195,6 +197,14 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   else throw std::invalid_argument("unknown integrator '" + integrator + "' (pece, ida, ida-dense)");
   DynamicSystem sys(*model, LinearAlgebra::Sparse);
   State s = model->initialState();
+  if (settle) {
+    Workspace ws(*model);
+    StaticOptions so;
+    so.allowNeutralDirections = true;
+    const StaticResult st = solveStaticEquilibrium(*model, s, ws, so);
+    std::cout << "settled: static equilibrium in " << st.iterations << " iterations, relative force residual "
+              << st.residual << "\n";
+  }
   const std::string csvPath = outDir + "/" + name + ".csv";
   ResultWriter writer(csvPath, *model);
   const bool tty = !quiet && isatty(2);
@@ -249,7 +259,7 @@ int main(int argc, char** argv) {
       LoadedModel lm = loadAny(args[1], overrides);
       std::string out = "out", integrator = lm.simulation.integrator;
       double tEnd = lm.simulation.tEnd, dt = lm.simulation.outputInterval;
-      bool quiet = false;
+      bool quiet = false, settle = lm.simulation.settle;
       IntegratorOptions opt;
       opt.rtol = lm.simulation.rtol;
       opt.atol = lm.simulation.atol;
@@ -262,6 +272,8 @@ int main(int argc, char** argv) {
         else if (args[i] == "--rtol" && hasValue) opt.rtol = std::stod(args[++i]);
         else if (args[i] == "--atol" && hasValue) opt.atol = std::stod(args[++i]);
         else if (args[i] == "--quiet") quiet = true;
+        else if (args[i] == "--settle") settle = true;
+        else if (args[i] == "--no-settle") settle = false;
         else {
           std::cerr << "odyn: unknown option '" << args[i] << "'\n";
           return kExitUsage;
@@ -271,7 +283,7 @@ int main(int argc, char** argv) {
         std::cerr << "odyn: --dt, --rtol and --atol must be > 0 and --t-end >= 0\n";
         return kExitUsage;
       }
-      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, std::move(lm.model));
+      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, std::move(lm.model));
     }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";

@@ -119,6 +119,7 @@ class Dae {
     updateKinematics(m, qv_, vv_, ws);
     evaluateConstraints(m, t, ws);
     evaluateForces(m, t, ws);
+    if (nz_ > 0) sys_.powertrain().addBodyLoads(t, zv_, sys_.modes(), ws.Q);
     sys_.qdotFromV(qv_, vv_, qdot_);
     Fq = qp - qdot_;
     // M vdot + Phi_q^T lambda - Q.
@@ -578,9 +579,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     if (restartStep > 0) check(IDASetInitStep(s.mem, restartStep), "IDASetInitStep");
     else if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
     check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
-    // The structural pattern does not yet cover rows coupling the powertrain with the bodies:
+    // The structural pattern does not yet cover rows or loads coupling the powertrain with the bodies:
     // such models use the dense iteration matrix (docs/integrators.md).
-    if (la_ == LinearAlgebra::Dense || sys.coupled()) {
+    if (la_ == LinearAlgebra::Dense || sys.coupled() || sys.powertrain().loadsBodies()) {
       s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
       s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");

@@ -750,6 +750,16 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           };
           m.add<WheelFinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
                                  wheel("right"), r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
+        } else if (type == "half_shafts") {
+          keys({"input", "input_port", "stiffness", "damping", "left_hub", "left_carrier", "left_reaction", "right_hub",
+                "right_carrier", "right_reaction"});
+          auto wheel = [&](const char* side) {
+            const std::string s = side;
+            return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
+                               r.text(e, s + "_reaction", who, std::string(""))};
+          };
+          m.add<HalfShafts>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
+                            wheel("right"), r.number(e, "stiffness", who, 8000.0), r.number(e, "damping", who, 20.0));
         } else if (type == "lumped_vehicle") {
           keys({"driver", "mass", "drag_coefficient", "frontal_area", "rolling_resistance", "grade", "tire_radius",
                 "wheel_inertia", "road_mu", "rigid_tire", "initial_speed"});
@@ -770,7 +780,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         }
       }
     if (const YAML::Node s = root["simulation"]) {
-      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol"});
+      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle"});
       SimulationSettings& ss = out.simulation;
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
       if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
@@ -779,6 +789,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
       ss.outputInterval = r.number(s, "output_interval", "simulation", ss.outputInterval);
       ss.rtol = r.number(s, "rtol", "simulation", ss.rtol);
       ss.atol = r.number(s, "atol", "simulation", ss.atol);
+      ss.settle = r.boolean(s, "settle", "simulation", ss.settle);
       if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || !(ss.rtol > 0) || !(ss.atol > 0))
         r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
     }

@@ -1,9 +1,30 @@
 #include "odyn/powertrain/WheelDrive.h"
 
+#include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
+
+namespace {
+// Hub and carrier markers and the reaction body of each driven wheel.
+void resolveWheels(const Model& model, const PowertrainElement& e, const DrivenWheel (&w)[2], const Marker* (&hub)[2],
+                   const Marker* (&carrier)[2], const Body* (&reaction)[2]) {
+  for (int k = 0; k < 2; ++k) {
+    hub[k] = &model.resolveMarker(w[k].hub, e);
+    carrier[k] = &model.resolveMarker(w[k].carrier, e);
+    if (w[k].reaction.empty()) {
+      reaction[k] = carrier[k]->body;
+    } else {
+      reaction[k] = model.findBody(w[k].reaction);
+      if (!reaction[k])
+        throw ModelError(std::string(e.kind()), e.name(), "refers to body '" + w[k].reaction + "', which does not exist");
+    }
+    if (hub[k]->body->isGround())
+      throw ModelError(std::string(e.kind()), e.name(), "a driven wheel's hub marker must be on a wheel body");
+  }
+}
+}  // namespace
 
 WheelFinalDrive::WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left,
                                  DrivenWheel right, double ratio, double efficiency)
@@ -12,17 +33,7 @@ WheelFinalDrive::WheelFinalDrive(std::string name, std::string input, std::strin
 
 void WheelFinalDrive::resolveReferences(const Model& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
-  for (int k = 0; k < 2; ++k) {
-    hub_[k] = &model.resolveMarker(w_[k].hub, *this);
-    carrier_[k] = &model.resolveMarker(w_[k].carrier, *this);
-    if (w_[k].reaction.empty()) {
-      reaction_[k] = carrier_[k]->body;
-    } else {
-      reaction_[k] = model.findBody(w_[k].reaction);
-      if (!reaction_[k]) fail("refers to body '" + w_[k].reaction + "', which does not exist");
-    }
-    if (hub_[k]->body->isGround()) fail("a driven wheel's hub marker must be on a wheel body");
-  }
+  resolveWheels(model, *this, w_, hub_, carrier_, reaction_);
 }
 
 void WheelFinalDrive::initialize() {
@@ -30,11 +41,16 @@ void WheelFinalDrive::initialize() {
   checkEfficiency();
 }
 
-double WheelFinalDrive::wheelSpin(const PowertrainContext& ctx, int k) const {
-  const BodyKinematics& w = ctx.bodies->of(*hub_[k]->body);
-  const BodyKinematics& c = ctx.bodies->of(*carrier_[k]->body);
-  const Vec3 h = w.A * hub_[k]->axisH();
+double relativeSpin(const PowertrainContext& ctx, const Marker& hub, const Marker& carrier) {
+  const BodyKinematics& w = ctx.bodies->of(*hub.body);
+  const BodyKinematics& c = ctx.bodies->of(*carrier.body);
+  const Vec3 h = w.A * hub.axisH();
   return h.dot(w.omegaGlobal() - c.omegaGlobal());
+}
+
+
+double WheelFinalDrive::wheelSpin(const PowertrainContext& ctx, int k) const {
+  return relativeSpin(ctx, *hub_[k], *carrier_[k]);
 }
 
 void WheelFinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& wr) const {
@@ -68,6 +84,62 @@ void WheelFinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWrite
 double WheelFinalDrive::channelValue(const PowertrainContext& ctx, int k) const {
   if (k == 0) return ctx.multiplier(rowIndex(0));
   return ctx.bodies ? 0.5 * (wheelSpin(ctx, 0) + wheelSpin(ctx, 1)) : 0.0;
+}
+
+// ---- HalfShafts -----------------------------------------------------------------------------
+
+HalfShafts::HalfShafts(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
+                       double stiffness, double damping)
+    : PowertrainElement(std::move(name)), inName_(std::move(input)), inPort_(std::move(inputPort)),
+      w_{std::move(left), std::move(right)}, k_(stiffness), c_(damping) {}
+
+void HalfShafts::resolveReferences(const Model& model) {
+  in_ = resolveSpeedState(model, *this, inName_, inPort_);
+  resolveWheels(model, *this, w_, hub_, carrier_, reaction_);
+}
+
+void HalfShafts::initialize() {
+  if (!(k_ > 0)) fail("stiffness must be positive, got " + std::to_string(k_));
+  if (!(c_ >= 0)) fail("damping must not be negative, got " + std::to_string(c_));
+}
+
+double HalfShafts::slip(const PowertrainContext& ctx) const {
+  return ctx.state(in_) - 0.5 * (relativeSpin(ctx, *hub_[0], *carrier_[0]) + relativeSpin(ctx, *hub_[1], *carrier_[1]));
+}
+
+double HalfShafts::wheelTorque(const PowertrainContext& ctx) const {
+  return k_ * ctx.state(stateIndex(0)) + c_ * slip(ctx);
+}
+
+void HalfShafts::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
+  f.add(stateIndex(0), slip(ctx));
+  f.add(in_, -2.0 * wheelTorque(ctx));
+}
+
+double HalfShafts::quadratureRate(const PowertrainContext& ctx, int) const {
+  const double s = slip(ctx);
+  return 2.0 * c_ * s * s;
+}
+
+void HalfShafts::addBodyLoads(const PowertrainContext& ctx, ForceAccumulator& acc) const {
+  const double T = wheelTorque(ctx);
+  for (int k = 0; k < 2; ++k) {
+    const BodyKinematics& w = ctx.bodies->of(*hub_[k]->body);
+    const Vec3 h = w.A * hub_[k]->axisH();
+    acc.addTorqueGlobal(w, T * h);
+    acc.addTorqueGlobal(ctx.bodies->of(*reaction_[k]), -T * h);
+  }
+}
+
+double HalfShafts::potentialEnergy(const PowertrainContext& ctx) const {
+  const double th = ctx.state(stateIndex(0));
+  return k_ * th * th;  // two shafts, 1/2 k theta^2 each
+}
+
+double HalfShafts::channelValue(const PowertrainContext& ctx, int k) const {
+  if (!ctx.bodies) return 0.0;
+  if (k == 0) return wheelTorque(ctx);
+  return 0.5 * (relativeSpin(ctx, *hub_[0], *carrier_[0]) + relativeSpin(ctx, *hub_[1], *carrier_[1]));
 }
 
 }  // namespace odyn

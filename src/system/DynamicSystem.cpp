@@ -38,14 +38,14 @@ void DynamicSystem::addCouplingReactions(const Vec& lambdaPt, Vec& out) const {
 void DynamicSystem::rates(double t, const Vec& q, const Vec& v, const Vec& z, Vec& vdot, Vec& lambda, Vec& zdot,
                           Vec& lambdaPt) {
   if (!coupled()) {
-    if (nv() > 0) accelerations(t, q, v, vdot, lambda);
+    if (nv() > 0) accelerations(t, q, v, vdot, lambda, &z);
     else { vdot.resize(0); lambda.resize(0); }
     if (nz() > 0) powertrainRates(t, z, zdot, lambdaPt);
     else { zdot.resize(0); lambdaPt.resize(0); }
     return;
   }
   // Base solutions: eq. 7 with the applied loads, eq. 8 with its internal rows.
-  accelerations(t, q, v, vdot, lambda);  // leaves the kinematics of (q, v) in ws_ and K_mb factored
+  accelerations(t, q, v, vdot, lambda, &z);  // leaves the kinematics of (q, v) in ws_ and K_mb factored
   pt_.linearize(t, z, ws_.modes, nullptr, lin_);
   const Vec& J = pt_.inertia();
   const auto& sp = pt_.speedStates();
@@ -167,7 +167,7 @@ DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
   return r;
 }
 
-void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda) {
+void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda, const Vec* z) {
   if (nv() == 0) {  // a powertrain-only model
     vdot.resize(0);
     lambda.resize(0);
@@ -176,6 +176,7 @@ void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdo
   updateKinematics(model_, q, v, ws_);
   evaluateConstraints(model_, t, ws_);
   evaluateForces(model_, t, ws_);
+  if (z) pt_.addBodyLoads(t, *z, ws_.modes, ws_.Q);
   solver_->factorize(model_, ws_);
   rhs_.resize(solver_->size());
   rhs_.head(nv()) = ws_.Q;

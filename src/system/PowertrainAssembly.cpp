@@ -38,7 +38,25 @@ PowertrainAssembly::PowertrainAssembly(const Model& model)
     for (int k = 0; k < e->numStates(); ++k) inertia_[e->stateIndex(k)] = e->stateInertia(k);
   for (int k = 0; k < nz_; ++k)
     if (inertia_[k] > 0) speedStates_.push_back(k);
-  for (const auto& e : model.powertrain()) hasCoupling_ = hasCoupling_ || e->couplesBodies();
+  for (const auto& e : model.powertrain()) {
+    hasCoupling_ = hasCoupling_ || e->couplesBodies();
+    loadsBodies_ = loadsBodies_ || e->loadsBodies();
+  }
+}
+
+void PowertrainAssembly::addBodyLoads(double t, const Vec& z, const std::vector<int>& modes, Vec& Q) const {
+  if (!loadsBodies_ || !bodies_) return;
+  const PowertrainContext ctx = context(t, z, modes, nullptr, nullptr, nullptr);
+  ForceAccumulator acc(Q);
+  for (const auto& e : model_.powertrain())
+    if (e->loadsBodies()) e->addBodyLoads(ctx, acc);
+}
+
+double PowertrainAssembly::potentialEnergy(double t, const Vec& z, const std::vector<int>& modes) const {
+  const PowertrainContext ctx = context(t, z, modes, nullptr, nullptr, nullptr);
+  double E = 0;
+  for (const auto& e : model_.powertrain()) E += e->potentialEnergy(ctx);
+  return E;
 }
 
 PowertrainContext PowertrainAssembly::context(double t, const Vec& z, const std::vector<int>& modes,

@@ -81,13 +81,17 @@ StaticResult solveStaticEquilibrium(const Model& model, State& state, Workspace&
     K.topRightCorner(nv, na) = -J.transpose();
     K.bottomRightCorner(na, na).setZero();
     Eigen::ColPivHouseholderQR<Mat> qr(K);
-    if (qr.rank() < K.rows()) {
+    Vec step;
+    if (qr.rank() < K.rows() && options.allowNeutralDirections) {
+      step = Eigen::CompleteOrthogonalDecomposition<Mat>(K).solve(-R);
+    } else if (qr.rank() < K.rows()) {
       std::ostringstream os;
       os << "static equilibrium: the stiffness is singular (rank " << qr.rank() << " of "
          << K.rows() << "); the model has a direction with no restoring force";
       throw AnalysisError(os.str());
+    } else {
+      step = qr.solve(-R);
     }
-    const Vec step = qr.solve(-R);
     double alpha = 1.0;
     const Vec q0 = state.q, lam0 = lam;
     for (int ls = 0; ls < 20; ++ls) {

@@ -88,3 +88,72 @@ TEST_P(Coupling, FinalDriveTiedToWheelBodiesMatchesClosedForm) {
 INSTANTIATE_TEST_SUITE_P(Both, Coupling, ::testing::Values(0, 1), [](const ::testing::TestParamInfo<int>& i) {
   return std::string(i.param == 0 ? "pece" : "ida");
 });
+
+// Coupling (a): the shaft (J_d) driven by T drives the two wheels through compliant
+// half-shafts (k each, no damping). With theta the twist,
+//   J_d w_d' = T - 2 k theta,  2 J_w phi'' = 2 k theta,  theta' = w_d - phi'
+//   => theta'' + Omega^2 theta = T / J_d,  Omega^2 = k (2 / J_d + 1 / J_w),
+//   theta(t) = T / (J_d Omega^2) (1 - cos Omega t),
+// and the mean motion accelerates at T / (J_d + 2 J_w). The work T int w_d equals the
+// kinetic energy plus the shafts' spring energy.
+namespace {
+std::unique_ptr<Model> compliantWheels(double k, double c) {
+  auto m = std::make_unique<Model>();
+  const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitX());
+  for (int s = 0; s < 2; ++s) {
+    BodyProperties p;
+    p.mass = 19.2;
+    p.inertia = Vec3(0.517, 0.91, 0.517).asDiagonal();
+    p.position = Vec3(0, s == 0 ? 0.73 : -0.73, 0.32);
+    const std::string n = s == 0 ? "left" : "right";
+    m->addBody(n, p).addMarker("hub", Vec3::Zero(), axisY);
+    m->ground().addMarker(n, p.position, axisY);
+    m->add<RevoluteJoint>("axle_" + n, MarkerRef{"ground", n}, MarkerRef{n, "hub"});
+  }
+  m->add<Shaft>("differential", 0.3);
+  m->add<TorqueSource>("motor", "differential", constant(40.0));
+  m->add<HalfShafts>("half_shafts", "differential", "", DrivenWheel{{"left", "hub"}, {"ground", "left"}, ""},
+                     DrivenWheel{{"right", "hub"}, {"ground", "right"}, ""}, k, c);
+  m->finalize();
+  return m;
+}
+
+struct StateRecorder final : OutputSink {
+  std::vector<State> states;
+  void output(const State& s, DynamicSystem&) override { states.push_back(s); }
+};
+}  // namespace
+
+TEST_P(Coupling, CompliantHalfShaftsMatchTheTwoInertiaOscillator) {
+  const double k = 2000.0, T = 40.0, Jd = 0.3, Jw = 0.91;
+  auto m = compliantWheels(k, 0.0);
+  DynamicSystem sys(*m, LinearAlgebra::Sparse);
+  EXPECT_FALSE(sys.coupled());  // no rows tie the powertrain to the bodies: loads only
+  EXPECT_TRUE(sys.powertrain().loadsBodies());
+  State s = m->initialState();
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-10;
+  std::unique_ptr<Integrator> integ;
+  if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
+  else integ = std::make_unique<IdaIntegrator>(o);
+  StateRecorder rec;
+  const RunResult r = integ->run(sys, s, 0.5, 0.01, &rec, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  const double Om = std::sqrt(k * (2 / Jd + 1 / Jw));
+  const auto* hs = findPowertrainElement(*m, "half_shafts");
+  const int ith = hs->stateIndex(0), id = findPowertrainElement(*m, "differential")->stateIndex(0);
+  const int iw = m->findBody("left")->velocityOffset() + 4;
+  const double work = findPowertrainElement(*m, "motor")->stateIndex(0);
+  double worst = 0;
+  for (const State& x : rec.states) {
+    const double th = T / (Jd * Om * Om) * (1 - std::cos(Om * x.t));
+    worst = std::max(worst, std::abs(x.z[ith] - th));
+    // Mean motion: (J_d w_d + 2 J_w phi') = T t.
+    EXPECT_NEAR(Jd * x.z[id] + 2 * Jw * x.v[iw], T * x.t, 1e-7) << x.t;
+    const double kinetic = 0.5 * Jd * x.z[id] * x.z[id] + Jw * x.v[iw] * x.v[iw];
+    EXPECT_NEAR(kinetic + k * x.z[ith] * x.z[ith], x.z[static_cast<int>(work)], 1e-6 * std::max(1.0, kinetic)) << x.t;
+  }
+  // Global error after ten periods at rtol 1e-10: BDF (IDA) carries more phase error than the
+  // high-order Adams method.
+  EXPECT_LT(worst, (GetParam() == 0 ? 1e-7 : 1e-6) * T / (Jd * Om * Om));
+}

@@ -15,6 +15,9 @@ struct SimulationSettings {
   double tEnd = 1.0;                ///< s
   double outputInterval = 0.01;     ///< s
   double rtol = 1e-8, atol = 1e-8;
+  /// Static equilibrium before the dynamic run (a vehicle settles on its tires, it does
+  /// not drop); directions without restoring force are left as they are.
+  bool settle = false;
 };
 
 struct LoadedModel {

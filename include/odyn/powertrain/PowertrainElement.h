@@ -101,6 +101,12 @@ class PowertrainElement : public PObject {
 
   /// Whether the element's rows involve body velocities (a final drive tied to wheels).
   virtual bool couplesBodies() const { return false; }
+  /// Whether the element applies loads to bodies (force coupling, e.g. compliant half-shafts),
+  /// and those loads at the context's states and body kinematics.
+  virtual bool loadsBodies() const { return false; }
+  virtual void addBodyLoads(const PowertrainContext& /*ctx*/, ForceAccumulator& /*acc*/) const {}
+  /// Energy stored in the element's compliance (J), for energy balances.
+  virtual double potentialEnergy(const PowertrainContext& /*ctx*/) const { return 0.0; }
 
   // ---- Events ---------------------------------------------------------------------------
   /// Switching functions; an event is a sign change. Evaluated with the multipliers of the

@@ -1,11 +1,17 @@
 #pragma once
-// The monolithic coupling of the paper's eq. 9 (powertrain.md section 4, coupling b): a final
+// The two ways the powertrain drives the multibody wheels (powertrain.md section 4).
+//
+// WheelFinalDrive, coupling (b): the monolithic coupling of the paper's eq. 9 (powertrain.md section 4, coupling b): a final
 // drive with open differential whose output is the driven wheels' spin, a body velocity:
 //   w_s - (i_f / 2) (phi'_L + phi'_R) = 0,   phi' = h . (omega_wheel - omega_carrier),
 // h the wheel's spin axis (its hub marker's z axis). The multiplier is the final-drive input
 // torque; each wheel receives eta^s i_f / 2 of it about h and the reaction body (the chassis
 // for inboard half-shafts, by default the carrier) the opposite of i_f / 2 of it. The
 // driveline inertia behind the differential is then carried exactly.
+//
+// HalfShafts, coupling (a): force coupling. The powertrain's differential output shaft and
+// the wheels are joined by compliant half-shafts, whose torques are applied loads on the
+// wheels (reaction on the reaction body) and whose twist reads the wheels' spin.
 #include "odyn/multibody/Marker.h"
 #include "odyn/powertrain/Driveline.h"
 
@@ -41,6 +47,48 @@ class WheelFinalDrive final : public LossyTie {
   std::string inName_, inPort_;
   DrivenWheel w_[2];
   double ratio_;
+  int in_ = -1;
+  const Marker* hub_[2] = {nullptr, nullptr};
+  const Marker* carrier_[2] = {nullptr, nullptr};
+  const Body* reaction_[2] = {nullptr, nullptr};
+};
+
+/// Spin of the hub marker's body about its z axis relative to the carrier's body (rad/s).
+double relativeSpin(const PowertrainContext& ctx, const Marker& hub, const Marker& carrier);
+
+/// Two compliant half-shafts behind an open differential: each wheel receives
+///   T = k theta + c (w_d - phi'_mean),  theta' = w_d - phi'_mean,
+/// with w_d the differential output shaft's speed and theta the mean twist (the open
+/// differential splits the torque equally, so the two twists are equal). 2T loads w_d.
+/// T acts on each wheel about its spin axis, -T on its reaction body.
+class HalfShafts final : public PowertrainElement {
+ public:
+  HalfShafts(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
+             double stiffness, double damping);
+  std::string_view kind() const override { return "half_shafts"; }
+  void resolveReferences(const Model& model) override;
+  void initialize() override;
+  int numStates() const override { return 2; }
+  std::string stateName(int k) const override { return k == 0 ? "twist" : "loss"; }
+  std::string stateUnit(int k) const override { return k == 0 ? "rad" : "J"; }
+  bool isQuadrature(int k) const override { return k == 1; }
+  double quadratureRate(const PowertrainContext& ctx, int) const override;
+  void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  bool loadsBodies() const override { return true; }
+  void addBodyLoads(const PowertrainContext& ctx, ForceAccumulator& acc) const override;
+  double potentialEnergy(const PowertrainContext& ctx) const override;
+  int numChannels() const override { return 2; }
+  std::string channelName(int k) const override { return k == 0 ? "wheel_torque" : "mean_wheel_spin"; }
+  std::string channelUnit(int k) const override { return k == 0 ? "N m" : "rad/s"; }
+  double channelValue(const PowertrainContext& ctx, int k) const override;
+  /// Torque on each wheel (N m).
+  double wheelTorque(const PowertrainContext& ctx) const;
+
+ private:
+  double slip(const PowertrainContext& ctx) const;  // w_d - phi'_mean
+  std::string inName_, inPort_;
+  DrivenWheel w_[2];
+  double k_, c_;
   int in_ = -1;
   const Marker* hub_[2] = {nullptr, nullptr};
   const Marker* carrier_[2] = {nullptr, nullptr};

@@ -67,9 +67,9 @@ class DynamicSystem {
   /// Chooses the independent constraint rows at (t, q) and re-prepares the linear solver.
   DofReport selectIndependentRows(double t, const Vec& q);
 
-  /// Eq. 7 at (t, q, v): vdot (nv) and the active multipliers (nc). Throws AnalysisError
-  /// when the augmented matrix is singular.
-  void accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda);
+  /// Eq. 7 at (t, q, v): vdot (nv) and the active multipliers (nc), with the powertrain's
+  /// body loads at z when given. Throws AnalysisError when the augmented matrix is singular.
+  void accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda, const Vec* z = nullptr);
 
   /// g = [Phi (active rows); (p^T p - 1)/2 per body] and, if G is given, its Jacobian with
   /// respect to q = [r; p] (nPositionRows x nq).

@@ -38,6 +38,13 @@ class PowertrainAssembly {
   /// Whether any row may couple with the bodies (then solve() is not enough: DynamicSystem
   /// solves eq. 9 as a whole).
   bool hasCouplingRows() const { return hasCoupling_; }
+  /// Whether any element applies loads to the bodies (force coupling).
+  bool loadsBodies() const { return loadsBodies_; }
+  /// Adds the elements' body loads at (t, z, modes) to Q (nv entries), with the body
+  /// kinematics last evaluated.
+  void addBodyLoads(double t, const Vec& z, const std::vector<int>& modes, Vec& Q) const;
+  /// Energy stored in the elements' compliances (J).
+  double potentialEnergy(double t, const Vec& z, const std::vector<int>& modes) const;
   void linearize(double t, const Vec& z, const std::vector<int>& modes, const Vec* external, Linearization& out);
 
   /// The inertia-weighted system over the speed states and the given rows of l:
@@ -54,6 +61,7 @@ class PowertrainAssembly {
   const KinematicsView* bodies_ = nullptr;
   int nv_ = 0;
   bool hasCoupling_ = false;
+  bool loadsBodies_ = false;
   int nz_ = 0, nRows_ = 0;
   Vec inertia_;
   std::vector<int> speedStates_;  // indices of states with inertia

@@ -9,6 +9,10 @@ namespace odyn {
 struct StaticOptions {
   double tolerance = 1e-9;  ///< on the force residual, relative to the largest applied load
   int maxIterations = 100;
+  /// Accept directions without restoring force (a vehicle's spins, its position and heading
+  /// on the road at standstill): Newton then takes the minimum-norm step, which leaves them
+  /// where they are. Otherwise such a direction is an error.
+  bool allowNeutralDirections = false;
 };
 
 struct StaticResult {
@@ -20,7 +24,7 @@ struct StaticResult {
 /// Static equilibrium at time state.t with v = 0: Newton on Q(q) - Phi_q^T lambda = 0,
 /// Phi(q) = 0, with a finite-difference stiffness and a backtracking line search. Assembles
 /// first. Throws AnalysisError when the stiffness is singular (a mechanism with a neutral
-/// direction) or Newton does not converge.
+/// direction, unless allowed) or Newton does not converge.
 StaticResult solveStaticEquilibrium(const Model& model, State& state, Workspace& ws,
                                     const StaticOptions& options = {});
 

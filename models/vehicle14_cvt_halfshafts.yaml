@@ -15,9 +15,9 @@ drivers:
   - {name: steer_r, type: rotation, i: lca_r.lbj, j: spindle_r.kingpin, function: 0}
 forces:
   - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, hub: fr_wheel.hub}
+  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
   - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, hub: rr_wheel.hub}
+  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
 powertrain:
   - {name: differential, type: shaft, inertia: 0.05}
   - {name: final_drive, type: final_drive, input: cvt, input_port: secondary, wheels: differential, ratio: 3.611, efficiency: 0.97}

@@ -26,6 +26,7 @@ add_library(odyn
   models/CvtPowertrain.cpp
   vehicle/MagicFormula.cpp
   vehicle/Tire.cpp
+  vehicle/VehicleSensor.cpp
   powertrain/PowertrainElement.cpp
   powertrain/LossyTie.cpp
   powertrain/Driveline.cpp

@@ -28,6 +28,7 @@ bodies:
       - {name: spring_r, point_global: [0, -0.5, 0.75]}
       - {name: rear_l, point_global: [-2.57, 0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
       - {name: rear_r, point_global: [-2.57, -0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
+      - {name: sensor, point_global: [-1.0186, 0, 0.550], z_axis: [0, 0, 1], x_axis: [1, 0, 0]}   # vehicle channels at the chassis CG
   # ---- front left corner (vehicle.md section 2) ----
   - name: lca_l
     mass: 4.5
@@ -120,3 +121,5 @@ forces:
   # damper (compression 1300, rebound 3000 N s/m) is not available in the format yet.
   - {name: coilover_l, type: spring_damper, i: chassis.spring_l, j: spindle_l.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}
   - {name: coilover_r, type: spring_damper, i: chassis.spring_r, j: spindle_r.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}
+  # Vehicle-level channels (speed, ax, ay, yaw rate, pitch, roll, slip angle, position).
+  - {name: vehicle, type: vehicle_sensor, marker: chassis.sensor}

@@ -30,6 +30,7 @@
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
 #include "odyn/powertrain/WheelDrive.h"
+#include "odyn/vehicle/VehicleSensor.h"
 #include "odyn/vehicle/Tire.h"
 
 namespace odyn {
@@ -173,7 +174,7 @@ class Reader {
     }
     const std::string what = who + ": '" + key + "'";
     if (v.IsScalar()) return constant(number(n, key, who));
-    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step");
+    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step, bump");
     const std::string kind = v.begin()->first.as<std::string>();
     const YAML::Node a = v.begin()->second;
     try {
@@ -188,6 +189,11 @@ class Reader {
         const auto c = numbers(a, what + " step");
         if (c.size() != 4) fail(a, what + ": step needs [t0, value0, t1, value1]");
         return std::make_shared<SmoothStep>(c[0], c[1], c[2], c[3]);
+      }
+      if (kind == "bump") {
+        const auto c = numbers(a, what + " bump");
+        if (c.size() != 3) fail(a, what + ": bump needs [start, length, height]");
+        return std::make_shared<CosineBump>(c[0], c[1], c[2]);
       }
       if (kind == "table") {
         checkKeys(a, what + " table", {"t", "value"});
@@ -626,7 +632,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
             m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
         } else if (type == "tire") {
           r.checkKeys(f, who, {"name", "type", "hub", "free_radius", "vertical_stiffness", "vertical_damping",
-                               "rolling_resistance", "road_mu", "low_speed", "road_height"});
+                               "rolling_resistance", "road_mu", "low_speed", "road_height", "road_profile", "side"});
           TireParameters p;
           p.mf = pacejka2006_205_60R15(r.number(f, "road_mu", who, 0.85));
           p.freeRadius = r.number(f, "free_radius", who, p.freeRadius);
@@ -635,13 +641,20 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           p.rollingResistance = r.number(f, "rolling_resistance", who, p.rollingResistance);
           p.lowSpeed = r.number(f, "low_speed", who, p.lowSpeed);
           p.roadHeight = r.number(f, "road_height", who, 0.0);
+          if (f["road_profile"]) p.roadProfile = r.function(f, "road_profile", who);
+          const std::string side = r.text(f, "side", who, std::string("left"));
+          if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
+          p.mirrored = side == "right";
           m.add<Tire>(n, r.marker(f, "hub", who), p);
+        } else if (type == "vehicle_sensor") {
+          r.checkKeys(f, who, {"name", "type", "marker"});
+          m.add<VehicleSensor>(n, r.marker(f, "marker", who));
         } else if (type == "joint_torque") {
           r.checkKeys(f, who, {"name", "type", "i", "j", "torque"});
           m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
         } else {
           r.fail(f["type"], "force '" + n + "': unknown type '" + type +
-                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire)");
+                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, vehicle_sensor)");
         }
       }
     if (const YAML::Node pt = sequence("powertrain"))

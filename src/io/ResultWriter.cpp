@@ -63,7 +63,8 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
     for (int i = 0; i < 3; ++i) row_.push_back(r.torqueGlobal[i]);
   }
   {
-    const KinematicsView kin(ws.kin, ws.modes);
+    KinematicsView kin(ws.kin, ws.modes);
+    kin.setAccelerations(&vdot_);
     for (const auto& f : model_.forces())
       for (int k = 0; k < f->numChannels(); ++k) row_.push_back(f->channelValue(kin, s.t, k));
   }

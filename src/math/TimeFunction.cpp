@@ -107,6 +107,27 @@ double SmoothStep::secondDerivative(double t) const {
   return (f1_ - f0_) * 6 * (1 - 2 * s) / (h * h);
 }
 
+CosineBump::CosineBump(double x0, double length, double height) : x0_(x0), L_(length), h_(height) {
+  if (!(length > 0)) throw std::invalid_argument("bump needs a positive length");
+}
+
+double CosineBump::value(double x) const {
+  if (x <= x0_ || x >= x0_ + L_) return 0.0;
+  return 0.5 * h_ * (1 - std::cos(2 * M_PI * (x - x0_) / L_));
+}
+
+double CosineBump::derivative(double x) const {
+  if (x <= x0_ || x >= x0_ + L_) return 0.0;
+  const double w = 2 * M_PI / L_;
+  return 0.5 * h_ * w * std::sin(w * (x - x0_));
+}
+
+double CosineBump::secondDerivative(double x) const {
+  if (x <= x0_ || x >= x0_ + L_) return 0.0;
+  const double w = 2 * M_PI / L_;
+  return 0.5 * h_ * w * w * std::cos(w * (x - x0_));
+}
+
 TimeFunctionPtr constant(double value) { return std::make_shared<Polynomial>(std::vector{value}); }
 TimeFunctionPtr linear(double value0, double rate) {
   return std::make_shared<Polynomial>(std::vector{value0, rate});

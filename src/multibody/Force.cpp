@@ -26,6 +26,13 @@ const BodyKinematics& KinematicsView::of(const Body& b) const {
   return k_[static_cast<std::size_t>(b.index())];
 }
 
+Vec3 KinematicsView::pointAcceleration(const BodyKinematics& b, const Vec3& s) const {
+  if (!vdot_ || b.ground) return Vec3::Zero();
+  const int o = b.body->velocityOffset();
+  const Vec3 a = vdot_->segment<3>(o), wdot = vdot_->segment<3>(o + 3);
+  return a + b.A * (wdot.cross(s) + b.omega.cross(b.omega.cross(s)));
+}
+
 MarkerPairForce::MarkerPairForce(std::string name, MarkerRef markerI, MarkerRef markerJ)
     : Force(std::move(name)), refI_(std::move(markerI)), refJ_(std::move(markerJ)) {}
 

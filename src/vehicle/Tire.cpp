@@ -29,12 +29,19 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   const BodyKinematics& w = kin.of(*hub_->body);
   const Vec3 C = w.pointPosition(hub_->point);
   const Vec3 a = (w.A * hub_->axisH()).normalized();  // spin axis
-  const Vec3 n = Vec3::UnitZ();                       // road normal
+  // The road under the wheel centre: its height and normal (from the profile's slope in x).
+  double roadZ = p_.roadHeight;
+  Vec3 n = Vec3::UnitZ();
+  if (p_.roadProfile) {
+    roadZ += p_.roadProfile->value(C.x());
+    n = Vec3(-p_.roadProfile->derivative(C.x()), 0.0, 1.0).normalized();
+  }
+  c.normal = n;
   // Downward direction in the wheel plane, towards the road.
   Vec3 d = n - n.dot(a) * a;
   if (d.norm() < 1e-9) return c;  // wheel lying flat: no rolling contact
   d.normalize();
-  const double height = C.z() - p_.roadHeight;
+  const double height = (C - Vec3(C.x(), C.y(), roadZ)).dot(n);  // above the road's tangent plane
   c.rho = height / d.dot(n);
   c.deflection = p_.freeRadius - c.rho;
   if (!(c.deflection > 0)) return c;
@@ -51,9 +58,10 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   c.kappa = -Vsx / Vref;
   c.alpha = std::atan(Vcy / Vref);
   const double fade = std::min(1.0, std::abs(Vcx) / p_.lowSpeed);
-  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, c.alpha, fade * fade);
+  const double sideSign = p_.mirrored ? -1.0 : 1.0;
+  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade);
   c.Fx = f.Fx;
-  c.Fy = f.Fy;
+  c.Fy = sideSign * f.Fy;
   return c;
 }
 
@@ -61,7 +69,7 @@ void Tire::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) c
   const Contact c = contact(kin);
   if (!c.inContact) return;
   const BodyKinematics& w = kin.of(*hub_->body);
-  const Vec3 a = (w.A * hub_->axisH()).normalized(), n = Vec3::UnitZ();
+  const Vec3 a = (w.A * hub_->axisH()).normalized(), n = c.normal;
   const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
   const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
   acc.addForceAtPoint(w, w.A.transpose() * (c.point - w.r), F);

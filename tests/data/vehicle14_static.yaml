@@ -25,6 +25,6 @@ drivers:
 forces:
   # 205/60R15 Magic Formula tires (vehicle.md section 4): R0 0.3414 m, kz 200 kN/m, cz 300 N s/m.
   - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, hub: fr_wheel.hub}
+  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
   - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, hub: rr_wheel.hub}
+  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}

@@ -50,15 +50,15 @@ namespace {
 struct WheelOnRoad {
   Model m;
   const Tire* tire;
-  WheelOnRoad(double height, const Vec3& v, const Vec3& omega) {
+  WheelOnRoad(double height, const Vec3& v, const Vec3& omega, TireParameters tp = {}, double x = 0.0) {
     BodyProperties p;
     p.mass = 19.2;
     p.inertia = Vec3(0.517, 0.91, 0.517).asDiagonal();
-    p.position = Vec3(0, 0, height);
+    p.position = Vec3(x, 0, height);
     p.velocity = v;
     p.angularVelocity = omega;
     m.addBody("wheel", p).addMarker("hub", Vec3::Zero(), frameFromZX(Vec3::UnitY(), Vec3::UnitX()));
-    tire = &m.add<Tire>("tire", MarkerRef{"wheel", "hub"}, TireParameters{});
+    tire = &m.add<Tire>("tire", MarkerRef{"wheel", "hub"}, tp);
     m.finalize();
   }
   Tire::Contact contact() {
@@ -112,4 +112,51 @@ TEST(TireElement, DrivingAndSideSlipGiveTheFormulaForces) {
   const Vec Q = w.Q();
   EXPECT_NEAR(Q[0], c.Fx, 1e-9);
   EXPECT_NEAR(Q[1], c.Fy, 1e-9);
+}
+
+TEST(TireElement, RightSideTireMirrorsTheLateralForce) {
+  // Same slip seen from a left and a right tire: Fy_right(alpha) = -Fy_left(-alpha), so the
+  // ply-steer and conicity offsets cancel across an axle rolling straight.
+  const double rho = 0.320, v = 20.0;
+  TireParameters right;
+  right.mirrored = true;
+  for (double vy : {0.0, 0.3, -0.7}) {
+    WheelOnRoad l(rho, Vec3(v, -vy, 0), Vec3(0, v / rho, 0)), r(rho, Vec3(v, vy, 0), Vec3(0, v / rho, 0), right);
+    const auto cl = l.contact(), cr = r.contact();
+    EXPECT_NEAR(cr.Fy, -cl.Fy, 1e-9) << vy;
+    EXPECT_NEAR(cr.Fx, cl.Fx, 1e-9) << vy;
+    if (vy == 0.0) {
+      EXPECT_GT(std::abs(cl.Fy), 10.0);  // the offsets are there
+    }
+  }
+}
+
+TEST(TireElement, RoadProfileRaisesTheContactByTheBumpHeight) {
+  const double rho = 0.320, h = 0.04, L = 0.5;
+  TireParameters bump;
+  bump.roadProfile = std::make_shared<CosineBump>(1.0, L, h);
+  // Before the bump the road is flat; on its crest (slope 0) the deflection grows by h.
+  WheelOnRoad flat(rho, Vec3::Zero(), Vec3::Zero(), bump, 0.5), crest(rho, Vec3::Zero(), Vec3::Zero(), bump, 1.0 + L / 2);
+  EXPECT_NEAR(flat.contact().deflection, 0.3414 - rho, 1e-12);
+  EXPECT_NEAR(crest.contact().deflection, 0.3414 - rho + h, 1e-12);
+  EXPECT_NEAR(crest.contact().point.z(), h, 1e-12);
+  // On the rising flank the normal tilts back and the load pushes the wheel backwards.
+  WheelOnRoad flank(rho, Vec3::Zero(), Vec3::Zero(), bump, 1.0 + L / 4);
+  const auto c = flank.contact();
+  const double slope = bump.roadProfile->derivative(1.0 + L / 4);
+  EXPECT_NEAR(slope, h * M_PI / L, 1e-12);
+  EXPECT_NEAR(c.normal.x(), -slope / std::hypot(1.0, slope), 1e-12);
+  EXPECT_LT(flank.Q()[0], 0.0);
+}
+
+TEST(RoadProfile, CosineBumpIsSmoothAndHasTheGivenShape) {
+  const CosineBump b(2.0, 0.4, -0.03);  // a pothole
+  EXPECT_EQ(b.value(1.9), 0.0);
+  EXPECT_EQ(b.value(2.5), 0.0);
+  EXPECT_NEAR(b.value(2.2), -0.03, 1e-15);
+  for (double x : {2.05, 2.13, 2.31}) {
+    const double e = 1e-6;
+    EXPECT_NEAR(b.derivative(x), (b.value(x + e) - b.value(x - e)) / (2 * e), 1e-7);
+    EXPECT_NEAR(b.secondDerivative(x), (b.derivative(x + e) - b.derivative(x - e)) / (2 * e), 1e-5);
+  }
 }

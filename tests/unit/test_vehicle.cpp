@@ -9,6 +9,7 @@
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/StaticEquilibrium.h"
 #include "odyn/vehicle/Tire.h"
+#include "odyn/vehicle/VehicleSensor.h"
 
 using namespace odyn;
 
@@ -78,4 +79,48 @@ TEST(Vehicle14, RedundantRowsStayWellConditionedWhenTheCarIsTurned) {
     EXPECT_GT(w.independence, 1e-2) << "angle " << axisAngle.transpose() << ": " << w.equation.element << " "
                                     << w.equation.equation;
   }
+}
+
+// The vehicle channels of a body yawed by 30 deg, pitched nose-down by 2 deg, moving at
+// 10 m/s forward and 1 m/s to the left in its heading frame, yawing at 0.5 rad/s.
+TEST(VehicleSensor, ChannelsInTheHeadingFrame) {
+  Model m;
+  const double psi = 30 * M_PI / 180, theta = 2 * M_PI / 180;
+  const Quat p = quatMultiply(quatFromAxisAngle(Vec3::UnitZ(), psi), quatFromAxisAngle(Vec3::UnitY(), theta));
+  const Mat3 A = rotationMatrix(p);
+  const Vec3 hx(std::cos(psi), std::sin(psi), 0), hy(-std::sin(psi), std::cos(psi), 0);
+  BodyProperties b;
+  b.mass = 1000;
+  b.inertia = Vec3(300, 1200, 1500).asDiagonal();
+  b.position = Vec3(3, 4, 0.5);
+  b.orientation = p;
+  b.velocity = 10 * hx + 1 * hy;
+  b.angularVelocity = A.transpose() * Vec3(0, 0, 0.5);  // body frame
+  m.addBody("chassis", b).addMarker("cg", Vec3::Zero(), Mat3::Identity());
+  const auto& s = m.add<VehicleSensor>("vehicle", MarkerRef{"chassis", "cg"});
+  m.finalize();
+  Workspace ws(m);
+  updateKinematics(m, m.initialCoordinates(), m.initialVelocities(), ws);
+  Vec vdot = Vec::Zero(6);
+  vdot.head<3>() = 2.0 * hx - 3.0 * hy + Vec3(0, 0, 0.7);  // CG acceleration, global
+  KinematicsView kin(ws.kin, ws.modes);
+  kin.setAccelerations(&vdot);
+  auto ch = [&](const std::string& name) {
+    for (int k = 0; k < s.numChannels(); ++k)
+      if (s.channelName(k) == name) return s.channelValue(kin, 0.0, k);
+    ADD_FAILURE() << "no channel " << name;
+    return 0.0;
+  };
+  EXPECT_NEAR(ch("speed"), 10.0, 1e-12);
+  EXPECT_NEAR(ch("speed_kmh"), 36.0, 1e-11);
+  EXPECT_NEAR(ch("lateral_velocity"), 1.0, 1e-12);
+  EXPECT_NEAR(ch("ax"), 2.0, 1e-12);
+  EXPECT_NEAR(ch("ay"), -3.0, 1e-12);
+  EXPECT_NEAR(ch("yaw_rate"), 0.5, 1e-12);
+  EXPECT_NEAR(ch("yaw"), 30.0, 1e-10);
+  EXPECT_NEAR(ch("pitch"), 2.0, 1e-10);  // ISO: nose down positive
+  EXPECT_NEAR(ch("roll"), 0.0, 1e-10);
+  EXPECT_NEAR(ch("slip_angle"), std::atan(0.1) * 180 / M_PI, 1e-10);
+  EXPECT_NEAR(ch("x"), 3.0, 1e-15);
+  EXPECT_NEAR(ch("y"), 4.0, 1e-15);
 }

@@ -54,6 +54,19 @@ class SmoothStep final : public TimeFunction {
   double t0_, f0_, t1_, f1_;
 };
 
+/// A single (1 - cos) bump of the given height and length starting at x0 (a pothole when the
+/// height is negative); zero elsewhere, C1. Used as a road profile h(x).
+class CosineBump final : public TimeFunction {
+ public:
+  CosineBump(double x0, double length, double height);
+  double value(double x) const override;
+  double derivative(double x) const override;
+  double secondDerivative(double x) const override;
+
+ private:
+  double x0_, L_, h_;
+};
+
 /// Convenience: a constant function.
 TimeFunctionPtr constant(double value);
 /// Convenience: value0 + rate * t.

@@ -37,10 +37,16 @@ class KinematicsView {
   const BodyKinematics& of(const Body& b) const;
   const std::vector<BodyKinematics>& all() const { return k_; }
   int mode(int slot) const { return modes_[static_cast<std::size_t>(slot)]; }
+  /// Body accelerations vdot = [rddot (global); omegadot' (body)] per body, when the caller
+  /// has them (result output); sensors read them through pointAcceleration.
+  void setAccelerations(const Vec* vdot) { vdot_ = vdot; }
+  /// Global acceleration of body-frame point s of b (zero when no accelerations are set).
+  Vec3 pointAcceleration(const BodyKinematics& b, const Vec3& s) const;
 
  private:
   const std::vector<BodyKinematics>& k_;
   const std::vector<int>& modes_;
+  const Vec* vdot_ = nullptr;
 };
 
 class Force : public PObject {

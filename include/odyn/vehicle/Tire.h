@@ -9,6 +9,7 @@
 // opposing the spin (smoothed through zero spin).
 #include <algorithm>
 
+#include "odyn/math/TimeFunction.h"
 #include "odyn/multibody/Force.h"
 #include "odyn/vehicle/MagicFormula.h"
 
@@ -21,7 +22,12 @@ struct TireParameters {
   double verticalDamping = 300;      ///< N s/m
   double rollingResistance = 0.01144053;
   double lowSpeed = 1.0;             ///< m/s
-  double roadHeight = 0.0;           ///< m
+  double roadHeight = 0.0;           ///< m, a flat road's height
+  /// Road height h(x) above roadHeight along global x (a table, a bump); null: flat.
+  TimeFunctionPtr roadProfile;
+  /// A right-side tire: the data describe a left-side one, so the lateral outputs are
+  /// mirrored, Fy(alpha) -> -Fy(-alpha) (conicity and ply-steer cancel across the axle).
+  bool mirrored = false;
 };
 
 class Tire final : public Force {
@@ -42,6 +48,7 @@ class Tire final : public Force {
     double Fz = 0, Fx = 0, Fy = 0;   ///< N, in the contact frame (x forward, y left, z up)
     double kappa = 0, alpha = 0;     ///< -, rad
     Vec3 point = Vec3::Zero();       ///< contact point, global
+    Vec3 normal = Vec3::UnitZ();     ///< road normal there
   };
   Contact contact(const KinematicsView& kin) const;
   int numChannels() const override { return 6; }

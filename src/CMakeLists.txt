@@ -27,6 +27,7 @@ add_library(odyn
   vehicle/MagicFormula.cpp
   vehicle/Tire.cpp
   vehicle/VehicleSensor.cpp
+  vehicle/AeroDrag.cpp
   powertrain/PowertrainElement.cpp
   powertrain/LossyTie.cpp
   powertrain/Driveline.cpp

@@ -30,6 +30,7 @@
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
 #include "odyn/powertrain/WheelDrive.h"
+#include "odyn/vehicle/AeroDrag.h"
 #include "odyn/vehicle/VehicleSensor.h"
 #include "odyn/vehicle/Tire.h"
 
@@ -646,6 +647,13 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
           p.mirrored = side == "right";
           m.add<Tire>(n, r.marker(f, "hub", who), p);
+        } else if (type == "aero_drag") {
+          r.checkKeys(f, who, {"name", "type", "marker", "drag_coefficient", "frontal_area", "air_density"});
+          AeroDragParameters p;
+          p.dragCoefficient = r.number(f, "drag_coefficient", who, p.dragCoefficient);
+          p.frontalArea = r.number(f, "frontal_area", who, p.frontalArea);
+          p.airDensity = r.number(f, "air_density", who, p.airDensity);
+          m.add<AeroDrag>(n, r.marker(f, "marker", who), p);
         } else if (type == "vehicle_sensor") {
           r.checkKeys(f, who, {"name", "type", "marker"});
           m.add<VehicleSensor>(n, r.marker(f, "marker", who));
@@ -654,7 +662,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
         } else {
           r.fail(f["type"], "force '" + n + "': unknown type '" + type +
-                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, vehicle_sensor)");
+                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, aero_drag, vehicle_sensor)");
         }
       }
     if (const YAML::Node pt = sequence("powertrain"))

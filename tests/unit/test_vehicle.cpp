@@ -9,6 +9,7 @@
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/StaticEquilibrium.h"
 #include "odyn/vehicle/Tire.h"
+#include "odyn/vehicle/AeroDrag.h"
 #include "odyn/vehicle/VehicleSensor.h"
 
 using namespace odyn;
@@ -123,4 +124,24 @@ TEST(VehicleSensor, ChannelsInTheHeadingFrame) {
   EXPECT_NEAR(ch("slip_angle"), std::atan(0.1) * 180 / M_PI, 1e-10);
   EXPECT_NEAR(ch("x"), 3.0, 1e-15);
   EXPECT_NEAR(ch("y"), 4.0, 1e-15);
+}
+
+TEST(AeroDrag, OpposesTheHeadingSpeedWithTheTable2Coefficients) {
+  Model m;
+  const double psi = 0.4;
+  BodyProperties b;
+  b.mass = 1000;
+  b.inertia = Vec3(300, 1200, 1500).asDiagonal();
+  b.orientation = quatFromAxisAngle(Vec3::UnitZ(), psi);
+  const Vec3 hx(std::cos(psi), std::sin(psi), 0);
+  b.velocity = 25.0 * hx + Vec3(0, 0, 0.3);  // heave does not count
+  m.addBody("chassis", b).addMarker("cg", Vec3::Zero(), Mat3::Identity());
+  m.add<AeroDrag>("aero", MarkerRef{"chassis", "cg"}, AeroDragParameters{});
+  m.finalize();
+  Workspace ws(m);
+  updateKinematics(m, m.initialCoordinates(), m.initialVelocities(), ws);
+  evaluateForces(m, 0.0, ws);
+  const double F = 0.5 * 1.166 * 0.36 * 1.8 * 25.0 * 25.0;  // 236.1 N
+  EXPECT_NEAR((ws.Q.head<3>() + F * hx).norm(), 0.0, 1e-9);
+  EXPECT_LT(ws.Q.tail<3>().norm(), 1e-12);  // at the CG: no moment
 }

@@ -24,6 +24,7 @@
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 #include "odyn/system/StaticEquilibrium.h"
+#include "odyn/vehicle/RollingStart.h"
 #include "odyn/version.h"
 
 namespace {
@@ -188,7 +189,8 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
 }
 
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
-        double dt, const IntegratorOptions& opt, bool quiet, bool settle, std::unique_ptr<Model> model) {
+        double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
+        std::unique_ptr<Model> model) {
   std::filesystem::create_directories(outDir);
   std::unique_ptr<Integrator> integ;
   if (integrator == "pece") integ = std::make_unique<PeceIntegrator>(opt);
@@ -204,6 +206,11 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
     const StaticResult st = solveStaticEquilibrium(*model, s, ws, so);
     std::cout << "settled: static equilibrium in " << st.iterations << " iterations, relative force residual "
               << st.residual << "\n";
+  }
+  if (initialSpeed != 0.0) {
+    Workspace ws(*model);
+    rollingStart(*model, s, ws, Vec3(initialSpeed, 0, 0));
+    std::cout << "rolling start at " << initialSpeed << " m/s\n";
   }
   const std::string csvPath = outDir + "/" + name + ".csv";
   ResultWriter writer(csvPath, *model);
@@ -283,7 +290,7 @@ int main(int argc, char** argv) {
         std::cerr << "odyn: --dt, --rtol and --atol must be > 0 and --t-end >= 0\n";
         return kExitUsage;
       }
-      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, std::move(lm.model));
+      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model));
     }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";

@@ -801,7 +801,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         }
       }
     if (const YAML::Node s = root["simulation"]) {
-      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle"});
+      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed"});
       SimulationSettings& ss = out.simulation;
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
       if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
@@ -811,6 +811,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
       ss.rtol = r.number(s, "rtol", "simulation", ss.rtol);
       ss.atol = r.number(s, "atol", "simulation", ss.atol);
       ss.settle = r.boolean(s, "settle", "simulation", ss.settle);
+      ss.initialSpeed = r.number(s, "initial_speed", "simulation", ss.initialSpeed);
       if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || !(ss.rtol > 0) || !(ss.atol > 0))
         r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
     }

@@ -18,6 +18,8 @@ struct SimulationSettings {
   /// Static equilibrium before the dynamic run (a vehicle settles on its tires, it does
   /// not drop); directions without restoring force are left as they are.
   bool settle = false;
+  /// Start moving at this speed along global x (m/s), wheels rolling without slip.
+  double initialSpeed = 0.0;
 };
 
 struct LoadedModel {

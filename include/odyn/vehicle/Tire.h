@@ -51,6 +51,8 @@ class Tire final : public Force {
     Vec3 normal = Vec3::UnitZ();     ///< road normal there
   };
   Contact contact(const KinematicsView& kin) const;
+  /// The hub marker (on the wheel body; z axis = spin axis).
+  const Marker& hub() const { return *hub_; }
   int numChannels() const override { return 6; }
   std::string channelName(int k) const override {
     static const char* const n[] = {"Fx", "Fy", "Fz", "slip_ratio", "slip_angle", "deflection"};

@@ -14,6 +14,7 @@ add_executable(odyn_unit_tests
   unit/test_model_files.cpp
   unit/test_tire.cpp
   unit/test_vehicle.cpp
+  unit/test_vehicle_maneuvers.cpp
   unit/test_coupling.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
@@ -132,3 +133,32 @@ odyn_integrator_pair(four_bar_pece_vs_ida four_bar.yaml
   "crank.x=1e-6;crank.y=1e-6;coupler.x=1e-6;coupler.y=1e-6;rocker.x=1e-6;rocker.y=1e-6")
 odyn_integrator_pair(cvt_powertrain_pece_vs_ida cvt_powertrain.yaml
   "engine.torque=2e-2;vehicle.speed=1e-3;cvt.ratio=1e-4")
+
+# The coupled vehicle (issue 5). References: tests/data/vehicle14_*_reference.csv, written by
+# tools/make_vehicle_references.py only where PECE and IDA at rtol 1e-9 agree to a tenth of
+# the tolerances below; the physics is checked against independent predictions in
+# test_vehicle_maneuvers (bicycle model, wheel hop) and docs/vehicle.md (launch).
+set(_steer_channels "vehicle.speed=1e-4;vehicle.yaw_rate=2e-5;vehicle.ay=2e-4;vehicle.roll=2e-4;vehicle.slip_angle=2e-4;tire_fl.Fz=0.2;tire_fr.Fz=0.2;tire_fl.Fy=0.2;tire_rl.Fy=0.2")
+odyn_model_regression(vehicle14_step_steer vehicle14_step_steer.yaml vehicle14_step_steer_reference.csv "${_steer_channels}" --dt 0.05)
+odyn_model_regression(vehicle14_step_steer_ida vehicle14_step_steer.yaml vehicle14_step_steer_reference.csv "${_steer_channels}"
+                      --dt 0.05 --integrator ida)
+set(_launch_channels "engine.speed_rpm=0.5;engine.torque=0.05;clutch.locked=0;cvt.ratio=1e-4;vehicle.speed=1e-4;vehicle.ax=2e-3;vehicle.pitch=2e-4;tire_fl.Fz=0.5;tire_rl.Fz=0.5;tire_fl.slip_ratio=2e-5")
+odyn_model_regression(vehicle14_cvt_launch vehicle14_cvt.yaml vehicle14_cvt_launch_reference.csv "${_launch_channels}"
+                      --t-end 10 --dt 0.05)
+if(NOT ODYN_SANITIZE)  # the dense IDA iteration of the coupled car is too slow under ASan
+  odyn_model_regression(vehicle14_cvt_launch_ida vehicle14_cvt.yaml vehicle14_cvt_launch_reference.csv "${_launch_channels}"
+                        --t-end 10 --dt 0.05 --integrator ida)
+endif()
+# Coupling (a), compliant half-shafts, against coupling (b), the kinematic tie: the same
+# launch up to the driveline's compliance (shuffle after the clutch locks).
+add_test(NAME vehicle14_coupling_a_vs_b
+         COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DCOMPARE=$<TARGET_FILE:odyn_compare>
+                 -DMODEL_A=${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_halfshafts.yaml -DNAME_A=vehicle14_cvt_halfshafts
+                 -DMODEL_B=${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml -DNAME_B=vehicle14_cvt
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/coupling_a_vs_b
+                 "-DCHANNELS=vehicle.speed=1e-2;engine.speed_rpm=15;vehicle.pitch=2e-2;tire_fl.Fz=20;cvt.ratio=1e-3"
+                 "-DOPTIONS=--t-end 10 --dt 0.05"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_model_pair.cmake)
+add_test(NAME vehicle14_cvt_check COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml)
+set_tests_properties(vehicle14_cvt_check PROPERTIES PASS_REGULAR_EXPRESSION
+  "Gruebler count: +10\nrank of Phi_q: +54\ndegrees of freedom: +12\nredundant equations: +2")

@@ -1,0 +1,152 @@
+// Maneuvers of the Table 1 car against independent predictions (issue 5):
+//  - step steer at 80 km/h against the linear bicycle model built from vehicle.md's cornering
+//    stiffnesses and axle loads (section 4 and 6), not from the code under test;
+//  - a single bump at 50 km/h: bounded responses and the front wheel hop near 12.8 Hz.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/io/ModelFile.h"
+#include "odyn/system/StaticEquilibrium.h"
+#include "odyn/vehicle/RollingStart.h"
+
+using namespace odyn;
+
+namespace {
+
+// Records force-element channels ("element.channel") at every output, with the body
+// accelerations of eq. 9 available to sensors.
+struct ChannelRecorder final : OutputSink {
+  std::vector<std::string> wanted;
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>> values;
+  void output(const State& s, DynamicSystem& sys) override {
+    Vec vdot, lam, zdot, lamPt;
+    sys.setModes(s.modes);
+    sys.rates(s.t, s.q, s.v, s.z, vdot, lam, zdot, lamPt);
+    KinematicsView kin(sys.workspace().kin, sys.workspace().modes);
+    kin.setAccelerations(&vdot);
+    t.push_back(s.t);
+    for (const auto& w : wanted) {
+      const auto dot = w.find('.');
+      bool found = false;
+      for (const auto& f : sys.model().forces()) {
+        if (f->name() != w.substr(0, dot)) continue;
+        for (int k = 0; k < f->numChannels(); ++k)
+          if (f->channelName(k) == w.substr(dot + 1)) {
+            values[w].push_back(f->channelValue(kin, s.t, k));
+            found = true;
+          }
+      }
+      if (!found) ADD_FAILURE() << "no channel " << w;
+    }
+  }
+  double at(const std::string& ch, double time) const {
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= time - 1e-9) return values.at(ch)[k];
+    return values.at(ch).back();
+  }
+};
+
+// Loads a model file, settles it, starts it rolling and runs it.
+RunResult runManeuver(const std::string& file, double speed, double tEnd, double dt, ChannelRecorder& rec, bool ida) {
+  LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/" + file);
+  const Model& m = *lm.model;
+  State s = m.initialState();
+  Workspace ws(m);
+  StaticOptions so;
+  so.allowNeutralDirections = true;
+  solveStaticEquilibrium(m, s, ws, so);
+  rollingStart(m, s, ws, Vec3(speed, 0, 0));
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-7;
+  std::unique_ptr<Integrator> integ;
+  if (ida) integ = std::make_unique<IdaIntegrator>(o);
+  else integ = std::make_unique<PeceIntegrator>(o);
+  return integ->run(sys, s, tEnd, dt, &rec, {});
+}
+
+}  // namespace
+
+class StepSteer : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StepSteer, SteadyStateMatchesTheLinearBicycleModel) {
+  ChannelRecorder rec;
+  rec.wanted = {"vehicle.speed", "vehicle.yaw_rate", "vehicle.ay", "vehicle.roll", "tire_fl.Fz", "tire_rl.Fz"};
+  const RunResult r = runManeuver("vehicle14_step_steer.yaml", 80 / 3.6, 3.0, 0.01, rec, GetParam());
+  ASSERT_TRUE(r.completed) << r.message;
+  // Bicycle model: axle loads 2 x 4280.5 N and 2 x 2736.7 N, cornering stiffness per tire
+  // 48.0 and 34.8 kN/rad (vehicle.md sections 4 and 6), wheelbase 2.57 m.
+  const double g = 9.80665, L = 2.57;
+  const double mf = 2 * 4280.5 / g, mr = 2 * 2736.7 / g, Cf = 2 * 48.0e3, Cr = 2 * 34.8e3;
+  const double K = mf / Cf - mr / Cr;                       // rad per m/s^2
+  const double delta = 0.8 * M_PI / 180 * 0.99027;          // road wheel: steer about k, tilted 8 deg
+  const double v = rec.at("vehicle.speed", 3.0);
+  const double rBicycle = v * delta / (L + K * v * v), ayBicycle = v * rBicycle;
+  const double r3 = rec.at("vehicle.yaw_rate", 3.0), ay3 = rec.at("vehicle.ay", 3.0);
+  // Steady: the yaw rate no longer changes over the last half second.
+  EXPECT_LT(std::abs(r3 - rec.at("vehicle.yaw_rate", 2.5)), 2e-3 * r3);
+  EXPECT_LT(ay3, 0.3 * g);  // the linear range
+  EXPECT_NEAR(r3 / rBicycle, 1.0, 0.10);
+  EXPECT_NEAR(ay3 / ayBicycle, 1.0, 0.10);
+  // Understeer gradient of the multibody car, delta - L r / v = K_us a_y (deg/g): vehicle.md
+  // predicts 0.61 deg/g for the tires alone and about 0.45 deg/g with load transfer.
+  const double Kus = (delta - L * r3 / v) / ay3 * g * 180 / M_PI;
+  EXPECT_GT(Kus, 0.2);
+  EXPECT_LT(Kus, 0.9);
+  // A left turn: the body rolls to the right (ISO roll positive), the left wheels unload.
+  EXPECT_GT(rec.at("vehicle.roll", 3.0), 0.0);
+  EXPECT_LT(rec.at("tire_fl.Fz", 3.0), rec.at("tire_fl.Fz", 0.4));
+  RecordProperty("yaw_rate", std::to_string(r3) + " vs bicycle " + std::to_string(rBicycle));
+  RecordProperty("ay", std::to_string(ay3) + " vs bicycle " + std::to_string(ayBicycle));
+  RecordProperty("understeer_deg_per_g", std::to_string(Kus));
+  std::printf("step steer (%s): yaw rate %.5f rad/s (bicycle %.5f, %+.1f %%), ay %.4f m/s^2 (bicycle %.4f, %+.1f %%), "
+              "understeer %.3f deg/g, roll gradient %.2f deg/g\n",
+              GetParam() ? "ida" : "pece", r3, rBicycle, 100 * (r3 / rBicycle - 1), ay3, ayBicycle,
+              100 * (ay3 / ayBicycle - 1), Kus, rec.at("vehicle.roll", 3.0) / (ay3 / g));
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, StepSteer, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) { return std::string(i.param ? "ida" : "pece"); });
+
+TEST(Bump, ResponsesStayBoundedAndTheFrontWheelHopsNearItsPredictedFrequency) {
+  ChannelRecorder rec;
+  rec.wanted = {"tire_fl.deflection", "tire_fl.Fz", "vehicle.z", "vehicle.pitch"};
+  const RunResult r = runManeuver("vehicle14_bump.yaml", 50 / 3.6, 1.5, 0.001, rec, false);
+  ASSERT_TRUE(r.completed) << r.message;
+  const auto& d = rec.values["tire_fl.deflection"];
+  const auto& z = rec.values["vehicle.z"];
+  const auto& pitch = rec.values["vehicle.pitch"];
+  double zmax = 0, pmax = 0;
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    ASSERT_TRUE(std::isfinite(z[k]) && std::isfinite(d[k]));
+    zmax = std::max(zmax, std::abs(z[k] - z[0]));
+    pmax = std::max(pmax, std::abs(pitch[k]));
+  }
+  EXPECT_LT(zmax, 0.02);  // 30 mm bump: the body moves less than the road
+  EXPECT_LT(pmax, 1.0);   // deg
+  // Back to rest on the flat after the bump, at the static deflection.
+  EXPECT_NEAR(d.back(), d.front(), 1e-3);
+  // Hop: extrema of the front tire deflection once the wheel is back on the road after the
+  // bump (it leaves it briefly), up to the rear wheels' arrival at 0.40 s.
+  const double tFrontOff = (3.0 + 0.5) / (50 / 3.6);
+  std::vector<double> ext;
+  for (std::size_t k = 1; k + 1 < d.size(); ++k) {
+    const double t = rec.t[k];
+    if (t < tFrontOff + 0.02 || t > 0.40) continue;
+    if (rec.values["tire_fl.Fz"][k] <= 0) continue;
+    if ((d[k] - d[k - 1]) * (d[k + 1] - d[k]) < 0) ext.push_back(t);
+  }
+  ASSERT_GE(ext.size(), 3u);
+  const double f = 0.5 * static_cast<double>(ext.size() - 1) / (ext.back() - ext.front());
+  // 12.8 Hz undamped (vehicle.md section 6); the damper (zeta about 0.3 at the hop) lowers
+  // the damped frequency by a few per cent.
+  EXPECT_NEAR(f / 12.8, 1.0, 0.2) << f << " Hz";
+  RecordProperty("hop_frequency_hz", std::to_string(f));
+  std::printf("bump: front wheel hop %.2f Hz (predicted 12.8 Hz undamped), body heave %.1f mm, pitch %.2f deg\n", f,
+              1e3 * zmax, pmax);
+}

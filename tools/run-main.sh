@@ -2,8 +2,9 @@
 # Installs the dependencies, builds odyn and runs the main job: the most complete models
 # odyn has today -- the paper's Table 2 CVT powertrain with its lumped vehicle (a 20 s
 # wide-open-throttle launch, the powertrain-only path), Andrews' squeezing mechanism and the
-# SUNDIALS slider-crank -- each with both integrators; CSV results, JSON run summaries and
-# PNG plots go to out/main/.
+# SUNDIALS slider-crank -- each with both integrators -- and the coupled 14-DOF car with its
+# CVT (the paper's Figs 5 to 8, step steer, bump); CSV results, JSON run summaries and PNG
+# plots go to out/main/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -26,4 +27,6 @@ $plot "$out/pece/andrews.csv" "$out/ida/andrews.csv" -c b1.wz_body -c b3.wz_body
   -o "$out/andrews.png" --title "Andrews' squeezing mechanism: PECE and IDA"
 $plot "$out/pece/haug-slider-crank.csv" "$out/ida/haug-slider-crank.csv" -c rod.x -c crank.wz_body -c slider.fy \
   -o "$out/haug-slider-crank.png" --title "Haug slider-crank (SUNDIALS idasSlCrank)"
+# The coupled vehicle of issue 5: the paper's launch comparison (Figs 5 to 8) and maneuvers.
+bash tools/run-launch-comparison.sh out/main/vehicle
 echo "main job done: results in $(pwd)/$out (CSV, *_summary.json, PNG)"

@@ -40,6 +40,8 @@ class Partition {
     for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
     GD_.resize(r, r);
     needRepartition_ = false;
+    detAtChoice_ = -1;  // set by the first check
+    stepsSinceCheck_ = 0;
   }
 
   // Error mask over y = [q; qdot; z]: the independent coordinates and every powertrain state.
@@ -81,8 +83,14 @@ class Partition {
   // After a projection: is the dependent block still well conditioned? Compares |det G_u|
   // with that of the block a fresh full-pivot LU would choose (row scaling cancels in the
   // ratio); below 0.3 the integration error in w would be amplified more than threefold.
+  // The full-pivot LU costs more than the step, so it runs only when |det G_u| has fallen
+  // below 0.6 of its value at the last choice (when it was the best block), or every 50 steps.
   void checkConditioning() {
     if (dep_.empty()) return;
+    const double det = std::abs(lu_.determinant());
+    if (detAtChoice_ < 0) detAtChoice_ = det;
+    if (det > 0.6 * detAtChoice_ && ++stepsSinceCheck_ < 50) return;
+    stepsSinceCheck_ = 0;
     Eigen::FullPivLU<Mat> full(G_);
     const int r = static_cast<int>(dep_.size());
     Mat fresh(r, r);
@@ -106,6 +114,8 @@ class Partition {
   Vec g_, rhs_;
   Mat G_, GD_;
   Eigen::PartialPivLU<Mat> lu_;
+  double detAtChoice_ = -1;
+  int stepsSinceCheck_ = 0;
   bool needRepartition_ = false;
 };
 

@@ -114,9 +114,8 @@ class DynamicSystem::ElementEvent final : public EventFunction {
   ElementEvent(DynamicSystem& sys, const PowertrainElement& e, int k) : sys_(sys), e_(e), k_(k) {}
   std::string name() const override { return e_.name() + "#" + std::to_string(k_); }
   double value(const State& s, const DynamicSystem&) const override {
-    Vec vdot, lmb, zdot, lambda;
-    sys_.rates(s.t, s.q, s.v, s.z, vdot, lmb, zdot, lambda);
-    const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &lambda, &zdot, nullptr);
+    const SolvedState& x = sys_.solvedForEvents(s);
+    const PowertrainContext ctx = sys_.pt_.context(s.t, s.z, s.modes, &x.lambdaPt, &x.zdot, nullptr);
     return e_.switchingFunction(ctx, k_);
   }
   bool handle(State& s) override {
@@ -146,6 +145,22 @@ class DynamicSystem::ElementEvent final : public EventFunction {
   const PowertrainElement& e_;
   int k_;
 };
+
+const DynamicSystem::SolvedState& DynamicSystem::solvedForEvents(const State& s) {
+  SolvedState& c = eventCache_;
+  const bool same = c.valid && c.state.t == s.t && c.state.modes == s.modes && c.state.q.size() == s.q.size() &&
+                    c.state.q == s.q && c.state.v == s.v && c.state.z == s.z;
+  if (!same) {
+    const std::vector<int> keep = ws_.modes;
+    ws_.modes = s.modes;
+    Vec vdot, lmb;
+    rates(s.t, s.q, s.v, s.z, vdot, lmb, c.zdot, c.lambdaPt);
+    ws_.modes = keep;
+    c.state = s;
+    c.valid = true;
+  }
+  return c;
+}
 
 std::vector<EventFunction*> DynamicSystem::elementEvents() {
   if (elementEvents_.empty())

@@ -103,6 +103,14 @@ class DynamicSystem {
   std::unique_ptr<KinematicsView> kinView_;
   PowertrainAssembly::Linearization lin_;
   std::vector<std::unique_ptr<EventFunction>> elementEvents_;
+  // The last state the element events were evaluated at, and its solution: all switching
+  // functions of one state share one solve of eq. 9.
+  struct SolvedState {
+    State state;
+    Vec lambdaPt, zdot;
+    bool valid = false;
+  } eventCache_;
+  const SolvedState& solvedForEvents(const State& s);
   std::unique_ptr<AugmentedSolver> solver_;
   Vec rhs_, Jv_;
 };

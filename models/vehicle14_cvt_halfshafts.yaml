@@ -32,6 +32,8 @@ powertrain:
     right_hub: fr_wheel.hub
     right_carrier: spindle_r.hub
     right_reaction: chassis
+  # Work of every force element on the bodies (J): the energy balance of the coupled car.
+  - {name: energy, type: work_meter}
 simulation:
   integrator: pece
   settle: true

@@ -35,6 +35,7 @@ add_library(odyn
   powertrain/LumpedVehicle.cpp
   powertrain/DriverAndEngine.cpp
   powertrain/ClutchAndCvt.cpp
+  powertrain/WorkMeter.cpp
   powertrain/WheelDrive.cpp
   io/CsvWriter.cpp
   io/ResultWriter.cpp

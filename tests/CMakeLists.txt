@@ -19,6 +19,9 @@ add_executable(odyn_unit_tests
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ODYN_SANITIZE)
+  target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SANITIZED)
+endif()
 gtest_discover_tests(odyn_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package works for a downstream project.

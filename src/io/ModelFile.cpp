@@ -30,6 +30,7 @@
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
 #include "odyn/powertrain/WheelDrive.h"
+#include "odyn/powertrain/WorkMeter.h"
 #include "odyn/vehicle/AeroDrag.h"
 #include "odyn/vehicle/VehicleSensor.h"
 #include "odyn/vehicle/Tire.h"
@@ -771,6 +772,15 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           };
           m.add<WheelFinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
                                  wheel("right"), r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
+        } else if (type == "work_meter") {
+          keys({"forces"});
+          std::vector<std::string> names;
+          if (e["forces"]) {
+            for (const auto& f : e["forces"]) names.push_back(f.as<std::string>());
+          } else {
+            for (const auto& f : m.forces()) names.push_back(f->name());
+          }
+          m.add<WorkMeter>(n, std::move(names));
         } else if (type == "half_shafts") {
           keys({"input", "input_port", "stiffness", "damping", "left_hub", "left_carrier", "left_reaction", "right_hub",
                 "right_carrier", "right_reaction"});

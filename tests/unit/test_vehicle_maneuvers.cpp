@@ -150,3 +150,73 @@ TEST(Bump, ResponsesStayBoundedAndTheFrontWheelHopsNearItsPredictedFrequency) {
   std::printf("bump: front wheel hop %.2f Hz (predicted 12.8 Hz undamped), body heave %.1f mm, pitch %.2f deg\n", f,
               1e3 * zmax, pmax);
 }
+
+// Energy over the coupled launch (both couplings): the kinetic energy of every body and
+// shaft, plus the half-shafts' spring energy, must equal the engine's work plus the work of
+// every force element on the bodies (gravity, tires, coil-overs, drag: the work_meter's
+// quadratures) minus the powertrain's losses (clutch heat, variator, final drive, shafts),
+// to 1e-5 of the engine work. The clutch locks at 3.65 s, so the run covers both phases.
+class CoupledLaunchEnergy : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
+
+TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
+  const auto [file, ida] = GetParam();
+  LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/" + file);
+  const Model& m = *lm.model;
+  State s = m.initialState();
+  Workspace ws(m);
+  StaticOptions so;
+  so.allowNeutralDirections = true;
+  solveStaticEquilibrium(m, s, ws, so);
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  auto energy = [&](const State& x) {
+    double E = 0;
+    for (const auto& b : m.bodies()) {
+      if (b->isGround()) continue;
+      const int o = b->velocityOffset();
+      const Vec3 v = x.v.segment<3>(o), w = x.v.segment<3>(o + 3);
+      E += 0.5 * b->mass() * v.squaredNorm() + 0.5 * w.dot(b->inertia() * w);
+    }
+    const Vec& J = sys.powertrain().inertia();
+    for (int i = 0; i < J.size(); ++i) E += 0.5 * J[i] * x.z[i] * x.z[i];
+    return E + sys.powertrain().potentialEnergy(x.t, x.z, x.modes);
+  };
+  const double E0 = energy(s);
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-8;
+  std::unique_ptr<Integrator> integ;
+  if (ida) integ = std::make_unique<IdaIntegrator>(o);
+  else integ = std::make_unique<PeceIntegrator>(o);
+  const RunResult r = integ->run(sys, s, 6.0, 6.0, nullptr, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);  // the clutch locked
+  double engine = 0, forces = 0, losses = 0;
+  for (const auto& e : m.powertrain())
+    for (int q = 0; q < e->numStates(); ++q) {
+      if (!e->isQuadrature(q)) continue;
+      const double W = s.z[e->stateIndex(q)];
+      if (e->kind() == "engine") engine += W;
+      else if (e->kind() == "work_meter") forces += W;
+      else losses += W;
+    }
+  const double dE = energy(s) - E0;
+  EXPECT_GT(engine, 1e5);
+  const double residual = (dE - (engine + forces - losses)) / engine;
+  EXPECT_LT(std::abs(residual), 1e-5) << "engine " << engine << " J, force work " << forces << " J, losses " << losses
+                                      << " J, energy change " << dE << " J";
+  std::printf("energy (%s, %s): engine %.1f J, force work %.1f J, losses %.1f J, change %.1f J, residual %.2e\n", file,
+              ida ? "ida" : "pece", engine, forces, losses, dE, residual);
+}
+
+INSTANTIATE_TEST_SUITE_P(Couplings, CoupledLaunchEnergy,
+                         ::testing::Values(std::pair{"vehicle14_cvt.yaml", false},
+                                           std::pair{"vehicle14_cvt_halfshafts.yaml", false}
+#ifndef ODYN_SANITIZED  // the dense IDA iteration is too slow under the sanitizers
+                                           ,
+                                           std::pair{"vehicle14_cvt.yaml", true}
+#endif
+                                           ),
+                         [](const ::testing::TestParamInfo<std::pair<const char*, bool>>& i) {
+                           return std::string(i.param.first).find("halfshafts") != std::string::npos
+                                      ? std::string("a_") + (i.param.second ? "ida" : "pece")
+                                      : std::string("b_") + (i.param.second ? "ida" : "pece");
+                         });

@@ -1,0 +1,39 @@
+#include "odyn/powertrain/WorkMeter.h"
+
+#include "odyn/multibody/Body.h"
+#include "odyn/system/Model.h"
+
+namespace odyn {
+
+WorkMeter::WorkMeter(std::string name, std::vector<std::string> forces)
+    : PowertrainElement(std::move(name)), names_(std::move(forces)) {}
+
+void WorkMeter::resolveReferences(const Model& model) {
+  forces_.clear();
+  for (const auto& n : names_) {
+    const Force* found = nullptr;
+    for (const auto& f : model.forces())
+      if (f->name() == n) found = f.get();
+    if (!found) fail("refers to force element '" + n + "', which does not exist");
+    forces_.push_back(found);
+  }
+  nv_ = model.numVelocities();
+}
+
+double WorkMeter::power(const PowertrainContext& ctx, int k) const {
+  if (!ctx.bodies || nv_ == 0) return 0.0;
+  Vec Q = Vec::Zero(nv_);
+  ForceAccumulator acc(Q);
+  forces_[static_cast<std::size_t>(k)]->addForces(*ctx.bodies, ctx.t, acc);
+  double P = 0;
+  for (const BodyKinematics& b : ctx.bodies->all()) {
+    if (b.ground) continue;
+    const int o = b.body->velocityOffset();
+    P += Q.segment<3>(o).dot(b.rdot) + Q.segment<3>(o + 3).dot(b.omega);
+  }
+  return P;
+}
+
+double WorkMeter::quadratureRate(const PowertrainContext& ctx, int k) const { return power(ctx, k); }
+
+}  // namespace odyn

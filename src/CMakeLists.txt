@@ -28,6 +28,7 @@ add_library(odyn
   vehicle/Tire.cpp
   vehicle/VehicleSensor.cpp
   vehicle/AeroDrag.cpp
+  vehicle/Brake.cpp
   vehicle/RollingStart.cpp
   powertrain/PowertrainElement.cpp
   powertrain/LossyTie.cpp

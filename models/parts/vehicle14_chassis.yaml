@@ -117,10 +117,12 @@ joints:
   - {name: rr_wheel_chassis, type: revolute, i: chassis.rear_r, j: rr_wheel.hub}
 forces:
   # Coil-over spindle-to-chassis (vehicle.md section 2): k 33.5 kN/m, free length 0.7044 m
-  # (design length 0.5809 m, static force 4138 N). Damping is the mean 2144 N s/m: the bilinear
-  # damper (compression 1300, rebound 3000 N s/m) is not available in the format yet.
-  - {name: coilover_l, type: spring_damper, i: chassis.spring_l, j: spindle_l.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}
-  - {name: coilover_r, type: spring_damper, i: chassis.spring_r, j: spindle_r.spring, stiffness: 33500, damping: 2144, free_length: 0.7044}
+  # (design length 0.5809 m, static force 4138 N). Bilinear damper: 1300 N s/m in compression,
+  # 3000 N s/m in rebound (mean 2144 N s/m, zeta 0.30 at the wheel).
+  - {name: coilover_l, type: spring_damper, i: chassis.spring_l, j: spindle_l.spring, stiffness: 33500,
+     damping: {rebound: 3000, compression: 1300}, free_length: 0.7044}
+  - {name: coilover_r, type: spring_damper, i: chassis.spring_r, j: spindle_r.spring, stiffness: 33500,
+     damping: {rebound: 3000, compression: 1300}, free_length: 0.7044}
   # Vehicle-level channels (speed, ax, ay, yaw rate, pitch, roll, slip angle, position).
   - {name: vehicle, type: vehicle_sensor, marker: chassis.sensor}
   # Aerodynamic drag of Table 2 (C_d 0.36, A 1.8 m^2, rho 1.166 kg/m^3), at the CG.

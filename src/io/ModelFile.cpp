@@ -32,6 +32,7 @@
 #include "odyn/powertrain/WheelDrive.h"
 #include "odyn/powertrain/WorkMeter.h"
 #include "odyn/vehicle/AeroDrag.h"
+#include "odyn/vehicle/Brake.h"
 #include "odyn/vehicle/VehicleSensor.h"
 #include "odyn/vehicle/Tire.h"
 
@@ -595,7 +596,14 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "free_length", "spring_table", "damper_table", "actuator"});
           SpringDamperParameters p;
           p.stiffness = r.number(f, "stiffness", who, 0.0);
-          p.damping = r.number(f, "damping", who, 0.0);
+          if (f["damping"] && f["damping"].IsMap()) {  // bilinear: {rebound: c, compression: c}
+            r.checkKeys(f["damping"], who + " damping", {"rebound", "compression"});
+            p.damping = r.number(f["damping"], "rebound", who + " damping");
+            p.compressionDamping = r.number(f["damping"], "compression", who + " damping");
+            if (!(p.compressionDamping >= 0)) r.fail(f["damping"], who + ": compression damping must be >= 0 N s/m");
+          } else {
+            p.damping = r.number(f, "damping", who, 0.0);
+          }
           p.freeLength = r.number(f, "free_length", who, 0.0);
           auto table = [&](const char* key, const char* x) -> TimeFunctionPtr {
             const YAML::Node t = f[key];
@@ -648,6 +656,10 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
           p.mirrored = side == "right";
           m.add<Tire>(n, r.marker(f, "hub", who), p);
+        } else if (type == "brake") {
+          r.checkKeys(f, who, {"name", "type", "i", "j", "torque", "smoothing_speed"});
+          m.add<Brake>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who),
+                       r.number(f, "smoothing_speed", who, 0.5));
         } else if (type == "aero_drag") {
           r.checkKeys(f, who, {"name", "type", "marker", "drag_coefficient", "frontal_area", "air_density"});
           AeroDragParameters p;
@@ -663,7 +675,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
         } else {
           r.fail(f["type"], "force '" + n + "': unknown type '" + type +
-                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, aero_drag, vehicle_sensor)");
+                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, brake, aero_drag, vehicle_sensor)");
         }
       }
     if (const YAML::Node pt = sequence("powertrain"))

@@ -8,6 +8,7 @@
 #include "odyn/multibody/forces/PointLoads.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
+#include "odyn/vehicle/Brake.h"
 #include "odyn/multibody/constraints/Joints.h"
 
 using namespace odyn;
@@ -148,4 +149,47 @@ TEST(ForceConsistency, PointLoadsActWhereTheySay) {
   // Moment of the force about the CoM, body frame: (1,0,0) x A^T (0,0,2) = (0,-2,0); plus
   // the follower torque (3,0,0) in the marker (= body) frame.
   EXPECT_LT((ws.Q.tail<3>() - Vec3(3, -2, 0)).norm(), 1e-14);
+}
+
+// Two bodies on a line, separating (rebound) or closing (compression) at 0.2 m/s: the
+// bilinear damper's tension is c_reb Ldot or c_comp Ldot well away from the blend.
+TEST(ForceConsistency, BilinearDamperUsesReboundAndCompressionRates) {
+  for (double rate : {0.2, -0.2}) {
+    Model m;
+    BodyProperties a, b;
+    b.position = Vec3(0, 0, 0.5);
+    b.velocity = Vec3(0, 0, rate);
+    m.addBody("one", a).addMarker("m", Vec3::Zero());
+    m.addBody("two", b).addMarker("m", Vec3::Zero());
+    SpringDamperParameters p;
+    p.damping = 3000;
+    p.compressionDamping = 1300;
+    m.add<SpringDamper>("d", MarkerRef{"one", "m"}, MarkerRef{"two", "m"}, p);
+    m.finalize();
+    Workspace ws(m);
+    updateKinematics(m, m.initialCoordinates(), m.initialVelocities(), ws);
+    evaluateForces(m, 0, ws);
+    const double c = rate > 0 ? 3000 : 1300;
+    // Tension pulls the markers together: on body two it acts towards body one (-z).
+    EXPECT_NEAR(ws.Q[6 + 2], -c * rate, 1e-9 * c) << rate;
+    EXPECT_NEAR(ws.Q[2], c * rate, 1e-9 * c) << rate;
+  }
+}
+
+// The brake opposes the relative spin with its full capacity above the smoothing speed, and
+// the reaction goes on the carrier.
+TEST(ForceConsistency, BrakeOpposesTheRelativeSpin) {
+  Model m;
+  BodyProperties carrier, wheel;
+  wheel.angularVelocity = Vec3(0, 20, 0);
+  const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitX());
+  m.addBody("spindle", carrier).addMarker("hub", Vec3::Zero(), axisY);
+  m.addBody("wheel", wheel).addMarker("hub", Vec3::Zero(), axisY);
+  m.add<Brake>("b", MarkerRef{"spindle", "hub"}, MarkerRef{"wheel", "hub"}, constant(900.0));
+  m.finalize();
+  Workspace ws(m);
+  updateKinematics(m, m.initialCoordinates(), m.initialVelocities(), ws);
+  evaluateForces(m, 0, ws);
+  EXPECT_NEAR(ws.Q[6 + 4], -900 * std::tanh(20 / 0.5), 1e-9);
+  EXPECT_NEAR(ws.Q[4], 900 * std::tanh(20 / 0.5), 1e-9);
 }

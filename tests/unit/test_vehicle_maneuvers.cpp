@@ -220,3 +220,29 @@ INSTANTIATE_TEST_SUITE_P(Couplings, CoupledLaunchEnergy,
                                       ? std::string("a_") + (i.param.second ? "ida" : "pece")
                                       : std::string("b_") + (i.param.second ? "ida" : "pece");
                          });
+
+// Braking from 80 km/h: once the pitch has settled, the deceleration is the brake torques
+// over the loaded radii plus drag and rolling resistance, over the mass with the wheels'
+// rotational inertia, a = (sum T_b / rho + D(v) + f_r m g) / (m + sum J_w / rho^2).
+TEST(Braking, DecelerationMatchesTheBrakeTorquesAndTheCarPitchesNoseDown) {
+  ChannelRecorder rec;
+  rec.wanted = {"vehicle.speed", "vehicle.ax", "vehicle.pitch", "tire_fl.Fz", "tire_rl.Fz", "tire_fl.deflection",
+                "tire_rl.deflection", "tire_fl.slip_ratio"};
+  const RunResult r = runManeuver("vehicle14_braking.yaml", 80 / 3.6, 2.0, 0.01, rec, false);
+  ASSERT_TRUE(r.completed) << r.message;
+  const double t = 2.0, R0 = 0.3414, g = 9.80665, m = 1430.64, Jw = 0.91;
+  const double rf = R0 - rec.at("tire_fl.deflection", t), rr = R0 - rec.at("tire_rl.deflection", t);
+  const double v = rec.at("vehicle.speed", t);
+  const double drag = 0.5 * 1.166 * 0.36 * 1.8 * v * v, rolling = 0.01144053 * m * g;
+  const double F = 2 * 900 / rf + 2 * 350 / rr + drag + rolling;
+  const double a = F / (m + 2 * Jw / (rf * rf) + 2 * Jw / (rr * rr));
+  EXPECT_NEAR(-rec.at("vehicle.ax", t) / a, 1.0, 0.01) << "ax " << rec.at("vehicle.ax", t) << " predicted " << -a;
+  // Load transfer m a h / L to the front axle (h = 0.530 m, L = 2.57 m; vehicle.md section 3).
+  const double dF = m * a * 0.530 / 2.57 / 2;
+  EXPECT_NEAR(rec.at("tire_fl.Fz", t) - 4279.1, dF, 0.1 * dF);
+  EXPECT_GT(rec.at("vehicle.pitch", t), 0.3);      // ISO: nose down positive (deg)
+  EXPECT_LT(rec.at("tire_fl.slip_ratio", t), 0.0);  // braking slip
+  EXPECT_GT(rec.at("tire_fl.slip_ratio", t), -0.1); // well below the friction peak: no lock
+  std::printf("braking: ax %.4f m/s^2 (predicted %.4f), front load %+.0f N (predicted %+.0f), pitch %.2f deg\n",
+              rec.at("vehicle.ax", t), -a, rec.at("tire_fl.Fz", t) - 4279.1, dF, rec.at("vehicle.pitch", t));
+}

@@ -61,7 +61,10 @@ SpringDamper::Values SpringDamper::values(const KinematicsView& kin, double t) c
   Values v;
   v.length = d.norm();
   v.rate = v.length > 0 ? d.dot(dd) / v.length : 0.0;
-  v.tension = p_.stiffness * (v.length - p_.freeLength) + p_.damping * v.rate;
+  double c = p_.damping;
+  if (p_.compressionDamping >= 0)
+    c = p_.compressionDamping + (p_.damping - p_.compressionDamping) * 0.5 * (1 + std::tanh(v.rate / 0.005));
+  v.tension = p_.stiffness * (v.length - p_.freeLength) + c * v.rate;
   if (p_.springTable) v.tension += p_.springTable->value(v.length);
   if (p_.damperTable) v.tension += p_.damperTable->value(v.rate);
   if (p_.actuator) v.tension += p_.actuator->value(t);

@@ -7,11 +7,14 @@ namespace odyn {
 /// Translational spring-damper-actuator between the origins of markers I and J
 /// (ADAMS SPRINGDAMPER / Haug's TSDA). With L = |P_J - P_I| and Ldot its rate, the tension
 ///   f = k (L - L0) + c Ldot + F_spring(L) + F_damper(Ldot) + F_act(t)
-/// pulls the markers together when positive. The tables are optional.
+/// pulls the markers together when positive. The tables are optional. A bilinear damper
+/// (c in rebound, Ldot > 0, and c_comp in compression) blends the two rates smoothly over
+/// |Ldot| ~ 5 mm/s, c(Ldot) = c_comp + (c - c_comp)(1 + tanh(Ldot / 0.005)) / 2.
 struct SpringDamperParameters {
   double stiffness = 0.0;       ///< k, N/m
   double freeLength = 0.0;      ///< L0, m
-  double damping = 0.0;         ///< c, N s/m
+  double damping = 0.0;         ///< c, N s/m (in rebound, when compressionDamping is set)
+  double compressionDamping = -1.0;  ///< c_comp, N s/m; < 0: linear damper, c both ways
   TimeFunctionPtr springTable;  ///< F_spring(L) in N versus length in m (a CubicSpline), optional
   TimeFunctionPtr damperTable;  ///< F_damper(Ldot) in N versus velocity in m/s, optional
   TimeFunctionPtr actuator;     ///< F_act(t) in N, optional

@@ -1,0 +1,38 @@
+#include "odyn/vehicle/Brake.h"
+
+#include <cmath>
+
+namespace odyn {
+
+Brake::Brake(std::string name, MarkerRef carrier, MarkerRef hub, TimeFunctionPtr capacity, double smoothingSpeed)
+    : MarkerPairForce(std::move(name), std::move(carrier), std::move(hub)), capacity_(std::move(capacity)),
+      w0_(smoothingSpeed) {}
+
+void Brake::initialize() {
+  if (!(w0_ > 0)) fail("smoothing speed must be positive, got " + std::to_string(w0_));
+}
+
+double Brake::torque(const KinematicsView& kin, double t, Vec3& axis, double& spin) const {
+  const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
+  axis = kj.A * markerJ().axisH();
+  spin = axis.dot(kj.omegaGlobal() - ki.omegaGlobal());
+  const double Tb = std::max(0.0, capacity_->value(t));
+  return -Tb * std::tanh(spin / w0_);
+}
+
+void Brake::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {
+  Vec3 axis;
+  double spin;
+  const double T = torque(kin, t, axis, spin);
+  acc.addTorqueGlobal(kin.of(*markerJ().body), T * axis);
+  acc.addTorqueGlobal(kin.of(*markerI().body), -T * axis);
+}
+
+double Brake::channelValue(const KinematicsView& kin, double t, int k) const {
+  Vec3 axis;
+  double spin;
+  const double T = torque(kin, t, axis, spin);
+  return k == 0 ? T : spin;
+}
+
+}  // namespace odyn

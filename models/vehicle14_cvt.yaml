@@ -19,6 +19,7 @@ forces:
   - {name: tire_rl, type: tire, hub: rl_wheel.hub}
   - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
 powertrain:
+  - {name: driver, type: driver, pedal: 1.0}   # wide open throttle
   - name: final_drive
     type: wheel_final_drive
     input: cvt

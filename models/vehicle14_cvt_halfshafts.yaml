@@ -19,6 +19,7 @@ forces:
   - {name: tire_rl, type: tire, hub: rl_wheel.hub}
   - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
 powertrain:
+  - {name: driver, type: driver, pedal: 1.0}   # wide open throttle
   - {name: differential, type: shaft, inertia: 0.05}
   - {name: final_drive, type: final_drive, input: cvt, input_port: secondary, wheels: differential, ratio: 3.611, efficiency: 0.97}
   - name: half_shafts

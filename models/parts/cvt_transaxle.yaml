@@ -1,9 +1,9 @@
 # The paper's Table 2 CVT powertrain up to the CVT secondary shaft (docs/powertrain.md):
-# driver, throttle, engine, clutch actuator, wet start clutch, TCU and variator, with the
-# values of models/cvt_powertrain.yaml. Included by the coupled-vehicle models, which add the
-# final drive to the multibody wheels in one of the two couplings.
+# throttle, engine, clutch actuator, wet start clutch, TCU and variator, with the values of
+# models/cvt_powertrain.yaml. Included by the coupled-vehicle models, which add the driver
+# (an element named "driver") and the final drive to the multibody wheels in one of the two
+# couplings.
 powertrain:
-  - {name: driver, type: driver, pedal: 1.0}
   - {name: throttle, type: throttle, driver: driver, engine: engine, time_constant: 0.15}
   - {name: engine, type: engine, throttle: throttle, inertia: 0.0984, torque_time_constant: 0.1}
   - {name: clutch_actuator, type: clutch_actuator, engine: engine, clutch: clutch, time_constant: 0.2, max_pressure: 8.0e5}

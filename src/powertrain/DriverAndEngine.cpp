@@ -20,7 +20,22 @@ double sat01(double x) { return std::clamp(x, 0.0, 1.0); }
 Driver::Driver(std::string name, DriverParameters p) : PowertrainElement(std::move(name)), p_(std::move(p)) {}
 
 void Driver::resolveReferences(const Model& model) {
-  if (followsSpeed()) vehicle_ = &require<LumpedVehicle>(model, p_.vehicle, "vehicle");
+  if (!followsSpeed()) return;
+  if (p_.vehicle.find('.') != std::string::npos) {
+    marker_ = &model.resolveMarker(MarkerRef::parse(p_.vehicle), *this);
+  } else {
+    vehicle_ = &require<LumpedVehicle>(model, p_.vehicle, "vehicle");
+  }
+}
+
+double Driver::vehicleSpeed(const PowertrainContext& ctx) const {
+  if (vehicle_) return vehicle_->speed(ctx);
+  if (!ctx.bodies) return 0.0;
+  const BodyKinematics& b = ctx.bodies->of(*marker_->body);
+  const Vec3 fx = b.A * marker_->axisF();
+  Vec3 hx(fx.x(), fx.y(), 0.0);
+  hx = hx.norm() > 0 ? Vec3(hx.normalized()) : Vec3::UnitX();
+  return b.pointVelocity(marker_->point).dot(hx);
 }
 
 void Driver::initialize() {
@@ -29,7 +44,7 @@ void Driver::initialize() {
 }
 
 double Driver::rawPi(const PowertrainContext& ctx) const {
-  const double e = p_.speedTarget->value(ctx.t) - vehicle_->speed(ctx);
+  const double e = p_.speedTarget->value(ctx.t) - vehicleSpeed(ctx);
   return p_.kp * e + p_.ki * ctx.state(stateIndex(0));
 }
 
@@ -42,7 +57,7 @@ double Driver::brake(const PowertrainContext& ctx) const { return p_.brake ? sat
 
 void Driver::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
   if (!followsSpeed()) return;
-  const double e = p_.speedTarget->value(ctx.t) - vehicle_->speed(ctx);
+  const double e = p_.speedTarget->value(ctx.t) - vehicleSpeed(ctx);
   const double u = rawPi(ctx);
   // Anti-windup: stop integrating while saturated in the direction of the error.
   const bool windup = (u >= 1 && e > 0) || (u <= 0 && e < 0);

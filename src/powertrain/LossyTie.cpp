@@ -12,7 +12,7 @@ double LossyTie::lossPower(const PowertrainContext& ctx) const {
 
 double LossyTie::switchingFunction(const PowertrainContext& ctx, int) const {
   const double P = ctx.multiplier(rowIndex(0)) * ctx.state(inputState());
-  return (ctx.mode(modeOffset()) == 0 ? P : -P) + 1e-9;
+  return (ctx.mode(modeOffset()) == 0 ? P : -P) + kPowerHysteresis;
 }
 
 std::string LossyTie::handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const {

@@ -19,7 +19,9 @@ struct DriverParameters {
   TimeFunctionPtr speedTarget;   ///< m/s versus time, for speed following
   double kp = 0.15;              ///< s/m
   double ki = 0.03;              ///< 1/m
-  std::string vehicle;           ///< the element whose speed is followed
+  /// Whose speed is followed: a lumped_vehicle element, or a marker "body.marker" on a
+  /// multibody vehicle (its velocity along the marker's x axis on the road plane).
+  std::string vehicle;
 };
 
 class Driver final : public PowertrainElement {
@@ -43,8 +45,10 @@ class Driver final : public PowertrainElement {
 
  private:
   double rawPi(const PowertrainContext& ctx) const;
+  double vehicleSpeed(const PowertrainContext& ctx) const;
   DriverParameters p_;
   const LumpedVehicle* vehicle_ = nullptr;
+  const Marker* marker_ = nullptr;
 };
 
 /// theta' = (alpha - theta) / tau; effective opening with an idle governor:

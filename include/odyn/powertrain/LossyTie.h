@@ -1,8 +1,11 @@
 #pragma once
 // LossyTie: a one-row kinematic tie (gear, belt, final drive) that transmits its torque with
 // efficiency eta in the direction of the power flow. The direction is a mode, switched by an
-// event on the transmitted power lambda * w_in (a 1e-9 W bias makes the start from rest well
-// defined); the power lost is integrated as the element's quadrature state "loss".
+// event when the transmitted power lambda * w_in has reversed by more than a hysteresis of
+// 2 W: without it, a tie carrying almost no power (coasting, the start from rest) switches
+// back and forth, since the efficiency jumps with the mode (a Filippov sliding mode). Within
+// the band the loss can be slightly negative (at most 2 W (1 - eta)); it is integrated, like
+// every loss, as the element's quadrature state "loss", so energy balances still close.
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {
@@ -10,6 +13,8 @@ namespace odyn {
 class LossyTie : public PowertrainElement {
  public:
   LossyTie(std::string name, double efficiency) : PowertrainElement(std::move(name)), eta_(efficiency) {}
+  /// Reversed power (W) needed to switch the power-flow direction.
+  static constexpr double kPowerHysteresis = 2.0;
 
   int numModes() const override { return 1; }
   int numSwitchingFunctions() const override { return 1; }

@@ -165,3 +165,8 @@ add_test(NAME vehicle14_coupling_a_vs_b
 add_test(NAME vehicle14_cvt_check COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml)
 set_tests_properties(vehicle14_cvt_check PROPERTIES PASS_REGULAR_EXPRESSION
   "Gruebler count: +10\nrank of Phi_q: +54\ndegrees of freedom: +12\nredundant equations: +2")
+# Steering from the handwheel through vehicle.md's steering table (lookup functions, YAML anchors).
+add_test(NAME cli_run_vehicle14_ramp_steer
+         COMMAND odyn_cli run ${PROJECT_SOURCE_DIR}/models/vehicle14_ramp_steer.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/model_runs/ramp_steer
+                 --t-end 3 --quiet)
+set_tests_properties(cli_run_vehicle14_ramp_steer PROPERTIES PASS_REGULAR_EXPRESSION "settled.*rolling start.*completed: completed")

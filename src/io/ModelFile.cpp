@@ -177,7 +177,7 @@ class Reader {
     }
     const std::string what = who + ": '" + key + "'";
     if (v.IsScalar()) return constant(number(n, key, who));
-    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step, bump");
+    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step, bump, lookup");
     const std::string kind = v.begin()->first.as<std::string>();
     const YAML::Node a = v.begin()->second;
     try {
@@ -192,6 +192,11 @@ class Reader {
         const auto c = numbers(a, what + " step");
         if (c.size() != 4) fail(a, what + ": step needs [t0, value0, t1, value1]");
         return std::make_shared<SmoothStep>(c[0], c[1], c[2], c[3]);
+      }
+      if (kind == "lookup") {  // {lookup: {input: <function>, x: [...], y: [...]}}: y(x) at x = input(t)
+        checkKeys(a, what + " lookup", {"input", "x", "y"});
+        auto table = std::make_shared<CubicSpline>(numbers(a["x"], what + " lookup x"), numbers(a["y"], what + " lookup y"));
+        return std::make_shared<Composition>(table, function(a, "input", what + " lookup"));
       }
       if (kind == "bump") {
         const auto c = numbers(a, what + " bump");

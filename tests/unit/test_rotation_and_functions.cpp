@@ -68,3 +68,15 @@ TEST(TimeFunction, PolynomialAndSmoothStep) {
   EXPECT_DOUBLE_EQ(st.value(4), 10);
   EXPECT_NEAR(st.derivative(2), 7.5, 1e-14);
 }
+
+TEST(TimeFunctions, CompositionFollowsTheChainRule) {
+  // g(u) = table through (0,0), (1,2), (2,3); u(t) = smooth step 0 -> 2 over [0, 1].
+  const Composition c(std::make_shared<CubicSpline>(std::vector{0.0, 1.0, 2.0}, std::vector{0.0, 2.0, 3.0}),
+                      std::make_shared<SmoothStep>(0.0, 0.0, 1.0, 2.0));
+  EXPECT_NEAR(c.value(1.0), 3.0, 1e-14);
+  for (double t : {0.2, 0.4, 0.8}) {  // u(t) off the spline's knots
+    const double e = 1e-6;
+    EXPECT_NEAR(c.derivative(t), (c.value(t + e) - c.value(t - e)) / (2 * e), 1e-7) << t;
+    EXPECT_NEAR(c.secondDerivative(t), (c.derivative(t + e) - c.derivative(t - e)) / (2 * e), 1e-5) << t;
+  }
+}

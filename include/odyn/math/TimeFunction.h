@@ -54,6 +54,23 @@ class SmoothStep final : public TimeFunction {
   double t0_, f0_, t1_, f1_;
 };
 
+/// g(f(t)): a map (a table, g) of an input signal (f), with the chain rule for the
+/// derivatives. Steering: the road-wheel angle from the handwheel angle through the steering
+/// table (vehicle.md section 5).
+class Composition final : public TimeFunction {
+ public:
+  Composition(TimeFunctionPtr outer, TimeFunctionPtr inner) : g_(std::move(outer)), f_(std::move(inner)) {}
+  double value(double t) const override { return g_->value(f_->value(t)); }
+  double derivative(double t) const override { return g_->derivative(f_->value(t)) * f_->derivative(t); }
+  double secondDerivative(double t) const override {
+    const double u = f_->value(t), du = f_->derivative(t);
+    return g_->secondDerivative(u) * du * du + g_->derivative(u) * f_->secondDerivative(t);
+  }
+
+ private:
+  TimeFunctionPtr g_, f_;
+};
+
 /// A single (1 - cos) bump of the given height and length starting at x0 (a pothole when the
 /// height is negative); zero elsewhere, C1. Used as a road profile h(x).
 class CosineBump final : public TimeFunction {

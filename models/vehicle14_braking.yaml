@@ -8,14 +8,11 @@ name: vehicle14_braking
 gravity: [0, 0, -9.80665]
 include:
   - {file: parts/vehicle14_chassis.yaml}
+  - {file: parts/vehicle14_tires.yaml}
 drivers:
   - {name: steer_l, type: rotation, i: lca_l.lbj, j: spindle_l.kingpin, function: 0}
   - {name: steer_r, type: rotation, i: lca_r.lbj, j: spindle_r.kingpin, function: 0}
 forces:
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
   - {name: brake_fl, type: brake, i: spindle_l.hub, j: fl_wheel.hub, torque: {step: [0.3, 0, 0.5, 900]}}
   - {name: brake_fr, type: brake, i: spindle_r.hub, j: fr_wheel.hub, torque: {step: [0.3, 0, 0.5, 900]}}
   - {name: brake_rl, type: brake, i: chassis.rear_l, j: rl_wheel.hub, torque: {step: [0.3, 0, 0.5, 350]}}

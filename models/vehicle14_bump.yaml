@@ -11,10 +11,14 @@ drivers:
   - {name: steer_l, type: rotation, i: lca_l.lbj, j: spindle_l.kingpin, function: 0}
   - {name: steer_r, type: rotation, i: lca_r.lbj, j: spindle_r.kingpin, function: 0}
 forces:
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub, road_profile: {bump: [3.0, 0.5, 0.03]}}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub, road_profile: {bump: [3.0, 0.5, 0.03]}}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub, road_profile: {bump: [3.0, 0.5, 0.03]}}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub, road_profile: {bump: [3.0, 0.5, 0.03]}}
+  - {name: tire_fl, type: tire, hub: fl_wheel.hub, tir: tires/pacejka2006_205_60R15.tir, free_radius: 0.3414, road_mu: 0.85,
+     road_profile: {bump: [3.0, 0.5, 0.03]}}
+  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub, tir: tires/pacejka2006_205_60R15.tir, free_radius: 0.3414, road_mu: 0.85,
+     road_profile: {bump: [3.0, 0.5, 0.03]}}
+  - {name: tire_rl, type: tire, hub: rl_wheel.hub, tir: tires/pacejka2006_205_60R15.tir, free_radius: 0.3414, road_mu: 0.85,
+     road_profile: {bump: [3.0, 0.5, 0.03]}}
+  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub, tir: tires/pacejka2006_205_60R15.tir, free_radius: 0.3414, road_mu: 0.85,
+     road_profile: {bump: [3.0, 0.5, 0.03]}}
 simulation:
   integrator: pece
   settle: true

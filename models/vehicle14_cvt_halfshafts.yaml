@@ -9,15 +9,11 @@ name: vehicle14_cvt_halfshafts
 gravity: [0, 0, -9.80665]
 include:
   - {file: parts/vehicle14_chassis.yaml}
+  - {file: parts/vehicle14_tires.yaml}
   - {file: parts/cvt_transaxle.yaml}
 drivers:
   - {name: steer_l, type: rotation, i: lca_l.lbj, j: spindle_l.kingpin, function: 0}
   - {name: steer_r, type: rotation, i: lca_r.lbj, j: spindle_r.kingpin, function: 0}
-forces:
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
 powertrain:
   - {name: driver, type: driver, pedal: 1.0}   # wide open throttle
   - {name: differential, type: shaft, inertia: 0.05}

@@ -8,6 +8,7 @@ name: vehicle14_ramp_steer
 gravity: [0, 0, -9.80665]
 include:
   - {file: parts/vehicle14_chassis.yaml}
+  - {file: parts/vehicle14_tires.yaml}
 drivers:
   - name: steer_l
     type: rotation
@@ -27,11 +28,6 @@ drivers:
         input: *handwheel
         x: *handwheel_deg
         y: [-0.60912, -0.491659, -0.30456, -0.145735, -0.0, 0.139277, 0.276111, 0.413468, 0.482933]
-forces:
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
 simulation:
   integrator: pece
   settle: true

@@ -10,14 +10,11 @@ name: vehicle14_step_steer
 gravity: [0, 0, -9.80665]
 include:
   - {file: parts/vehicle14_chassis.yaml}
+  - {file: parts/vehicle14_tires.yaml}
 drivers:
   - {name: steer_l, type: rotation, i: lca_l.lbj, j: spindle_l.kingpin, function: {step: [0.5, 0, 0.7, 0.013962634]}}
   - {name: steer_r, type: rotation, i: lca_r.lbj, j: spindle_r.kingpin, function: {step: [0.5, 0, 0.7, 0.013962634]}}
 forces:
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}
   - {name: drive_l, type: joint_torque, i: spindle_l.hub, j: fl_wheel.hub, torque: {step: [0, 0, 0.05, 55.5]}}
   - {name: drive_r, type: joint_torque, i: spindle_r.hub, j: fr_wheel.hub, torque: {step: [0, 0, 0.05, 55.5]}}
 simulation:

@@ -30,6 +30,7 @@ add_library(odyn
   vehicle/AeroDrag.cpp
   vehicle/Brake.cpp
   vehicle/RollingStart.cpp
+  vehicle/TirFile.cpp
   powertrain/PowertrainElement.cpp
   powertrain/LossyTie.cpp
   powertrain/Driveline.cpp

@@ -33,6 +33,7 @@
 #include "odyn/powertrain/WorkMeter.h"
 #include "odyn/vehicle/AeroDrag.h"
 #include "odyn/vehicle/Brake.h"
+#include "odyn/vehicle/TirFile.h"
 #include "odyn/vehicle/VehicleSensor.h"
 #include "odyn/vehicle/Tire.h"
 
@@ -333,7 +334,19 @@ class Composer {
       for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "powertrain"}) {
         if (!part[section]) continue;
         if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
-        for (const auto& e : part[section]) root[section].push_back(YAML::Node(e));
+        for (const auto& e : part[section]) {
+          YAML::Node copy(e);
+          // Files the part refers to are relative to the part, not to the including model.
+          for (const char* key : {"file", "tir"}) {
+            const bool applies = (std::string(section) == "urdf" && std::string(key) == "file") ||
+                                 (std::string(section) == "forces" && std::string(key) == "tir");
+            if (applies && copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
+              copy[key] = std::filesystem::absolute(std::filesystem::path(f).parent_path() / copy[key].Scalar())
+                              .lexically_normal()
+                              .string();
+          }
+          root[section].push_back(copy);
+        }
       }
       if (part["ground"] && part["ground"]["markers"]) {
         YAML::Node gm = part["ground"]["markers"];
@@ -646,10 +659,33 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           else
             m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
         } else if (type == "tire") {
-          r.checkKeys(f, who, {"name", "type", "hub", "free_radius", "vertical_stiffness", "vertical_damping",
+          r.checkKeys(f, who, {"name", "type", "hub", "tir", "free_radius", "vertical_stiffness", "vertical_damping",
                                "rolling_resistance", "road_mu", "low_speed", "road_height", "road_profile", "side"});
           TireParameters p;
-          p.mf = pacejka2006_205_60R15(r.number(f, "road_mu", who, 0.85));
+          if (f["tir"]) {
+            // Coefficients from a TIR file; the keys below override what it gives. road_mu,
+            // when given, rescales LMUX and LMUY to that peak friction at FNOMIN.
+            std::filesystem::path tir = r.text(f, "tir", who);
+            if (tir.is_relative()) tir = std::filesystem::path(path).parent_path() / tir;
+            TirData data;
+            try {
+              data = readTirFile(tir.string());
+            } catch (const InputError& e) {
+              r.fail(f["tir"], who + ": " + e.what());
+            }
+            p.mf = data.mf;
+            if (data.unloadedRadius) p.freeRadius = *data.unloadedRadius;
+            if (f["road_mu"]) {
+              const double mu = r.number(f, "road_mu", who);
+              p.mf.LMUX = mu / std::abs(p.mf.PDX1);
+              p.mf.LMUY = mu / std::abs(p.mf.PDY1);
+            }
+            if (data.verticalStiffness) p.verticalStiffness = *data.verticalStiffness;
+            if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
+            if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
+          } else {
+            p.mf = pacejka2006_205_60R15(r.number(f, "road_mu", who, 0.85));
+          }
           p.freeRadius = r.number(f, "free_radius", who, p.freeRadius);
           p.verticalStiffness = r.number(f, "vertical_stiffness", who, p.verticalStiffness);
           p.verticalDamping = r.number(f, "vertical_damping", who, p.verticalDamping);

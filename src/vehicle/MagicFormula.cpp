@@ -39,7 +39,7 @@ SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kap
   const double SVy = offsets * Fz * (c.PVY1 + c.PVY2 * dfz) * c.LMUY;
   const double ay = alpha + SHy;
   const double Cy = c.PCY1, Dy = muy * Fz;
-  const double Ey = std::min(1.0, c.PEY1 + c.PEY2 * dfz);
+  const double Ey = std::min(1.0, (c.PEY1 + c.PEY2 * dfz) * (1 - c.PEY3 * sgn(ay)));
   const double By = corneringStiffness(c, Fz) / (Cy * Dy);
   const double Fy0 = Dy * std::sin(Cy * std::atan(By * ay - Ey * (By * ay - std::atan(By * ay)))) + SVy;
   // Combined slip: weighting functions (the book's eqs. 4.E50-4.E67, camber 0).
@@ -53,6 +53,28 @@ SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kap
   const double SVyk = offsets * DVyk * std::sin(c.RVY5 * std::atan(c.RVY6 * kappa));
   out.Fx = Gxa * Fx0;
   out.Fy = Gyk * Fy0 + SVyk;
+  // Aligning moment (the book's eqs. 4.E31-4.E49 and 4.E71-4.E78, camber 0, Vcx > 0).
+  const double R0 = c.UNLOADED_RADIUS, Fz0 = c.FNOMIN;
+  const double Kya = corneringStiffness(c, Fz);
+  const double Kyae = Kya + (Kya >= 0 ? 1e-9 : -1e-9);
+  const double SHf = SHy + SVy / Kyae;
+  const double SHt = offsets * (c.QHZ1 + c.QHZ2 * dfz);
+  const double at = alpha + SHt, ar = alpha + SHf;
+  const double Bt = (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) / c.LMUY, Ct = c.QCZ1;
+  const double Dt = Fz * (R0 / Fz0) * (c.QDZ1 + c.QDZ2 * dfz);
+  const double Br = c.QBZ9 / c.LMUY + c.QBZ10 * By * Cy;
+  const double Dr = offsets * Fz * R0 * (c.QDZ6 + c.QDZ7 * dfz) * c.LMUY * std::cos(alpha);
+  // Combined slip: equivalent slip angles with the longitudinal slip folded in.
+  const double kr = longitudinalSlipStiffness(c, Fz) / Kyae;
+  auto equivalent = [&](double a) { return std::copysign(std::sqrt(a * a + kr * kr * kappa * kappa), a); };
+  const double ate = equivalent(at), are = equivalent(ar);
+  const double Et = std::min(1.0, (c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) *
+                                      (1 + c.QEZ4 * (2 / M_PI) * std::atan(Bt * Ct * at)));
+  const double t = Dt * std::cos(Ct * std::atan(Bt * ate - Et * (Bt * ate - std::atan(Bt * ate)))) * std::cos(alpha);
+  const double Mzr = Dr * std::cos(std::atan(Br * are));
+  const double FyPrime = Gyk * Fy0;  // F'y = Fy - SVyk, at camber 0
+  const double s = R0 * (c.SSZ1 + c.SSZ2 * out.Fy / Fz0);
+  out.Mz = -t * FyPrime + Mzr + s * out.Fx;
   return out;
 }
 

@@ -62,6 +62,7 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade);
   c.Fx = f.Fx;
   c.Fy = sideSign * f.Fy;
+  c.Mz = sideSign * f.Mz;
   return c;
 }
 
@@ -73,6 +74,7 @@ void Tire::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) c
   const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
   const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
   acc.addForceAtPoint(w, w.A.transpose() * (c.point - w.r), F);
+  acc.addTorqueGlobal(w, c.Mz * n);  // aligning moment about the road normal
   // Rolling resistance opposes the spin about the axle.
   const double spin = (w.omegaGlobal()).dot(a);
   acc.addTorqueGlobal(w, -p_.rollingResistance * c.Fz * c.rho * std::tanh(spin / 0.5) * a);

@@ -7,6 +7,7 @@ name: vehicle14_static
 gravity: [0, 0, -9.80665]
 include:
   - {file: ../../models/parts/vehicle14_chassis.yaml}
+  - {file: ../../models/parts/vehicle14_tires.yaml}
 ground:
   markers:
     - {name: cg_line, point: [-1.0186, 0, 0.550], z_axis: [0, 0, 1], x_axis: [1, 0, 0]}
@@ -22,9 +23,3 @@ drivers:
   - {name: lock_spin_fr, type: rotation, i: spindle_r.hub, j: fr_wheel.hub, function: 0}
   - {name: lock_spin_rl, type: rotation, i: chassis.rear_l, j: rl_wheel.hub, function: 0}
   - {name: lock_spin_rr, type: rotation, i: chassis.rear_r, j: rr_wheel.hub, function: 0}
-forces:
-  # 205/60R15 Magic Formula tires (vehicle.md section 4): R0 0.3414 m, kz 200 kN/m, cz 300 N s/m.
-  - {name: tire_fl, type: tire, hub: fl_wheel.hub}
-  - {name: tire_fr, type: tire, side: right, hub: fr_wheel.hub}
-  - {name: tire_rl, type: tire, hub: rl_wheel.hub}
-  - {name: tire_rr, type: tire, side: right, hub: rr_wheel.hub}

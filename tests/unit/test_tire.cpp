@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "odyn/math/Rotation.h"
 #include "odyn/system/Evaluation.h"
+#include "odyn/core/Error.h"
 #include "odyn/vehicle/Tire.h"
+#include "odyn/vehicle/TirFile.h"
 
 using namespace odyn;
 
@@ -159,4 +162,77 @@ TEST(RoadProfile, CosineBumpIsSmoothAndHasTheGivenShape) {
     EXPECT_NEAR(b.derivative(x), (b.value(x + e) - b.value(x - e)) / (2 * e), 1e-7);
     EXPECT_NEAR(b.secondDerivative(x), (b.derivative(x + e) - b.derivative(x - e)) / (2 * e), 1e-5);
   }
+}
+
+TEST(MagicFormula, AligningMomentHasTheBooksTrailAndArm) {
+  const auto c = pacejka2006_205_60R15(0.85);
+  // Without the zero-slip shifts the residual torque vanishes and, at small slip angles, the
+  // pneumatic trail -Mz/Fy is Dt = Fz (R0/Fz0)(QDZ1 + QDZ2 dfz): 31.3 mm at 4000 N.
+  for (auto [Fz, t] : {std::pair{4000.0, 0.0313}, std::pair{3000.0, 3000 * 0.313 / 4000 * (0.100 + 0.001 * 0.25)}}) {
+    const SlipForces f = magicFormula(c, Fz, 0.0, 1e-4, 0.0);
+    EXPECT_NEAR(-f.Mz / f.Fy, t, 1e-6 * t) << Fz;
+  }
+  // Restoring for small slip angles (ISO: alpha > 0 gives Fy < 0 and Mz > 0), peaking well
+  // before the lateral force does, and changing sign at large slip (the trail goes negative).
+  double mzPeak = 0, aMz = 0, fyPeak = 0, aFy = 0;
+  for (double a = 0.001; a < 0.3; a += 0.001) {
+    const SlipForces f = magicFormula(c, 4000, 0.0, a);
+    if (f.Mz > mzPeak) { mzPeak = f.Mz; aMz = a; }
+    if (-f.Fy > fyPeak) { fyPeak = -f.Fy; aFy = a; }
+  }
+  EXPECT_GT(mzPeak, 20.0);
+  EXPECT_LT(aMz, 0.5 * aFy);
+  EXPECT_LT(magicFormula(c, 4000, 0.0, 0.3).Mz, 0.0);
+  // Combined slip at alpha = 0 (no shifts): only the arm s = R0 (SSZ1 + SSZ2 Fy / Fz0) of Fx.
+  const SlipForces d = magicFormula(c, 4000, 0.05, 0.0, 0.0);
+  EXPECT_NEAR(d.Mz, 0.313 * (0.043 + 0.001 * d.Fy / 4000) * d.Fx, 1e-9 * std::abs(d.Mz));
+}
+
+namespace {
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(TirFile, TheShippedFileIsTheBooksDataSet) {
+  const TirData d = readTirFile(std::string(ODYN_SOURCE_DIR) + "/models/tires/pacejka2006_205_60R15.tir");
+  MagicFormulaCoefficients book = pacejka2006_205_60R15(0.85);
+  MagicFormulaCoefficients file = d.mf;
+  file.LMUX = 0.85 / 1.210;  // the file is unscaled; the model scales it to mu 0.85
+  file.LMUY = 0.85 / 0.990;
+  for (double Fz : {2000.0, 4000.0, 6000.0})
+    for (double k : {-0.2, -0.03, 0.0, 0.05, 0.3})
+      for (double a : {-0.2, -0.02, 0.0, 0.01, 0.1}) {
+        const SlipForces x = magicFormula(book, Fz, k, a), y = magicFormula(file, Fz, k, a);
+        EXPECT_EQ(x.Fx, y.Fx);
+        EXPECT_EQ(x.Fy, y.Fy);
+        EXPECT_EQ(x.Mz, y.Mz);
+      }
+  EXPECT_EQ(d.verticalStiffness.value_or(0), 200e3);
+  EXPECT_EQ(d.verticalDamping.value_or(0), 300);
+  EXPECT_EQ(d.unloadedRadius.value_or(0), 0.313);
+  EXPECT_NEAR(d.rollingResistance.value_or(0), 0.01144053, 1e-15);
+}
+
+TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
+  const std::string base = "[VERTICAL]\nFNOMIN = 4000\n[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.2\nPKX1 = 20\n"
+                           "[LATERAL_COEFFICIENTS]\nPCY1 = 1.2\nPDY1 = -1\nPKY1 = -15\n";
+  EXPECT_NO_THROW(readTirFile(writeTemp("ok.tir", base + "PDY3 = -11 $ camber only: ignored\n")));
+  auto message = [&](const std::string& name, const std::string& extra) {
+    try {
+      readTirFile(writeTemp(name, base + extra));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("turn.tir", "PHY1 = 0\n[TURNSLIP_COEFFICIENTS]\nPDXP1 = 0.4\n[ALIGNING_COEFFICIENTS]\nQDZ10 = 0\nQBZ8 = 1.5\n")
+                .find("turn.tir:16:1: coefficient QBZ8 = 1.5 is not supported"),
+            std::string::npos);
+  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\n").find("scale.tir:12:1: scaling factor LKX"),
+            std::string::npos);
+  EXPECT_NE(message("num.tir", "PEY1 = abc\n").find("num.tir:11:8: PEY1: expected a number"), std::string::npos);
+  EXPECT_NE(message("twice.tir", "PCY1 = 1.3\n").find("twice.tir:11:1: PCY1 is given twice"), std::string::npos);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Pacejka's Magic Formula (Tyre and Vehicle Dynamics, 2nd ed. 2006, section 4.3.2, the
-// book's equations with camber 0): pure and combined longitudinal and lateral slip.
-// Aligning moment, camber and turn slip are not included yet.
+// book's equations with camber 0): pure and combined longitudinal and lateral slip, and the
+// aligning moment (pneumatic trail, residual torque and the s Fx arm of combined slip).
+// Camber and turn slip are not included.
 namespace odyn {
 
 struct MagicFormulaCoefficients {
@@ -10,13 +11,18 @@ struct MagicFormulaCoefficients {
   double PCX1 = 1.685, PDX1 = 1.210, PDX2 = -0.037, PEX1 = 0.344, PEX2 = 0.095, PEX3 = -0.020, PEX4 = 0;
   double PKX1 = 21.51, PKX2 = -0.163, PKX3 = 0.245, PHX1 = -0.002, PHX2 = 0.002, PVX1 = 0, PVX2 = 0;
   // Lateral
-  double PCY1 = 1.193, PDY1 = -0.990, PDY2 = 0.145, PEY1 = -1.003, PEY2 = -0.537;
+  double PCY1 = 1.193, PDY1 = -0.990, PDY2 = 0.145, PEY1 = -1.003, PEY2 = -0.537, PEY3 = -0.083;
   double PKY1 = -14.95, PKY2 = 2.130, PHY1 = 0.003, PHY2 = -0.001, PVY1 = 0.045, PVY2 = -0.024;
   // Combined slip
   double RBX1 = 12.35, RBX2 = -10.77, RCX1 = 1.092, RHX1 = 0.007;
   double RBY1 = 6.461, RBY2 = 4.196, RBY3 = -0.015, RCY1 = 1.081, RHY1 = 0.009;
   double RVY1 = 0.053, RVY2 = -0.073, RVY4 = 35.44, RVY5 = 1.9, RVY6 = -10.71;
-  // Friction scaling
+  // Aligning moment
+  double QBZ1 = 8.964, QBZ2 = -1.106, QBZ3 = -0.842, QBZ9 = 18.47, QBZ10 = 0, QCZ1 = 1.180;
+  double QDZ1 = 0.100, QDZ2 = -0.001, QDZ6 = -0.008, QDZ7 = 0, QEZ1 = -1.609, QEZ2 = -0.359, QEZ3 = 0, QEZ4 = 0.174;
+  double QHZ1 = 0.007, QHZ2 = -0.002, SSZ1 = 0.043, SSZ2 = 0.001;
+  double UNLOADED_RADIUS = 0.313;  ///< R0 of the data set (m), the moment arm scale
+  // Scaling
   double LMUX = 1.0, LMUY = 1.0;
 };
 
@@ -26,6 +32,7 @@ MagicFormulaCoefficients pacejka2006_205_60R15(double mu = 0.85);
 
 struct SlipForces {
   double Fx = 0, Fy = 0;
+  double Mz = 0;  ///< aligning moment about the road normal (N m), ISO signs
 };
 
 /// Steady-state forces at load Fz (N, >= 0), longitudinal slip kappa and slip angle alpha

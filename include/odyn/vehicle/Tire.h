@@ -46,6 +46,7 @@ class Tire final : public Force {
     bool inContact = false;
     double deflection = 0, rho = 0;  ///< m
     double Fz = 0, Fx = 0, Fy = 0;   ///< N, in the contact frame (x forward, y left, z up)
+    double Mz = 0;                   ///< aligning moment about the road normal, N m
     double kappa = 0, alpha = 0;     ///< -, rad
     Vec3 point = Vec3::Zero();       ///< contact point, global
     Vec3 normal = Vec3::UnitZ();     ///< road normal there
@@ -53,18 +54,18 @@ class Tire final : public Force {
   Contact contact(const KinematicsView& kin) const;
   /// The hub marker (on the wheel body; z axis = spin axis).
   const Marker& hub() const { return *hub_; }
-  int numChannels() const override { return 6; }
+  int numChannels() const override { return 7; }
   std::string channelName(int k) const override {
-    static const char* const n[] = {"Fx", "Fy", "Fz", "slip_ratio", "slip_angle", "deflection"};
+    static const char* const n[] = {"Fx", "Fy", "Fz", "Mz", "slip_ratio", "slip_angle", "deflection"};
     return n[k];
   }
   std::string channelUnit(int k) const override {
-    static const char* const u[] = {"N", "N", "N", "-", "rad", "m"};
+    static const char* const u[] = {"N", "N", "N", "N m", "-", "rad", "m"};
     return u[k];
   }
   double channelValue(const KinematicsView& kin, double, int k) const override {
     const Contact c = contact(kin);
-    const double v[] = {c.Fx, c.Fy, c.Fz, c.kappa, c.alpha, std::max(c.deflection, 0.0)};
+    const double v[] = {c.Fx, c.Fy, c.Fz, c.Mz, c.kappa, c.alpha, std::max(c.deflection, 0.0)};
     return v[k];
   }
 

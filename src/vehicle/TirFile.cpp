@@ -1,0 +1,107 @@
+#include "odyn/vehicle/TirFile.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "odyn/core/Error.h"
+
+namespace odyn {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// Coefficients that multiply the camber angle (or its square) only: no effect at zero camber.
+const std::set<std::string> kCamberOnly = {"PDY3", "PEY4", "PEY5", "PKY3", "PKY6", "PKY7", "PHY3", "PVY3", "PVY4",
+                                           "RVY3", "RBY4", "QBZ4", "QBZ5", "QBZ6", "QDZ3", "QDZ4", "QDZ5", "QDZ8",
+                                           "QDZ9", "QDZ10", "QDZ11", "QEZ5", "QHZ3", "QHZ4", "SSZ3", "SSZ4", "PDX3",
+                                           "RBX3", "PPY5", "PPZ2"};
+// Sections whose entries are Magic Formula coefficients.
+const std::set<std::string> kCoefficientSections = {"LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
+                                                    "ALIGNING_COEFFICIENTS", "OVERTURNING_COEFFICIENTS",
+                                                    "ROLLING_COEFFICIENTS", "SCALING_COEFFICIENTS"};
+
+}  // namespace
+
+TirData readTirFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(path, 0, 0, "cannot open the tire data file");
+  TirData out;
+  MagicFormulaCoefficients& c = out.mf;
+  c = MagicFormulaCoefficients{};
+  // Start from zero for every coefficient the file may set: a TIR file lists what it uses.
+  std::map<std::string, double*> fields = {
+      {"FNOMIN", &c.FNOMIN}, {"UNLOADED_RADIUS", &c.UNLOADED_RADIUS},
+      {"PCX1", &c.PCX1}, {"PDX1", &c.PDX1}, {"PDX2", &c.PDX2}, {"PEX1", &c.PEX1}, {"PEX2", &c.PEX2}, {"PEX3", &c.PEX3},
+      {"PEX4", &c.PEX4}, {"PKX1", &c.PKX1}, {"PKX2", &c.PKX2}, {"PKX3", &c.PKX3}, {"PHX1", &c.PHX1}, {"PHX2", &c.PHX2},
+      {"PVX1", &c.PVX1}, {"PVX2", &c.PVX2}, {"PCY1", &c.PCY1}, {"PDY1", &c.PDY1}, {"PDY2", &c.PDY2}, {"PEY1", &c.PEY1},
+      {"PEY2", &c.PEY2}, {"PEY3", &c.PEY3}, {"PKY1", &c.PKY1}, {"PKY2", &c.PKY2}, {"PHY1", &c.PHY1}, {"PHY2", &c.PHY2},
+      {"PVY1", &c.PVY1}, {"PVY2", &c.PVY2}, {"RBX1", &c.RBX1}, {"RBX2", &c.RBX2}, {"RCX1", &c.RCX1}, {"RHX1", &c.RHX1},
+      {"RBY1", &c.RBY1}, {"RBY2", &c.RBY2}, {"RBY3", &c.RBY3}, {"RCY1", &c.RCY1}, {"RHY1", &c.RHY1}, {"RVY1", &c.RVY1},
+      {"RVY2", &c.RVY2}, {"RVY4", &c.RVY4}, {"RVY5", &c.RVY5}, {"RVY6", &c.RVY6}, {"QBZ1", &c.QBZ1}, {"QBZ2", &c.QBZ2},
+      {"QBZ3", &c.QBZ3}, {"QBZ9", &c.QBZ9}, {"QBZ10", &c.QBZ10}, {"QCZ1", &c.QCZ1}, {"QDZ1", &c.QDZ1}, {"QDZ2", &c.QDZ2},
+      {"QDZ6", &c.QDZ6}, {"QDZ7", &c.QDZ7}, {"QEZ1", &c.QEZ1}, {"QEZ2", &c.QEZ2}, {"QEZ3", &c.QEZ3}, {"QEZ4", &c.QEZ4},
+      {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2}, {"SSZ1", &c.SSZ1}, {"SSZ2", &c.SSZ2}, {"LMUX", &c.LMUX}, {"LMUY", &c.LMUY}};
+  for (auto& [k, p] : fields)
+    if (k != "FNOMIN" && k != "UNLOADED_RADIUS" && k != "LMUX" && k != "LMUY") *p = 0.0;
+  std::string line, section;
+  int lineNo = 0;
+  std::set<std::string> seen;
+  while (std::getline(f, line)) {
+    ++lineNo;
+    for (char mark : {'$', '!'}) {
+      const auto k = line.find(mark);
+      if (k != std::string::npos) line = line.substr(0, k);
+    }
+    line = trim(line);
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') throw InputError(path, lineNo, 1, "unterminated section header '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw InputError(path, lineNo, 1, "expected KEY = value, got '" + line + "'");
+    const std::string key = trim(line.substr(0, eq)), text = trim(line.substr(eq + 1));
+    if (!text.empty() && text.front() == '\'') continue;  // a string (file type, units, tyre side)
+    double value = 0;
+    {
+      std::istringstream is(text);
+      if (!(is >> value) || !std::isfinite(value))
+        throw InputError(path, lineNo, static_cast<int>(line.find_first_not_of(" \t", eq + 1)) + 1,
+                         key + ": expected a number, got '" + text + "'");
+    }
+    if (!seen.insert(key).second) throw InputError(path, lineNo, 1, key + " is given twice");
+    if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; continue; }
+    if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; continue; }
+    if (key == "QSY1") { out.rollingResistance = value; continue; }
+    if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
+    const auto it = fields.find(key);
+    if (it != fields.end()) {
+      *it->second = value;
+      continue;
+    }
+    if (!kCoefficientSections.count(section) || kCamberOnly.count(key)) continue;
+    if (key.rfind("PTX", 0) == 0 || key.rfind("PTY", 0) == 0) continue;  // relaxation lengths: steady-state slip here
+    if (section == "SCALING_COEFFICIENTS") {
+      if (value != 1.0)
+        throw InputError(path, lineNo, 1, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
+      continue;
+    }
+    if (value != 0.0)
+      throw InputError(path, lineNo, 1, "coefficient " + key + " = " + text +
+                                            " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
+  }
+  if (!(c.FNOMIN > 0)) throw InputError(path, 0, 0, "FNOMIN must be given and positive");
+  if (!(c.PDX1 != 0 && c.PDY1 != 0 && c.PCX1 != 0 && c.PCY1 != 0 && c.PKX1 != 0 && c.PKY1 != 0))
+    throw InputError(path, 0, 0, "the file lacks the basic pure-slip coefficients (PCX1, PDX1, PKX1, PCY1, PDY1, PKY1)");
+  return out;
+}
+
+}  // namespace odyn

@@ -44,6 +44,13 @@ TEST(Vehicle14, StaticEquilibriumOnTheTiresMatchesVehicleMd) {
   const Vec3 e = s.q.segment<3>(oc + 4);
   EXPECT_LT(2 * std::asin(std::min(1.0, e.norm())) * 180 / M_PI, 0.2);
   EXPECT_NEAR(s.q[oc + 2], 0.550, 2e-3);
+  // The coil-over carries the static force vehicle.md computes by virtual work, 4138 N in
+  // compression (tension < 0), at its design length 0.5809 m.
+  for (const auto& f : m.forces()) {
+    if (f->name() != "coilover_l" && f->name() != "coilover_r") continue;
+    EXPECT_NEAR(f->channelValue(kin, 0.0, 2) / -4138.0, 1.0, 5e-3) << f->name();
+    EXPECT_NEAR(f->channelValue(kin, 0.0, 0), 0.5809, 1e-3) << f->name();
+  }
   RecordProperty("loads", std::to_string(load[0]) + " " + std::to_string(load[2]));
 }
 

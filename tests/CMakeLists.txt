@@ -109,7 +109,7 @@ add_test(NAME docs_api_example COMMAND docs_api_example)
 # The Table 1 car's multibody model: the DOF analysis of vehicle.md section 1.
 add_test(NAME vehicle14_dof COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_multibody.yaml)
 set_tests_properties(vehicle14_dof PROPERTIES PASS_REGULAR_EXPRESSION
-  "Gruebler count: +12\nrank of Phi_q: +52\ndegrees of freedom: +14\nredundant equations: +2\n  - [a-z]+ '[a-z]+_l_[a-z]+': spherical x[^\n]*\n  - [a-z]+ '[a-z]+_r_[a-z]+': spherical x")
+  "Gruebler count: +12\nrank of Phi_q: +52\ndegrees of freedom: +14\nredundant equations: +2\n  - revolute 'lca_l_chassis': spherical x[^\n]*\n  - revolute 'lca_r_chassis': spherical x")
 
 # Andrews' mechanism from its model file against the published q(0.03) (Euler parameters of
 # the published absolute body angles, tests/data/andrews_reference.csv).

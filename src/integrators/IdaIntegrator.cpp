@@ -118,8 +118,7 @@ class Dae {
     vv_ = v;
     updateKinematics(m, qv_, vv_, ws);
     evaluateConstraints(m, t, ws);
-    evaluateForces(m, t, ws);
-    if (nz_ > 0) sys_.powertrain().addBodyLoads(t, zv_, sys_.modes(), ws.Q);
+    sys_.evaluateAppliedLoads(t, nz_ > 0 ? &zv_ : nullptr);
     sys_.qdotFromV(qv_, vv_, qdot_);
     Fq = qp - qdot_;
     // M vdot + Phi_q^T lambda - Q.

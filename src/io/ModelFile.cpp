@@ -423,21 +423,47 @@ class Composer {
         if (em["body"]) em["body"] = body(pl, em["body"].Scalar());
         if (em["marker"]) transformMarker(em["marker"], pl, true);
       }
+    std::set<std::string> ownForces;
+    if (part["forces"])
+      for (const auto& f : part["forces"])
+        if (f["name"]) ownForces.insert(f["name"].Scalar());
     for (const char* section : {"joints", "drivers", "forces"})
       if (part[section])
         for (YAML::Node e : part[section]) {
           if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
-          for (const char* k : {"i", "j", "marker"})
+          for (const char* k : {"i", "j", "marker", "hub"})
             if (e[k] && e[k].IsScalar()) e[k] = markerRef(pl, e[k].Scalar());
           if (e["direction"] && (!e["frame"] || e["frame"].Scalar() == "global"))
             e["direction"] = seq3(direction(pl, r_.vec3(e, "direction", "force")));
+          // A mirrored tire is the other side's tire, and its hub axis now points the other way.
+          if (pl.mirror && e["type"] && e["type"].Scalar() == "tire") {
+            e["side"] = (e["side"] && e["side"].Scalar() == "right") ? "left" : "right";
+            e["spin_axis"] = (e["spin_axis"] && e["spin_axis"].Scalar() == "right") ? "left" : "right";
+          }
         }
     if (part["powertrain"])
       for (YAML::Node e : part["powertrain"]) {
         if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
         for (const char* k : {"driver", "engine", "throttle", "clutch", "variator", "controller", "actuator", "input",
-                              "output", "shaft", "wheels", "vehicle"})
+                              "output", "shaft", "wheels"})
           if (e[k] && e[k].IsScalar() && pl.ownElements.count(e[k].Scalar())) e[k] = pl.prefix + e[k].Scalar();
+        // The driver's vehicle is an element, or a marker on a body.
+        if (e["vehicle"] && e["vehicle"].IsScalar()) {
+          const std::string v = e["vehicle"].Scalar();
+          if (v.find('.') != std::string::npos) e["vehicle"] = markerRef(pl, v);
+          else if (pl.ownElements.count(v)) e["vehicle"] = pl.prefix + v;
+        }
+        for (const char* side : {"left", "right"}) {
+          for (const char* k : {"_hub", "_carrier"}) {
+            const std::string key = std::string(side) + k;
+            if (e[key] && e[key].IsScalar()) e[key] = markerRef(pl, e[key].Scalar());
+          }
+          const std::string reaction = std::string(side) + "_reaction";
+          if (e[reaction] && e[reaction].IsScalar()) e[reaction] = body(pl, e[reaction].Scalar());
+        }
+        if (e["forces"] && e["forces"].IsSequence())
+          for (std::size_t k = 0; k < e["forces"].size(); ++k)
+            if (ownForces.count(e["forces"][k].Scalar())) e["forces"][k] = pl.prefix + e["forces"][k].Scalar();
       }
   }
 
@@ -660,8 +686,10 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
             m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
         } else if (type == "tire") {
           r.checkKeys(f, who, {"name", "type", "hub", "tir", "free_radius", "vertical_stiffness", "vertical_damping",
-                               "rolling_resistance", "road_mu", "low_speed", "road_height", "road_profile", "side"});
+                               "rolling_resistance", "road_mu", "low_speed", "road_height", "road_profile", "side",
+                               "spin_axis"});
           TireParameters p;
+          bool tirRightSide = false;
           if (f["tir"]) {
             // Coefficients from a TIR file; the keys below override what it gives. road_mu,
             // when given, rescales LMUX and LMUY to that peak friction at FNOMIN.
@@ -675,6 +703,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
             }
             p.mf = data.mf;
             if (data.unloadedRadius) p.freeRadius = *data.unloadedRadius;
+            tirRightSide = data.rightSide;
             if (f["road_mu"]) {
               const double mu = r.number(f, "road_mu", who);
               p.mf.LMUX = mu / std::abs(p.mf.PDX1);
@@ -695,7 +724,11 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           if (f["road_profile"]) p.roadProfile = r.function(f, "road_profile", who);
           const std::string side = r.text(f, "side", who, std::string("left"));
           if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
-          p.mirrored = side == "right";
+          p.mirrored = (side == "right") != tirRightSide;  // the data are mirrored when they are for the other side
+          const std::string axis = r.text(f, "spin_axis", who, std::string("left"));
+          if (axis != "left" && axis != "right")
+            r.fail(f["spin_axis"], who + ": spin_axis must be left or right, got '" + axis + "'");
+          p.spinAxisRight = axis == "right";
           m.add<Tire>(n, r.marker(f, "hub", who), p);
         } else if (type == "brake") {
           r.checkKeys(f, who, {"name", "type", "i", "j", "torque", "smoothing_speed"});
@@ -828,6 +861,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         } else if (type == "work_meter") {
           keys({"forces"});
           std::vector<std::string> names;
+          if (e["forces"] && !e["forces"].IsSequence()) r.fail(e["forces"], who + ": 'forces' must be a list of force element names");
           if (e["forces"]) {
             for (const auto& f : e["forces"]) names.push_back(f.as<std::string>());
           } else {

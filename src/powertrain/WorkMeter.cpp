@@ -22,7 +22,8 @@ void WorkMeter::resolveReferences(const Model& model) {
 
 double WorkMeter::power(const PowertrainContext& ctx, int k) const {
   if (!ctx.bodies || nv_ == 0) return 0.0;
-  Vec Q = Vec::Zero(nv_);
+  thread_local Vec Q;  // scratch: elements are immutable and may be evaluated from several threads
+  Q.setZero(nv_);
   ForceAccumulator acc(Q);
   forces_[static_cast<std::size_t>(k)]->addForces(*ctx.bodies, ctx.t, acc);
   double P = 0;

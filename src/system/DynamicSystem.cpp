@@ -146,19 +146,26 @@ class DynamicSystem::ElementEvent final : public EventFunction {
   int k_;
 };
 
+// The solution of eq. 9 depends on (t, q, v, z, modes) only (time functions are pure, and
+// the powertrain multipliers do not depend on which redundant rows are active), so that is
+// the key. A hit does not re-evaluate the workspace's kinematics: the integrators evaluate
+// the state's kinematics (violations()) before asking for switching functions.
 const DynamicSystem::SolvedState& DynamicSystem::solvedForEvents(const State& s) {
   SolvedState& c = eventCache_;
   const bool same = c.valid && c.state.t == s.t && c.state.modes == s.modes && c.state.q.size() == s.q.size() &&
                     c.state.q == s.q && c.state.v == s.v && c.state.z == s.z;
-  if (!same) {
-    const std::vector<int> keep = ws_.modes;
-    ws_.modes = s.modes;
-    Vec vdot, lmb;
-    rates(s.t, s.q, s.v, s.z, vdot, lmb, c.zdot, c.lambdaPt);
-    ws_.modes = keep;
-    c.state = s;
-    c.valid = true;
-  }
+  if (same) return c;
+  c.valid = false;  // stays invalid if the solve throws
+  struct RestoreModes {
+    std::vector<int>& target;
+    std::vector<int> saved;
+    ~RestoreModes() { target = saved; }
+  } restore{ws_.modes, ws_.modes};
+  ws_.modes = s.modes;
+  Vec vdot, lmb;
+  rates(s.t, s.q, s.v, s.z, vdot, lmb, c.zdot, c.lambdaPt);
+  c.state = s;
+  c.valid = true;
   return c;
 }
 
@@ -176,10 +183,16 @@ DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
   updateKinematics(model_, q, Vec::Zero(nv()), ws_);
   evaluateConstraints(model_, t, ws_);
   DofReport r = analyzeDof(model_, ws_);
+  eventCache_.valid = false;
   if (nv() > 0) solver_->analyzePattern(model_, ws_);
   rhs_.resize(nv() + nc());
   Jv_.resize(nc());
   return r;
+}
+
+void DynamicSystem::evaluateAppliedLoads(double t, const Vec* z) {
+  evaluateForces(model_, t, ws_);
+  if (z) pt_.addBodyLoads(t, *z, ws_.modes, ws_.Q);
 }
 
 void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda, const Vec* z) {
@@ -190,8 +203,7 @@ void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdo
   }
   updateKinematics(model_, q, v, ws_);
   evaluateConstraints(model_, t, ws_);
-  evaluateForces(model_, t, ws_);
-  if (z) pt_.addBodyLoads(t, *z, ws_.modes, ws_.Q);
+  evaluateAppliedLoads(t, z);
   solver_->factorize(model_, ws_);
   rhs_.resize(solver_->size());
   rhs_.head(nv()) = ws_.Q;

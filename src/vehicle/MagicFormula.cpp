@@ -20,7 +20,8 @@ double corneringStiffness(const MagicFormulaCoefficients& c, double Fz) {
   return c.PKY1 * c.FNOMIN * std::sin(2 * std::atan(Fz / (c.PKY2 * c.FNOMIN)));
 }
 
-SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets) {
+SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets,
+                        double direction) {
   SlipForces out;
   if (!(Fz > 0)) return out;
   const double dfz = (Fz - c.FNOMIN) / c.FNOMIN;
@@ -61,9 +62,9 @@ SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kap
   const double SHt = offsets * (c.QHZ1 + c.QHZ2 * dfz);
   const double at = alpha + SHt, ar = alpha + SHf;
   const double Bt = (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) / c.LMUY, Ct = c.QCZ1;
-  const double Dt = Fz * (R0 / Fz0) * (c.QDZ1 + c.QDZ2 * dfz);
+  const double Dt = Fz * (R0 / Fz0) * (c.QDZ1 + c.QDZ2 * dfz) * direction;
   const double Br = c.QBZ9 / c.LMUY + c.QBZ10 * By * Cy;
-  const double Dr = offsets * Fz * R0 * (c.QDZ6 + c.QDZ7 * dfz) * c.LMUY * std::cos(alpha);
+  const double Dr = offsets * Fz * R0 * (c.QDZ6 + c.QDZ7 * dfz) * c.LMUY * std::cos(alpha) * direction;
   // Combined slip: equivalent slip angles with the longitudinal slip folded in.
   const double kr = longitudinalSlipStiffness(c, Fz) / Kyae;
   auto equivalent = [&](double a) { return std::copysign(std::sqrt(a * a + kr * kr * kappa * kappa), a); };

@@ -1,13 +1,20 @@
 #include "odyn/vehicle/RollingStart.h"
 
+#include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
-#include "odyn/vehicle/Tire.h"
 
 namespace odyn {
 
 void rollingStart(const Model& model, State& state, Workspace& ws, const Vec3& velocity) {
+  // Shaft speeds would have to match the wheels through the driveline's rows and
+  // compliances; that is not done, so a powertrain with shafts is refused.
+  for (const auto& e : model.powertrain())
+    for (int k = 0; k < e->numStates(); ++k)
+      if (e->stateInertia(k) > 0)
+        throw AnalysisError("rolling start: the model has powertrain shafts (" + std::string(e->kind()) + " '" + e->name() +
+                            "'), whose speeds a rolling start does not set; start such a model from rest");
   for (const auto& b : model.bodies()) {
     if (b->isGround()) continue;
     const int o = b->velocityOffset();
@@ -17,16 +24,10 @@ void rollingStart(const Model& model, State& state, Workspace& ws, const Vec3& v
   updateKinematics(model, state.q, state.v, ws);
   const KinematicsView kin(ws.kin, ws.modes);
   for (const auto& f : model.forces()) {
-    const auto* tire = dynamic_cast<const Tire*>(f.get());
-    if (!tire) continue;
-    const Tire::Contact c = tire->contact(kin);
-    if (!(c.rho > 0)) continue;
-    const BodyKinematics& w = kin.of(*tire->hub().body);
-    const Vec3 a = (w.A * tire->hub().axisH()).normalized();
-    const Vec3 xc = a.cross(c.normal).normalized();
-    // Zero slip: the contact point's material velocity vanishes, omega x (-rho d) = -V_x xc.
-    const Vec3 omegaGlobal = (velocity.dot(xc) / c.rho) * a;
-    state.v.segment<3>(tire->hub().body->velocityOffset() + 3) = w.A.transpose() * omegaGlobal;
+    const auto spin = f->rollingSpin(kin, velocity);
+    if (!spin) continue;
+    const BodyKinematics& w = kin.of(*spin->first);
+    state.v.segment<3>(spin->first->velocityOffset() + 3) = w.A.transpose() * spin->second;
   }
   solveVelocities(model, state, ws);
 }

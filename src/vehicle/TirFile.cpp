@@ -1,5 +1,6 @@
 #include "odyn/vehicle/TirFile.h"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -49,7 +50,7 @@ TirData readTirFile(const std::string& path) {
       {"QDZ6", &c.QDZ6}, {"QDZ7", &c.QDZ7}, {"QEZ1", &c.QEZ1}, {"QEZ2", &c.QEZ2}, {"QEZ3", &c.QEZ3}, {"QEZ4", &c.QEZ4},
       {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2}, {"SSZ1", &c.SSZ1}, {"SSZ2", &c.SSZ2}, {"LMUX", &c.LMUX}, {"LMUY", &c.LMUY}};
   for (auto& [k, p] : fields)
-    if (k != "FNOMIN" && k != "UNLOADED_RADIUS" && k != "LMUX" && k != "LMUY") *p = 0.0;
+    if (k != "LMUX" && k != "LMUY") *p = 0.0;
   std::string line, section;
   int lineNo = 0;
   std::set<std::string> seen;
@@ -59,25 +60,40 @@ TirData readTirFile(const std::string& path) {
       const auto k = line.find(mark);
       if (k != std::string::npos) line = line.substr(0, k);
     }
+    // Columns are reported on the file's line: keep the offset of the trimmed text.
+    const auto lead = line.find_first_not_of(" \t");
+    const int col0 = lead == std::string::npos ? 1 : static_cast<int>(lead) + 1;
     line = trim(line);
     if (line.empty()) continue;
     if (line.front() == '[') {
-      if (line.back() != ']') throw InputError(path, lineNo, 1, "unterminated section header '" + line + "'");
+      if (line.back() != ']') throw InputError(path, lineNo, col0, "unterminated section header '" + line + "'");
       section = trim(line.substr(1, line.size() - 2));
       continue;
     }
+    // The tire's contour table (rows of numbers in braces): not used.
+    if (section == "SHAPE" || line.front() == '{') continue;
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw InputError(path, lineNo, 1, "expected KEY = value, got '" + line + "'");
+    if (eq == std::string::npos) throw InputError(path, lineNo, col0, "expected KEY = value, got '" + line + "'");
     const std::string key = trim(line.substr(0, eq)), text = trim(line.substr(eq + 1));
-    if (!text.empty() && text.front() == '\'') continue;  // a string (file type, units, tyre side)
+    if (!text.empty() && text.front() == '\'') {  // a string: only the tire side matters
+      if (key == "TYRESIDE") {
+        std::string side = text.substr(1, text.find('\'', 1) - 1);
+        for (char& ch : side) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        if (side != "LEFT" && side != "RIGHT" && side != "SYMMETRIC")
+          throw InputError(path, lineNo, col0, "TYRESIDE must be 'LEFT', 'RIGHT' or 'SYMMETRIC', got " + text);
+        out.rightSide = side == "RIGHT";
+      }
+      continue;
+    }
+    const int valueCol = col0 + static_cast<int>(line.find_first_not_of(" \t", eq + 1));
     double value = 0;
     {
       std::istringstream is(text);
-      if (!(is >> value) || !std::isfinite(value))
-        throw InputError(path, lineNo, static_cast<int>(line.find_first_not_of(" \t", eq + 1)) + 1,
-                         key + ": expected a number, got '" + text + "'");
+      std::string rest;
+      if (!(is >> value) || !std::isfinite(value) || (is >> rest))
+        throw InputError(path, lineNo, valueCol, key + ": expected a number, got '" + text + "'");
     }
-    if (!seen.insert(key).second) throw InputError(path, lineNo, 1, key + " is given twice");
+    if (!seen.insert(key).second) throw InputError(path, lineNo, col0, key + " is given twice");
     if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; continue; }
     if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; continue; }
     if (key == "QSY1") { out.rollingResistance = value; continue; }
@@ -91,14 +107,15 @@ TirData readTirFile(const std::string& path) {
     if (key.rfind("PTX", 0) == 0 || key.rfind("PTY", 0) == 0) continue;  // relaxation lengths: steady-state slip here
     if (section == "SCALING_COEFFICIENTS") {
       if (value != 1.0)
-        throw InputError(path, lineNo, 1, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
+        throw InputError(path, lineNo, col0, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
       continue;
     }
     if (value != 0.0)
-      throw InputError(path, lineNo, 1, "coefficient " + key + " = " + text +
+      throw InputError(path, lineNo, col0, "coefficient " + key + " = " + text +
                                             " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
   }
   if (!(c.FNOMIN > 0)) throw InputError(path, 0, 0, "FNOMIN must be given and positive");
+  if (!(c.UNLOADED_RADIUS > 0)) throw InputError(path, 0, 0, "UNLOADED_RADIUS must be given and positive");
   if (!(c.PDX1 != 0 && c.PDY1 != 0 && c.PCX1 != 0 && c.PCY1 != 0 && c.PKX1 != 0 && c.PKY1 != 0))
     throw InputError(path, 0, 0, "the file lacks the basic pure-slip coefficients (PCX1, PDX1, PKX1, PCY1, PDY1, PKY1)");
   return out;

@@ -46,7 +46,7 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   c.deflection = p_.freeRadius - c.rho;
   if (!(c.deflection > 0)) return c;
   c.point = C - c.rho * d;
-  const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
+  const Vec3 xc = forward(a, n), yc = n.cross(xc);
   const Vec3 vC = w.pointVelocity(hub_->point);
   const Vec3 vP = vC + w.omegaGlobal().cross(c.point - C);  // material point at the contact
   const double deflectionRate = -vC.dot(n) / d.dot(n);
@@ -59,7 +59,8 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   c.alpha = std::atan(Vcy / Vref);
   const double fade = std::min(1.0, std::abs(Vcx) / p_.lowSpeed);
   const double sideSign = p_.mirrored ? -1.0 : 1.0;
-  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade);
+  const double direction = std::clamp(Vcx / p_.lowSpeed, -1.0, 1.0);
+  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade, direction);
   c.Fx = f.Fx;
   c.Fy = sideSign * f.Fy;
   c.Mz = sideSign * f.Mz;
@@ -71,13 +72,23 @@ void Tire::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) c
   if (!c.inContact) return;
   const BodyKinematics& w = kin.of(*hub_->body);
   const Vec3 a = (w.A * hub_->axisH()).normalized(), n = c.normal;
-  const Vec3 xc = a.cross(n).normalized(), yc = n.cross(xc);
+  const Vec3 xc = forward(a, n), yc = n.cross(xc);
   const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
   acc.addForceAtPoint(w, w.A.transpose() * (c.point - w.r), F);
   acc.addTorqueGlobal(w, c.Mz * n);  // aligning moment about the road normal
   // Rolling resistance opposes the spin about the axle.
   const double spin = (w.omegaGlobal()).dot(a);
   acc.addTorqueGlobal(w, -p_.rollingResistance * c.Fz * c.rho * std::tanh(spin / 0.5) * a);
+}
+
+std::optional<std::pair<const Body*, Vec3>> Tire::rollingSpin(const KinematicsView& kin, const Vec3& velocity) const {
+  const Contact c = contact(kin);
+  if (!(c.rho > 0)) return std::nullopt;
+  const BodyKinematics& w = kin.of(*hub_->body);
+  const Vec3 a = (w.A * hub_->axisH()).normalized();
+  const Vec3 xc = forward(a, c.normal);
+  // Zero slip: the contact point's material velocity vanishes, omega x (-rho d) = -V_x xc.
+  return std::pair<const Body*, Vec3>{hub_->body, (velocity.dot(xc) / c.rho) * a};
 }
 
 double Tire::potentialEnergy(const KinematicsView& kin, double) const {

@@ -157,3 +157,29 @@ TEST_P(Coupling, CompliantHalfShaftsMatchTheTwoInertiaOscillator) {
   // high-order Adams method.
   EXPECT_LT(worst, (GetParam() == 0 ? 1e-7 : 1e-6) * T / (Jd * Om * Om));
 }
+
+// With damping the shafts dissipate 2 c (w_d - phi')^2, integrated as the element's loss:
+// work = kinetic + spring energy + loss, and the twist settles on T J_w / (k (J_d + 2 J_w)),
+// the value that accelerates the wheels with the shaft.
+TEST_P(Coupling, DampedHalfShaftsBalanceTheirLoss) {
+  const double k = 2000.0, c = 15.0, T = 40.0, Jd = 0.3, Jw = 0.91;
+  auto m = compliantWheels(k, c);
+  DynamicSystem sys(*m, LinearAlgebra::Sparse);
+  State s = m->initialState();
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-10;
+  std::unique_ptr<Integrator> integ;
+  if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
+  else integ = std::make_unique<IdaIntegrator>(o);
+  const RunResult r = integ->run(sys, s, 2.0, 2.0, nullptr, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  const auto* hs = findPowertrainElement(*m, "half_shafts");
+  const int ith = hs->stateIndex(0), iloss = hs->stateIndex(1), id = findPowertrainElement(*m, "differential")->stateIndex(0);
+  const int iw = m->findBody("left")->velocityOffset() + 4;
+  const double work = s.z[findPowertrainElement(*m, "motor")->stateIndex(0)];
+  const double kinetic = 0.5 * Jd * s.z[id] * s.z[id] + Jw * s.v[iw] * s.v[iw];
+  EXPECT_GT(s.z[iloss], 1e-3);
+  EXPECT_NEAR(kinetic + k * s.z[ith] * s.z[ith] + s.z[iloss], work, 1e-7 * work);
+  // Steady twist: the wheels (2 J_w) take T 2 J_w / (J_d + 2 J_w) through the two shafts.
+  EXPECT_NEAR(s.z[ith], T * Jw / (k * (Jd + 2 * Jw)), 1e-6 * T * Jw / (k * (Jd + 2 * Jw)));
+}

@@ -53,14 +53,15 @@ namespace {
 struct WheelOnRoad {
   Model m;
   const Tire* tire;
-  WheelOnRoad(double height, const Vec3& v, const Vec3& omega, TireParameters tp = {}, double x = 0.0) {
+  WheelOnRoad(double height, const Vec3& v, const Vec3& omega, TireParameters tp = {}, double x = 0.0,
+              const Vec3& axle = Vec3::UnitY()) {
     BodyProperties p;
     p.mass = 19.2;
     p.inertia = Vec3(0.517, 0.91, 0.517).asDiagonal();
     p.position = Vec3(x, 0, height);
     p.velocity = v;
     p.angularVelocity = omega;
-    m.addBody("wheel", p).addMarker("hub", Vec3::Zero(), frameFromZX(Vec3::UnitY(), Vec3::UnitX()));
+    m.addBody("wheel", p).addMarker("hub", Vec3::Zero(), frameFromZX(axle, Vec3::UnitX()));
     tire = &m.add<Tire>("tire", MarkerRef{"wheel", "hub"}, tp);
     m.finalize();
   }
@@ -128,6 +129,7 @@ TEST(TireElement, RightSideTireMirrorsTheLateralForce) {
     const auto cl = l.contact(), cr = r.contact();
     EXPECT_NEAR(cr.Fy, -cl.Fy, 1e-9) << vy;
     EXPECT_NEAR(cr.Fx, cl.Fx, 1e-9) << vy;
+    EXPECT_NEAR(cr.Mz, -cl.Mz, 1e-9) << vy;
     if (vy == 0.0) {
       EXPECT_GT(std::abs(cl.Fy), 10.0);  // the offsets are there
     }
@@ -217,7 +219,8 @@ TEST(TirFile, TheShippedFileIsTheBooksDataSet) {
 }
 
 TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
-  const std::string base = "[VERTICAL]\nFNOMIN = 4000\n[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.2\nPKX1 = 20\n"
+  const std::string base = "[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[VERTICAL]\nFNOMIN = 4000\n"
+                           "[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.2\nPKX1 = 20\n"
                            "[LATERAL_COEFFICIENTS]\nPCY1 = 1.2\nPDY1 = -1\nPKY1 = -15\n";
   EXPECT_NO_THROW(readTirFile(writeTemp("ok.tir", base + "PDY3 = -11 $ camber only: ignored\n")));
   auto message = [&](const std::string& name, const std::string& extra) {
@@ -229,10 +232,41 @@ TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
     return std::string("no error");
   };
   EXPECT_NE(message("turn.tir", "PHY1 = 0\n[TURNSLIP_COEFFICIENTS]\nPDXP1 = 0.4\n[ALIGNING_COEFFICIENTS]\nQDZ10 = 0\nQBZ8 = 1.5\n")
-                .find("turn.tir:16:1: coefficient QBZ8 = 1.5 is not supported"),
+                .find("turn.tir:18:1: coefficient QBZ8 = 1.5 is not supported"),
             std::string::npos);
-  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\n").find("scale.tir:12:1: scaling factor LKX"),
+  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\n").find("scale.tir:14:1: scaling factor LKX"),
             std::string::npos);
-  EXPECT_NE(message("num.tir", "PEY1 = abc\n").find("num.tir:11:8: PEY1: expected a number"), std::string::npos);
-  EXPECT_NE(message("twice.tir", "PCY1 = 1.3\n").find("twice.tir:11:1: PCY1 is given twice"), std::string::npos);
+  EXPECT_NE(message("num.tir", "PEY1 = abc\n").find("num.tir:13:8: PEY1: expected a number"), std::string::npos);
+  EXPECT_NE(message("twice.tir", "PCY1 = 1.3\n").find("twice.tir:13:1: PCY1 is given twice"), std::string::npos);
+  EXPECT_NE(message("junk.tir", "  PEY1 = 1.2abc\n").find("junk.tir:13:10: PEY1: expected a number"), std::string::npos);
+  // Required entries, the contour table and the tire side.
+  try {
+    readTirFile(writeTemp("nofz.tir", "[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1\n"));
+    ADD_FAILURE() << "no FNOMIN accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("FNOMIN must be given"), std::string::npos) << e.what();
+  }
+  const TirData right = readTirFile(writeTemp("right.tir", "[MODEL]\nTYRESIDE = 'Right'\n" + base +
+                                                               "[SHAPE]\n{radial width}\n 1.0 0.0\n 1.0 0.4\n"));
+  EXPECT_TRUE(right.rightSide);
+  EXPECT_FALSE(readTirFile(writeTemp("left.tir", base)).rightSide);
+}
+
+// A left tire of a part included with mirror_y has its hub axis pointing right, and the
+// reader makes it a right tire with spin_axis right. It must load the wheel exactly as a right
+// tire on a hub pointing left, aligning moment included.
+TEST(TireElement, MirroredHubIsTheOtherSidesTire) {
+  const double rho = 0.320, v = 20.0;
+  TireParameters right, mirroredLeft;
+  right.mirrored = true;
+  mirroredLeft.mirrored = true;
+  mirroredLeft.spinAxisRight = true;
+  const Vec3 spin(0, v / rho, 0), slide(v, 0.6, 0);
+  WheelOnRoad a(rho, slide, spin, right), b(rho, slide, spin, mirroredLeft, 0.0, -Vec3::UnitY());
+  const auto ca = a.contact();
+  ASSERT_TRUE(ca.inContact);
+  EXPECT_GT(std::abs(ca.Mz), 10.0);
+  const Vec Qa = a.Q(), Qb = b.Q();
+  // Both wheel bodies are unrotated (only the hub markers differ), so Q compares directly.
+  EXPECT_LT((Qa - Qb).norm(), 1e-9 * Qa.norm()) << Qa.transpose() << "\n" << Qb.transpose();
 }

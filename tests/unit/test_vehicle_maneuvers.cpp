@@ -201,7 +201,10 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
   const double dE = energy(s) - E0;
   EXPECT_GT(engine, 1e5);
   const double residual = (dE - (engine + forces - losses)) / engine;
-  EXPECT_LT(std::abs(residual), 1e-5) << "engine " << engine << " J, force work " << forces << " J, losses " << losses
+  // (b): the 1e-5; the model's own imbalance is 1e-6 (the efficiency acts on the wheel
+  // side only, docs/vehicle.md). (a): exact up to the integration, 1e-9.
+  const bool halfShafts = std::string(file).find("halfshafts") != std::string::npos;
+  EXPECT_LT(std::abs(residual), halfShafts ? 1e-9 : 5e-6) << "engine " << engine << " J, force work " << forces << " J, losses " << losses
                                       << " J, energy change " << dE << " J";
   std::printf("energy (%s, %s): engine %.1f J, force work %.1f J, losses %.1f J, change %.1f J, residual %.2e\n", file,
               ida ? "ida" : "pece", engine, forces, losses, dE, residual);
@@ -212,7 +215,8 @@ INSTANTIATE_TEST_SUITE_P(Couplings, CoupledLaunchEnergy,
                                            std::pair{"vehicle14_cvt_halfshafts.yaml", false}
 #ifndef ODYN_SANITIZED  // the dense IDA iteration is too slow under the sanitizers
                                            ,
-                                           std::pair{"vehicle14_cvt.yaml", true}
+                                           std::pair{"vehicle14_cvt.yaml", true},
+                                           std::pair{"vehicle14_cvt_halfshafts.yaml", true}
 #endif
                                            ),
                          [](const ::testing::TestParamInfo<std::pair<const char*, bool>>& i) {

@@ -67,6 +67,10 @@ class DynamicSystem {
   /// Chooses the independent constraint rows at (t, q) and re-prepares the linear solver.
   DofReport selectIndependentRows(double t, const Vec& q);
 
+  /// The applied loads Q in the workspace at time t for the kinematics evaluated last: the
+  /// force elements' and, with powertrain states z, the powertrain's loads on the bodies.
+  void evaluateAppliedLoads(double t, const Vec* z);
+
   /// Eq. 7 at (t, q, v): vdot (nv) and the active multipliers (nc), with the powertrain's
   /// body loads at z when given. Throws AnalysisError when the augmented matrix is singular.
   void accelerations(double t, const Vec& q, const Vec& v, Vec& vdot, Vec& lambda, const Vec* z = nullptr);

@@ -37,8 +37,12 @@ struct SlipForces {
 
 /// Steady-state forces at load Fz (N, >= 0), longitudinal slip kappa and slip angle alpha
 /// (rad). `offsets` in [0, 1] scales the shifts (SH, SV) that act at zero slip; the tire
-/// element fades them at standstill.
-SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets = 1.0);
+/// element fades them at standstill. `direction` is sgn(V_cx), the wheel centre's speed along
+/// the contact x axis, which the pneumatic trail and the residual torque carry (the book's
+/// 4.E42 and 4.E47): rolling backwards the trail is ahead of the contact centre (the tire
+/// element passes a value that goes smoothly through 0 at standstill).
+SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets = 1.0,
+                        double direction = 1.0);
 /// Slip stiffnesses dFx/dkappa and dFy/dalpha at zero slip (N, N/rad).
 double longitudinalSlipStiffness(const MagicFormulaCoefficients& c, double Fz);
 double corneringStiffness(const MagicFormulaCoefficients& c, double Fz);

@@ -28,6 +28,10 @@ struct TireParameters {
   /// A right-side tire: the data describe a left-side one, so the lateral outputs are
   /// mirrored, Fy(alpha) -> -Fy(-alpha) (conicity and ply-steer cancel across the axle).
   bool mirrored = false;
+  /// Which way the hub marker's z axis points: to the vehicle's left (false, the ISO spin
+  /// axis of a forward-rolling wheel) or to its right (true: the wheels of a part included
+  /// with mirror_y). The contact x axis, the tire's forward direction, is z x n or n x z.
+  bool spinAxisRight = false;
 };
 
 class Tire final : public Force {
@@ -54,6 +58,8 @@ class Tire final : public Force {
   Contact contact(const KinematicsView& kin) const;
   /// The hub marker (on the wheel body; z axis = spin axis).
   const Marker& hub() const { return *hub_; }
+  /// The wheel's spin for rolling without slip on its loaded radius at `velocity`.
+  std::optional<std::pair<const Body*, Vec3>> rollingSpin(const KinematicsView& kin, const Vec3& velocity) const override;
   int numChannels() const override { return 7; }
   std::string channelName(int k) const override {
     static const char* const n[] = {"Fx", "Fy", "Fz", "Mz", "slip_ratio", "slip_angle", "deflection"};
@@ -70,6 +76,11 @@ class Tire final : public Force {
   }
 
  private:
+  /// The contact x axis (forward) from the spin axis a and the road normal n.
+  Vec3 forward(const Vec3& a, const Vec3& n) const {
+    const Vec3 x = a.cross(n).normalized();
+    return p_.spinAxisRight ? Vec3(-x) : x;
+  }
   MarkerRef ref_;
   const Marker* hub_ = nullptr;
   TireParameters p_;

@@ -7,6 +7,8 @@
 #include "odyn/core/Error.h"
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/io/ModelFile.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/system/Evaluation.h"
 #include "odyn/models/CvtPowertrain.h"
 
 using namespace odyn;
@@ -69,4 +71,38 @@ TEST(ModelFiles, CvtPowertrainFileBuildsTheTable2Model) {
   ASSERT_EQ(f.model->numPowertrainStates(), c->numPowertrainStates());
   const State sf = runToEnd(*f.model, 5.0), sc = runToEnd(*c, 5.0);
   EXPECT_LT((sf.z - sc.z).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, sc.z.cwiseAbs().maxCoeff()));
+}
+
+// Tires in a mirrored part: the mirrored wheel's hub axis points right, and the tire becomes
+// the right-side tire. Rolling forward at 20 m/s and sliding outwards at 0.5 m/s as mirror
+// images, the two wheels get mirror-image loads: Fx, Fz equal, Fy opposite, and the torques
+// (a pseudovector, body axes) mirrored, M w' = (-wx, wy, -wz) for M = diag(1, -1, 1).
+TEST(ModelFiles, TiresInAMirroredPartAreTheOtherSidesTires) {
+  LoadedModel lm = loadModelFile(kData + "parts/two_wheels.yaml");
+  const Model& m = *lm.model;
+  State s = m.initialState();
+  const Body& L = *m.findBody("left_wheel");
+  const Body& R = *m.findBody("right_wheel");
+  const double v = 20.0, rho = 0.320;
+  s.v.segment<3>(L.velocityOffset()) = Vec3(v, 0.5, 0);
+  s.v.segment<3>(R.velocityOffset()) = Vec3(v, -0.5, 0);
+  // Rolling forward: +y spin for both bodies (an angular velocity is a pseudovector: its y
+  // component is unchanged by the mirror). The right body's frame is the left's mirror image.
+  s.v.segment<3>(L.velocityOffset() + 3) = Vec3(0, v / rho, 0);
+  const Mat3 Ar = rotationMatrix(s.q.segment<4>(R.coordinateOffset() + 3));
+  s.v.segment<3>(R.velocityOffset() + 3) = Ar.transpose() * Vec3(0, v / rho, 0);
+  Workspace ws(m);
+  updateKinematics(m, s.q, s.v, ws);
+  evaluateForces(m, 0.0, ws);
+  const Vec3 FL = ws.Q.segment<3>(L.velocityOffset()), FR = ws.Q.segment<3>(R.velocityOffset());
+  const Mat3 Al = rotationMatrix(s.q.segment<4>(L.coordinateOffset() + 3));
+  const Vec3 TL = Al * ws.Q.segment<3>(L.velocityOffset() + 3), TR = Ar * ws.Q.segment<3>(R.velocityOffset() + 3);
+  EXPECT_GT(std::abs(FL.y()), 100.0);
+  EXPECT_NEAR(FR.x(), FL.x(), 1e-9 * FL.norm());
+  EXPECT_NEAR(FR.y(), -FL.y(), 1e-9 * FL.norm());
+  EXPECT_NEAR(FR.z(), FL.z(), 1e-9 * FL.norm());
+  EXPECT_NEAR(TR.x(), -TL.x(), 1e-9 * TL.norm());
+  EXPECT_NEAR(TR.y(), TL.y(), 1e-9 * TL.norm());
+  EXPECT_NEAR(TR.z(), -TL.z(), 1e-9 * TL.norm());
+  EXPECT_GT(std::abs(TL.z()), 10.0);  // the aligning moment is part of the check
 }

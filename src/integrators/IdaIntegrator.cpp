@@ -228,6 +228,19 @@ class Dae {
           }
       }
     }
+    // Bodies the powertrain reads or loads: each touches every powertrain row, and the
+    // powertrain's loads couple them with each other.
+    std::vector<char> ptBody(static_cast<std::size_t>(nb), 0);
+    if (nz_ > 0) {
+      std::vector<int> read;
+      for (const auto& e : m.powertrain())
+        for (const Body* b : e->bodiesRead())
+          if (b && !b->isGround()) read.push_back(b->index() - 1);
+      for (int a : read) {
+        ptBody[static_cast<std::size_t>(a)] = 1;
+        for (int b : read) link(a, b);
+      }
+    }
     for (const auto& f : m.forces()) {
       if (f->couplesAllBodies()) {
         for (int a = 0; a < nb; ++a)
@@ -237,6 +250,19 @@ class Dae {
       const auto bs = f->coupledBodies();
       for (const Body* a : bs)
         for (const Body* b : bs) link(a->index() - 1, b->index() - 1);
+    }
+    // Powertrain rows that may depend on the bodies: all but the quadratures (energy
+    // bookkeeping), on which no other equation depends, so that leaving their dependence on
+    // the bodies out of the iteration matrix only delays their own Newton correction.
+    std::vector<int> ptDependentRows;
+    if (nz_ > 0) {
+      std::vector<char> quadrature(static_cast<std::size_t>(nz_), 0);
+      for (const auto& e : m.powertrain())
+        for (int k = 0; k < e->numStates(); ++k)
+          if (e->isQuadrature(k)) quadrature[static_cast<std::size_t>(e->stateIndex(k))] = 1;
+      for (int k = 0; k < nz_; ++k)
+        if (!quadrature[static_cast<std::size_t>(k)]) ptDependentRows.push_back(oz_ + k);
+      for (int r = oz_ + nz_; r < n_; ++r) ptDependentRows.push_back(r);
     }
     // Column entries.
     std::vector<std::vector<int>> colRows(static_cast<std::size_t>(n_));
@@ -251,6 +277,8 @@ class Dae {
         rows.push_back(oc + ra);
         if (ggl()) rows.push_back(om + ra);
       }
+      if (ptBody[static_cast<std::size_t>(b)])
+        for (int r : ptDependentRows) rows.push_back(r);
       std::sort(rows.begin(), rows.end());
       rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
       for (int k = 0; k < 7; ++k) colRows[static_cast<std::size_t>(7 * b + k)] = rows;
@@ -271,11 +299,15 @@ class Dae {
         colRows[static_cast<std::size_t>(om + ra)] = rq;
       }
     }
-    // Powertrain columns (z and its multipliers) touch the powertrain rows only; they are
-    // few and differenced one by one.
-    std::vector<int> ptRowsAll;
-    for (int r = oz_; r < n_; ++r) ptRowsAll.push_back(r);
-    for (int c = oz_; c < n_; ++c) colRows[static_cast<std::size_t>(c)] = ptRowsAll;
+    // Powertrain columns (z and its multipliers) touch the powertrain rows and the velocity
+    // rows of the bodies the powertrain loads; they are few and differenced one by one.
+    std::vector<int> ptColumnRows;
+    for (int b = 0; b < nb; ++b)
+      if (ptBody[static_cast<std::size_t>(b)])
+        for (int k = 0; k < 6; ++k) ptColumnRows.push_back(nq_ + 6 * b + k);
+    for (int r = oz_; r < n_; ++r) ptColumnRows.push_back(r);
+    std::sort(ptColumnRows.begin(), ptColumnRows.end());
+    for (int c = oz_; c < n_; ++c) colRows[static_cast<std::size_t>(c)] = ptColumnRows;
     colPtr_.assign(static_cast<std::size_t>(n_) + 1, 0);
     rowIdx_.clear();
     for (int c = 0; c < n_; ++c) {
@@ -578,9 +610,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     if (restartStep > 0) check(IDASetInitStep(s.mem, restartStep), "IDASetInitStep");
     else if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
     check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
-    // The structural pattern does not yet cover rows or loads coupling the powertrain with the bodies:
-    // such models use the dense iteration matrix (docs/integrators.md).
-    if (la_ == LinearAlgebra::Dense || sys.coupled() || sys.powertrain().loadsBodies()) {
+    if (la_ == LinearAlgebra::Dense) {
       s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
       s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");

@@ -28,6 +28,11 @@ void Driver::resolveReferences(const Model& model) {
   }
 }
 
+std::vector<const Body*> Driver::bodiesRead() const {
+  if (marker_) return {marker_->body};
+  return {};
+}
+
 double Driver::vehicleSpeed(const PowertrainContext& ctx) const {
   if (vehicle_) return vehicle_->speed(ctx);
   if (!ctx.bodies) return 0.0;

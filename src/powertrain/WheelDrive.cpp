@@ -49,6 +49,10 @@ double relativeSpin(const PowertrainContext& ctx, const Marker& hub, const Marke
 }
 
 
+std::vector<const Body*> WheelFinalDrive::bodiesRead() const {
+  return {hub_[0]->body, hub_[1]->body, carrier_[0]->body, carrier_[1]->body, reaction_[0], reaction_[1]};
+}
+
 double WheelFinalDrive::wheelSpin(const PowertrainContext& ctx, int k) const {
   return relativeSpin(ctx, *hub_[k], *carrier_[k]);
 }
@@ -101,6 +105,10 @@ void HalfShafts::resolveReferences(const Model& model) {
 void HalfShafts::initialize() {
   if (!(k_ > 0)) fail("stiffness must be positive, got " + std::to_string(k_));
   if (!(c_ >= 0)) fail("damping must not be negative, got " + std::to_string(c_));
+}
+
+std::vector<const Body*> HalfShafts::bodiesRead() const {
+  return {hub_[0]->body, hub_[1]->body, carrier_[0]->body, carrier_[1]->body, reaction_[0], reaction_[1]};
 }
 
 double HalfShafts::slip(const PowertrainContext& ctx) const {

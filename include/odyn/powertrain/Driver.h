@@ -34,6 +34,7 @@ class Driver final : public PowertrainElement {
   std::string stateName(int) const override { return "speed_error_integral"; }
   std::string stateUnit(int) const override { return "m"; }
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
+  std::vector<const Body*> bodiesRead() const override;
   int numChannels() const override { return 2; }
   std::string channelName(int k) const override { return k == 0 ? "pedal" : "brake"; }
   std::string channelUnit(int) const override { return "-"; }

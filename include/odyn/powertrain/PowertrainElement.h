@@ -18,6 +18,7 @@
 
 namespace odyn {
 
+class Body;
 class Model;
 class PowertrainElement;
 
@@ -105,6 +106,11 @@ class PowertrainElement : public PObject {
   /// and those loads at the context's states and body kinematics.
   virtual bool loadsBodies() const { return false; }
   virtual void addBodyLoads(const PowertrainContext& /*ctx*/, ForceAccumulator& /*acc*/) const {}
+  /// The bodies whose kinematics the element's rates, rows or loads read, and which it loads
+  /// (the sparsity pattern of implicit integrators). Quadrature rates are not counted: no
+  /// other equation depends on a quadrature state, so their coupling may be left out of the
+  /// iteration matrix (a work meter reads every body).
+  virtual std::vector<const Body*> bodiesRead() const { return {}; }
   /// Energy stored in the element's compliance (J), for energy balances.
   virtual double potentialEnergy(const PowertrainContext& /*ctx*/) const { return 0.0; }
 

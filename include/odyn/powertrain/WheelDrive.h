@@ -31,6 +31,7 @@ class WheelFinalDrive final : public LossyTie {
   void resolveReferences(const Model& model) override;
   void initialize() override;
   bool couplesBodies() const override { return true; }
+  std::vector<const Body*> bodiesRead() const override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
   int numChannels() const override { return 2; }
@@ -76,6 +77,7 @@ class HalfShafts final : public PowertrainElement {
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   bool loadsBodies() const override { return true; }
   void addBodyLoads(const PowertrainContext& ctx, ForceAccumulator& acc) const override;
+  std::vector<const Body*> bodiesRead() const override;
   double potentialEnergy(const PowertrainContext& ctx) const override;
   int numChannels() const override { return 2; }
   std::string channelName(int k) const override { return k == 0 ? "wheel_torque" : "mean_wheel_spin"; }

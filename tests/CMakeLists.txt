@@ -148,7 +148,7 @@ odyn_model_regression(vehicle14_step_steer_ida vehicle14_step_steer.yaml vehicle
 set(_launch_channels "engine.speed_rpm=0.5;engine.torque=0.05;clutch.locked=0;cvt.ratio=1e-4;vehicle.speed=1e-4;vehicle.ax=2e-3;vehicle.pitch=2e-4;tire_fl.Fz=0.5;tire_rl.Fz=0.5;tire_fl.slip_ratio=2e-5")
 odyn_model_regression(vehicle14_cvt_launch vehicle14_cvt.yaml vehicle14_cvt_launch_reference.csv "${_launch_channels}"
                       --t-end 10 --dt 0.05)
-if(NOT ODYN_SANITIZE)  # the dense IDA iteration of the coupled car is too slow under ASan
+if(NOT ODYN_SANITIZE)  # IDA on the coupled car takes minutes under ASan; the unit tests cover IDA coupling there
   odyn_model_regression(vehicle14_cvt_launch_ida vehicle14_cvt.yaml vehicle14_cvt_launch_reference.csv "${_launch_channels}"
                         --t-end 10 --dt 0.05 --integrator ida)
 endif()

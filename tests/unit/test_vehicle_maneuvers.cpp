@@ -213,7 +213,7 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
 INSTANTIATE_TEST_SUITE_P(Couplings, CoupledLaunchEnergy,
                          ::testing::Values(std::pair{"vehicle14_cvt.yaml", false},
                                            std::pair{"vehicle14_cvt_halfshafts.yaml", false}
-#ifndef ODYN_SANITIZED  // the dense IDA iteration is too slow under the sanitizers
+#ifndef ODYN_SANITIZED  // IDA on the coupled car takes minutes under the sanitizers
                                            ,
                                            std::pair{"vehicle14_cvt.yaml", true},
                                            std::pair{"vehicle14_cvt_halfshafts.yaml", true}

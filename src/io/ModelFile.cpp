@@ -762,6 +762,12 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           k.push_back("type");
           r.checkKeys(e, who, k);
         };
+        // A driven wheel of the final drive or the half-shafts: "<side>_hub", "_carrier", "_reaction".
+        auto wheel = [&](const char* side) {
+          const std::string s = side;
+          return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
+                             r.text(e, s + "_reaction", who, std::string(""))};
+        };
         if (type == "shaft") {
           keys({"inertia", "viscous_loss", "initial_speed"});
           m.add<Shaft>(n, r.number(e, "inertia", who), r.number(e, "viscous_loss", who, 0.0), r.number(e, "initial_speed", who, 0.0));
@@ -851,11 +857,6 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         } else if (type == "wheel_final_drive") {
           keys({"input", "input_port", "ratio", "efficiency", "left_hub", "left_carrier", "left_reaction", "right_hub",
                 "right_carrier", "right_reaction"});
-          auto wheel = [&](const char* side) {
-            const std::string s = side;
-            return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
-                               r.text(e, s + "_reaction", who, std::string(""))};
-          };
           m.add<WheelFinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
                                  wheel("right"), r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
         } else if (type == "work_meter") {
@@ -871,11 +872,6 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         } else if (type == "half_shafts") {
           keys({"input", "input_port", "stiffness", "damping", "left_hub", "left_carrier", "left_reaction", "right_hub",
                 "right_carrier", "right_reaction"});
-          auto wheel = [&](const char* side) {
-            const std::string s = side;
-            return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
-                               r.text(e, s + "_reaction", who, std::string(""))};
-          };
           m.add<HalfShafts>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
                             wheel("right"), r.number(e, "stiffness", who, 8000.0), r.number(e, "damping", who, 20.0));
         } else if (type == "lumped_vehicle") {

@@ -28,7 +28,8 @@ struct Recorder final : OutputSink {
   }
 };
 
-std::unique_ptr<Model> drivenWheels(double e, const WheelFinalDrive** fd) {
+// Two Table 1 wheels (J_w = 0.91 about the axle) on revolutes to ground, "left" and "right".
+std::unique_ptr<Model> wheelsOnAxles() {
   auto m = std::make_unique<Model>();
   const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitX());
   for (int k = 0; k < 2; ++k) {
@@ -41,6 +42,19 @@ std::unique_ptr<Model> drivenWheels(double e, const WheelFinalDrive** fd) {
     m->ground().addMarker(n, p.position, axisY);
     m->add<RevoluteJoint>("axle_" + n, MarkerRef{"ground", n}, MarkerRef{n, "hub"});
   }
+  return m;
+}
+
+// The integrator of the test parameter: 0 PECE, 1 IDA.
+std::unique_ptr<Integrator> integratorFor(int which, double tolerance) {
+  IntegratorOptions o;
+  o.rtol = o.atol = tolerance;
+  if (which == 0) return std::make_unique<PeceIntegrator>(o);
+  return std::make_unique<IdaIntegrator>(o);
+}
+
+std::unique_ptr<Model> drivenWheels(double e, const WheelFinalDrive** fd) {
+  auto m = wheelsOnAxles();
   m->add<Shaft>("shaft", 0.3);
   m->add<TorqueSource>("motor", "shaft", constant(40.0));
   *fd = &m->add<WheelFinalDrive>("final_drive", "shaft", "", DrivenWheel{{"left", "hub"}, {"ground", "left"}, ""},
@@ -59,11 +73,7 @@ TEST_P(Coupling, FinalDriveTiedToWheelBodiesMatchesClosedForm) {
     DynamicSystem sys(*m, LinearAlgebra::Sparse);
     ASSERT_TRUE(sys.coupled());
     State s = m->initialState();
-    IntegratorOptions o;
-    o.rtol = o.atol = 1e-10;
-    std::unique_ptr<Integrator> integ;
-    if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
-    else integ = std::make_unique<IdaIntegrator>(o);
+    auto integ = integratorFor(GetParam(), 1e-10);
     Recorder rec;
     rec.fd = fd;
     const RunResult r = integ->run(sys, s, 2.0, 0.1, &rec, {});
@@ -98,18 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Both, Coupling, ::testing::Values(0, 1), [](const ::tes
 // kinetic energy plus the shafts' spring energy.
 namespace {
 std::unique_ptr<Model> compliantWheels(double k, double c) {
-  auto m = std::make_unique<Model>();
-  const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitX());
-  for (int s = 0; s < 2; ++s) {
-    BodyProperties p;
-    p.mass = 19.2;
-    p.inertia = Vec3(0.517, 0.91, 0.517).asDiagonal();
-    p.position = Vec3(0, s == 0 ? 0.73 : -0.73, 0.32);
-    const std::string n = s == 0 ? "left" : "right";
-    m->addBody(n, p).addMarker("hub", Vec3::Zero(), axisY);
-    m->ground().addMarker(n, p.position, axisY);
-    m->add<RevoluteJoint>("axle_" + n, MarkerRef{"ground", n}, MarkerRef{n, "hub"});
-  }
+  auto m = wheelsOnAxles();
   m->add<Shaft>("differential", 0.3);
   m->add<TorqueSource>("motor", "differential", constant(40.0));
   m->add<HalfShafts>("half_shafts", "differential", "", DrivenWheel{{"left", "hub"}, {"ground", "left"}, ""},
@@ -131,11 +130,7 @@ TEST_P(Coupling, CompliantHalfShaftsMatchTheTwoInertiaOscillator) {
   EXPECT_FALSE(sys.coupled());  // no rows tie the powertrain to the bodies: loads only
   EXPECT_TRUE(sys.powertrain().loadsBodies());
   State s = m->initialState();
-  IntegratorOptions o;
-  o.rtol = o.atol = 1e-10;
-  std::unique_ptr<Integrator> integ;
-  if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
-  else integ = std::make_unique<IdaIntegrator>(o);
+  auto integ = integratorFor(GetParam(), 1e-10);
   StateRecorder rec;
   const RunResult r = integ->run(sys, s, 0.5, 0.01, &rec, {});
   ASSERT_TRUE(r.completed) << r.message;
@@ -166,11 +161,7 @@ TEST_P(Coupling, DampedHalfShaftsBalanceTheirLoss) {
   auto m = compliantWheels(k, c);
   DynamicSystem sys(*m, LinearAlgebra::Sparse);
   State s = m->initialState();
-  IntegratorOptions o;
-  o.rtol = o.atol = 1e-10;
-  std::unique_ptr<Integrator> integ;
-  if (GetParam() == 0) integ = std::make_unique<PeceIntegrator>(o);
-  else integ = std::make_unique<IdaIntegrator>(o);
+  auto integ = integratorFor(GetParam(), 1e-10);
   const RunResult r = integ->run(sys, s, 2.0, 2.0, nullptr, {});
   ASSERT_TRUE(r.completed) << r.message;
   const auto* hs = findPowertrainElement(*m, "half_shafts");

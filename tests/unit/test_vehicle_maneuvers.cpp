@@ -51,23 +51,32 @@ struct ChannelRecorder final : OutputSink {
   }
 };
 
-// Loads a model file, settles it, starts it rolling and runs it.
-RunResult runManeuver(const std::string& file, double speed, double tEnd, double dt, ChannelRecorder& rec, bool ida) {
-  LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/" + file);
-  const Model& m = *lm.model;
+// The model's initial state after the static settle (what `simulation: settle` does).
+State settledState(const Model& m) {
   State s = m.initialState();
   Workspace ws(m);
   StaticOptions so;
   so.allowNeutralDirections = true;
   solveStaticEquilibrium(m, s, ws, so);
+  return s;
+}
+
+std::unique_ptr<Integrator> integratorFor(bool ida, double tolerance) {
+  IntegratorOptions o;
+  o.rtol = o.atol = tolerance;
+  if (ida) return std::make_unique<IdaIntegrator>(o);
+  return std::make_unique<PeceIntegrator>(o);
+}
+
+// Loads a model file, settles it, starts it rolling and runs it.
+RunResult runManeuver(const std::string& file, double speed, double tEnd, double dt, ChannelRecorder& rec, bool ida) {
+  LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/" + file);
+  const Model& m = *lm.model;
+  State s = settledState(m);
+  Workspace ws(m);
   rollingStart(m, s, ws, Vec3(speed, 0, 0));
   DynamicSystem sys(m, LinearAlgebra::Sparse);
-  IntegratorOptions o;
-  o.rtol = o.atol = 1e-7;
-  std::unique_ptr<Integrator> integ;
-  if (ida) integ = std::make_unique<IdaIntegrator>(o);
-  else integ = std::make_unique<PeceIntegrator>(o);
-  return integ->run(sys, s, tEnd, dt, &rec, {});
+  return integratorFor(ida, 1e-7)->run(sys, s, tEnd, dt, &rec, {});
 }
 
 }  // namespace
@@ -162,11 +171,7 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
   const auto [file, ida] = GetParam();
   LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/" + file);
   const Model& m = *lm.model;
-  State s = m.initialState();
-  Workspace ws(m);
-  StaticOptions so;
-  so.allowNeutralDirections = true;
-  solveStaticEquilibrium(m, s, ws, so);
+  State s = settledState(m);
   DynamicSystem sys(m, LinearAlgebra::Sparse);
   auto energy = [&](const State& x) {
     double E = 0;
@@ -181,12 +186,7 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
     return E + sys.powertrain().potentialEnergy(x.t, x.z, x.modes);
   };
   const double E0 = energy(s);
-  IntegratorOptions o;
-  o.rtol = o.atol = 1e-8;
-  std::unique_ptr<Integrator> integ;
-  if (ida) integ = std::make_unique<IdaIntegrator>(o);
-  else integ = std::make_unique<PeceIntegrator>(o);
-  const RunResult r = integ->run(sys, s, 6.0, 6.0, nullptr, {});
+  const RunResult r = integratorFor(ida, 1e-8)->run(sys, s, 6.0, 6.0, nullptr, {});
   ASSERT_TRUE(r.completed) << r.message;
   ASSERT_EQ(r.events.size(), 1u);  // the clutch locked
   double engine = 0, forces = 0, losses = 0;

@@ -17,6 +17,7 @@ add_library(odyn
   system/KinematicAnalysis.cpp
   system/StaticEquilibrium.cpp
   system/DynamicSystem.cpp
+  system/SingularAccelerations.cpp
   system/PowertrainAssembly.cpp
   integrators/Integrator.cpp
   integrators/AdamsStepper.cpp

@@ -37,13 +37,18 @@ void AdamsStepper::dividedDifferences(const double* s, int m, const Mat& F, Mat&
 }
 
 double AdamsStepper::errorNorm(const Vec& e, const Vec& y0, const Vec& y1) const {
+  return weightedNorm(e, y0, y1, false);
+}
+
+double AdamsStepper::weightedNorm(const Vec& e, const Vec& y0, const Vec& y1, bool all) const {
   double n = 0;
   for (int i = 0; i < e.size(); ++i) {
-    if (!mask_.empty() && !mask_[static_cast<std::size_t>(i)]) continue;
+    if (!all && !mask_.empty() && !mask_[static_cast<std::size_t>(i)]) continue;
     const double w = opt_.rtol * std::max(std::abs(y0[i]), std::abs(y1[i])) + opt_.atol;
-    n = std::max(n, std::abs(e[i]) / w);
+    const double r = std::abs(e[i]) / w;
+    if (!(r <= n)) n = r;  // NaN propagates: max() would drop it and accept the step
   }
-  return n;
+  return std::isnan(n) ? INFINITY : n;
 }
 
 bool AdamsStepper::start(double t0, const Vec& y0, const Vec& f0, double h0, const Rhs& f) {
@@ -86,7 +91,7 @@ bool AdamsStepper::start(double t0, const Vec& y0, const Vec& f0, double h0, con
 AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
   const int n = static_cast<int>(y_.size());
   double s[kHist + 1], W[kHist + 1];
-  int failures = 0;
+  int failures = 0, checkRejections = 0;
   for (;;) {
     double h = std::min(h_, opt_.maxStep);
     bool clipped = false;
@@ -137,8 +142,18 @@ AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
     if (ok && err <= 1.0) {
       ++evals_;
       ok = f(tn1, yc_, fc);  // the final E of PECE
+      if (ok && accept_) {
+        const double pe = accept_(yc_);
+        // Rejected below like a local error; after kMaxCheckRejections in one step the
+        // step is taken and counted, so the caller can warn (a floor the check cannot
+        // resolve must not end the run by step-size underflow).
+        if (!(pe <= 1.0)) {
+          if (++checkRejections < kMaxCheckRejections) err = std::isfinite(pe) ? pe : 1e10;
+          else ++checkOverrides_;
+        }
+      }
     }
-    if (!ok || err > 1.0) {
+    if (!ok || !(err <= 1.0)) {
       ++rejected_;
       ++failures;
       startPhase_ = false;

@@ -25,6 +25,9 @@ namespace odyn {
 
 namespace {
 
+// Steps per IDASolve call before control returns to the watchdog.
+constexpr long kStepChunk = 500;
+
 // RAII owners of the SUNDIALS objects; every return code is checked by name.
 struct Sundials {
   SUNContext ctx = nullptr;
@@ -448,6 +451,9 @@ int resFn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
   try {
     dae->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
     return 0;
+  } catch (const NonFiniteError&) {
+    dae->error = std::current_exception();  // bad data, not a step too large: stop
+    return -1;
   } catch (const AnalysisError&) {
     return 1;
   } catch (...) {
@@ -551,7 +557,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   };
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
-  double restartStep = 0.0;
+  double restartStep = 0.0, tStop = tEnd;
+  const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
+  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds);
   auto setup = [&]() {
     if (s.mem) {
       // Restart at the step size IDA had reached: from a tiny first step the index-2
@@ -605,11 +613,14 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     check(IDASetId(s.mem, s.id), "IDASetId");
     check(IDASetSuppressAlg(s.mem, SUNTRUE), "IDASetSuppressAlg");
-    check(IDASetMaxNumSteps(s.mem, opt_.maxSteps), "IDASetMaxNumSteps");
-    if (std::isfinite(opt_.maxStep)) check(IDASetMaxStep(s.mem, opt_.maxStep), "IDASetMaxStep");
-    if (restartStep > 0) check(IDASetInitStep(s.mem, restartStep), "IDASetInitStep");
+    // IDA returns every kStepChunk steps (IDA_TOO_MUCH_WORK), so the watchdog sees a run
+    // that no longer advances.
+    check(IDASetMaxNumSteps(s.mem, std::min<long>(opt_.maxSteps, kStepChunk)), "IDASetMaxNumSteps");
+    if (const double hmax = inputs.maxStepAt(state.t); std::isfinite(hmax)) check(IDASetMaxStep(s.mem, hmax), "IDASetMaxStep");
+    if (restartStep > 0) check(IDASetInitStep(s.mem, std::min(restartStep, inputs.maxStepAt(state.t))), "IDASetInitStep");
     else if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
-    check(IDASetStopTime(s.mem, tEnd), "IDASetStopTime");
+    tStop = std::min(tEnd, inputs.nextStop(state.t));
+    check(IDASetStopTime(s.mem, tStop), "IDASetStopTime");
     if (la_ == LinearAlgebra::Dense) {
       s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
       s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
@@ -638,6 +649,19 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     const double tout = schedule.next();
     double tret = state.t;
     const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
+    if (flag == IDA_TOO_MUCH_WORK) {
+      // A chunk of steps done: go on unless the run stalls, runs out of time or of steps.
+      dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
+      long nst = 0;
+      IDAGetNumSteps(s.mem, &nst);
+      const long steps = accSteps + nst;
+      double h = 0;
+      IDAGetLastStep(s.mem, &h);
+      if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty())
+        return finish(atTime(tret) + stalled + " (step size " + std::to_string(h) + " s)");
+      if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
+      continue;
+    }
     if (flag < 0) {
       std::string why = flagName(flag);
       if (!idaMessage.empty()) why += " (" + idaMessage + ")";
@@ -655,6 +679,27 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       return finish(atTime(state.t) + "IDASolve failed: " + why);
     }
     dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
+    {
+      long nst = 0;
+      IDAGetNumSteps(s.mem, &nst);
+      if (const std::string stalled = watchdog.check(tret, accSteps + nst + st.events); !stalled.empty())
+        return finish(atTime(tret) + stalled);
+    }
+    if (flag == IDA_TSTOP_RETURN && tret < tEnd) {
+      // An input's feature begins or ends: outputs due now, then a fresh start there.
+      while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
+        track(state);
+        if (sink) sink->output(state, sys);
+        schedule.advance();
+      }
+      try {
+        collect();
+        setup();
+      } catch (const Error& e) {
+        return finish(atTime(state.t) + e.what());
+      }
+      continue;
+    }
     if (flag == IDA_ROOT_RETURN) {
       // Outputs due at the event instant get the state before the handler (as PECE does);
       // IDA could not be asked for them after re-initialising there.

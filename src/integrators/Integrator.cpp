@@ -1,5 +1,6 @@
 #include "odyn/integrators/Integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,6 +20,59 @@ OutputSchedule::OutputSchedule(double t0, double tEnd, double dt) : t0_(t0), tEn
   if (!(tEnd >= t0)) throw Error("the end time is before the start time");
   // The small allowance keeps a last interval that is a rounding error long from adding a row.
   n_ = static_cast<long>(std::ceil((tEnd - t0) / dt - 1e-9));
+}
+
+InputSchedule::InputSchedule(const std::vector<TimeFeature>& features, double maxStep)
+    : features_(features), maxStep_(maxStep) {
+  for (const TimeFeature& f : features_) {
+    stops_.push_back(f.start);
+    stops_.push_back(f.end);
+  }
+  std::sort(stops_.begin(), stops_.end());
+  stops_.erase(std::unique(stops_.begin(), stops_.end()), stops_.end());
+}
+
+double InputSchedule::nextStop(double t) const {
+  // Past t by more than rounding: a stop just reached is not the next one.
+  const double eps = 1e-12 * std::max(1.0, std::abs(t));
+  const auto it = std::upper_bound(stops_.begin(), stops_.end(), t + eps);
+  return it == stops_.end() ? INFINITY : *it;
+}
+
+double InputSchedule::maxStepAt(double t) const {
+  double h = maxStep_;
+  const double eps = 1e-12 * std::max(1.0, std::abs(t));
+  for (const TimeFeature& f : features_)
+    if (t + eps >= f.start && t < f.end - eps) h = std::min(h, f.maxStep);
+  return h;
+}
+
+ProgressWatchdog::ProgressWatchdog(double t0, double tEnd, double maxWallSeconds)
+    : span_(std::max(tEnd - t0, 1e-300)), maxWall_(maxWallSeconds), tWindow_(t0),
+      wall0_(std::chrono::steady_clock::now()) {}
+
+std::string ProgressWatchdog::check(double t, long steps) {
+  if (maxWall_ > 0) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+    if (wall > maxWall_) {
+      std::ostringstream os;
+      os << "the wall-clock limit of " << maxWall_ << " s was reached (" << steps << " steps)";
+      return os.str();
+    }
+  }
+  if (steps - stepsWindow_ >= kWindow) {
+    // A window of steps that advanced time by less than 1e-9 of the run: stalled.
+    if (t - tWindow_ < 1e-9 * span_) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "no progress: the last " << (steps - stepsWindow_) << " steps advanced time by only " << (t - tWindow_)
+         << " s";
+      return os.str();
+    }
+    tWindow_ = t;
+    stepsWindow_ = steps;
+  }
+  return "";
 }
 
 }  // namespace odyn

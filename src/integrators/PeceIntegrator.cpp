@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "odyn/core/Error.h"
@@ -12,6 +13,14 @@
 namespace odyn {
 
 namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// How far (in tolerance weights) the final projection of a step may move the dependent
+// coordinates before the step is retried smaller. 1 would error-control them like the
+// independent ones and cost Andrews' mechanism 92760 steps instead of 419 (the dependent
+// coordinates there move faster than the chosen independent one); 10 costs 427 and still
+// catches the 1e2-1e5 amplification near a singular pose.
+constexpr double kDependentAllowance = 10.0;
 
 // Generalized coordinate partitioning. The Adams history is kept for all of y = [q; qdot],
 // but only the independent components w, wdot are error-controlled and taken as
@@ -40,7 +49,7 @@ class Partition {
     for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
     GD_.resize(r, r);
     needRepartition_ = false;
-    detAtChoice_ = -1;  // set by the first check
+    detMax_ = -1;  // set by the first check
     stepsSinceCheck_ = 0;
   }
 
@@ -54,7 +63,9 @@ class Partition {
 
   // Projects y = [q; qdot] onto the constraints: u by Newton with w fixed, udot from the
   // velocity equations. Returns false when Newton fails or the dependent block is singular.
-  bool project(double t, const Vec& y, Vec& q, Vec& qd) {
+  // A probe (an output or event point) leaves the partition's decisions alone: output must
+  // never change the integration.
+  bool project(double t, const Vec& y, Vec& q, Vec& qd, bool probe = false) {
     const int n = static_cast<int>(independent_.size()), r = static_cast<int>(dep_.size());
     q = y.head(n);
     qd = y.segment(n, n);
@@ -65,10 +76,11 @@ class Partition {
       for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
       lu_.compute(GD_);
       ++stats_.factorizations;
-      if (!(lu_.rcond() > 1e-13)) return false;
+      rcond_ = lu_.rcond();
+      if (!(rcond_ > 1e-13)) return false;
       if (res < PeceIntegrator::kPositionTolerance) break;
       if (it >= 10) return false;
-      if (it >= 5) needRepartition_ = true;
+      if (it >= 5 && !probe) needRepartition_ = true;
       const Vec du = lu_.solve(-g_);
       for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du[j];
     }
@@ -84,12 +96,15 @@ class Partition {
   // with that of the block a fresh full-pivot LU would choose (row scaling cancels in the
   // ratio); below 0.3 the integration error in w would be amplified more than threefold.
   // The full-pivot LU costs more than the step, so it runs only when |det G_u| has fallen
-  // below 0.6 of its value at the last choice (when it was the best block), or every 50 steps.
+  // below 0.6 of its running maximum since the last choice, or every 50 steps. The running
+  // maximum, not the value at the choice, is the scale-free baseline: a choice made near a
+  // singular pose has a tiny |det G_u| there, and a gate against that value never fired
+  // while the independent coordinate ran through its turning point (issue 10).
   void checkConditioning() {
     if (dep_.empty()) return;
     const double det = std::abs(lu_.determinant());
-    if (detAtChoice_ < 0) detAtChoice_ = det;
-    if (det > 0.6 * detAtChoice_ && ++stepsSinceCheck_ < 50) return;
+    detMax_ = std::max(detMax_, det);
+    if (det > 0.6 * detMax_ && ++stepsSinceCheck_ < 50) return;
     stepsSinceCheck_ = 0;
     Eigen::FullPivLU<Mat> full(G_);
     const int r = static_cast<int>(dep_.size());
@@ -103,6 +118,8 @@ class Partition {
     if (det < 0.3 * best) needRepartition_ = true;
   }
   bool needRepartition() const { return needRepartition_; }
+  /// Reciprocal condition estimate of the dependent block at the last projection.
+  double lastRcond() const { return rcond_; }
 
   // The failure message: what happened, and the equation behind a singular Jacobian.
   std::string diagnose(double t, const Vec& q, const std::string& what) {
@@ -118,7 +135,8 @@ class Partition {
   Vec g_, rhs_;
   Mat G_, GD_;
   Eigen::PartialPivLU<Mat> lu_;
-  double detAtChoice_ = -1;
+  double detMax_ = -1;
+  double rcond_ = 1;
   int stepsSinceCheck_ = 0;
   bool needRepartition_ = false;
 };
@@ -158,15 +176,26 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   Vec q(nq), qd(nq), z(nz), v, vdot, lambda, qdd, zdot, lambdaPt;
   // f(t, y) for y = [q; qdot; z]: project onto the constraints, solve eq. 7 and eq. 8, map
   // to r-p accelerations.
+  std::string lastFailure;  // why the last evaluation failed, for the final message
   AdamsStepper::Rhs rhs = [&](double t, const Vec& y, Vec& f) -> bool {
     ++st.functionEvaluations;
-    if (!part.project(t, y, q, qd)) return false;
+    if (!y.allFinite()) {
+      lastFailure = "the integrated state is not finite";
+      return false;
+    }
+    if (!part.project(t, y, q, qd)) {
+      lastFailure = "the dependent coordinates could not be recovered";
+      return false;
+    }
     z = y.tail(nz);
     try {
       sys.vFromQdot(q, qd, v);
       if (nz > 0) sys.projectPowertrain(t, q, v, z);
       sys.rates(t, q, v, z, vdot, lambda, zdot, lambdaPt);
-    } catch (const AnalysisError&) {
+    } catch (const NonFiniteError&) {
+      throw;  // bad data: no smaller step helps
+    } catch (const AnalysisError& e) {
+      lastFailure = e.what();
       return false;
     }
     f.resize(2 * nq + nz);
@@ -179,12 +208,36 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     return true;
   };
   AdamsStepper stepper(AdamsStepper::Options{opt_.rtol, opt_.atol, opt_.maxStep, AdamsStepper::kMaxOrder});
+  // The error estimate covers the independent coordinates only. The final projection of a
+  // step shows the dependent ones' error: how far it moved them from their integrated
+  // values. Near a singular pose the dependent block amplifies every error in w, and a step
+  // that moved them by more than the tolerance allows is retried smaller (issue 10).
+  // What the projection can resolve sets a floor: the Newton tolerance and the rounding of
+  // the dependent solve, both amplified by 1/rcond of the dependent block.
+  stepper.setAcceptanceCheck([&](const Vec& yc) {
+    if (nq == 0) return 0.0;
+    const double amplification = 1.0 / std::max(part.lastRcond(), 1e-300);
+    // Rounding is norm-wise: a component's floor scales with the largest of its kind.
+    const double scaleQ = yc.head(nq).cwiseAbs().maxCoeff(), scaleV = yc.segment(nq, nq).cwiseAbs().maxCoeff();
+    double worst = 0;
+    for (int i = 0; i < 2 * nq; ++i) {
+      const double projected = i < nq ? q[i] : qd[i - nq];
+      const double floor = (kPositionTolerance + 10 * kEps * (1 + (i < nq ? scaleQ : scaleV))) * amplification;
+      const double allowed = opt_.rtol * std::abs(yc[i]) + opt_.atol + floor;
+      const double r = std::abs(projected - yc[i]) / allowed;
+      if (!(r <= worst)) worst = r;
+    }
+    return worst / kDependentAllowance;
+  });
   Vec y(2 * nq + nz), f;
   std::vector<EventFunction*> allEvents = events;
   for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
 
   // (Re)starts at the current state: after the start and after every event.
+  const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
+  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds);
   auto start = [&]() {
+    stepper.setMaxStep(inputs.maxStepAt(state.t));
     sys.selectIndependentRows(state.t, state.q);
     part.choose(state.t, state.q);
     stepper.setErrorMask(part.errorMask(nz));
@@ -202,7 +255,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   auto stateAt = [&](double t, State& s) -> bool {
     Vec yy;
     stepper.interpolate(t, yy);
-    if (!part.project(t, yy, q, qd)) return false;
+    if (!part.project(t, yy, q, qd, /*probe=*/true)) return false;
     s.t = t;
     s.q = q;
     sys.vFromQdot(q, qd, s.v);
@@ -234,20 +287,39 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   const std::vector<EventFunction*>& evs = allEvents;
   std::vector<double> gPrev(evs.size());
   for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
-  long rejectedBefore = 0;
+  long rejectedBefore = 0, overridesSeen = 0;
 
   while (state.t < tEnd) {
     if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
-    const auto status = stepper.step(rhs, tEnd);
+    if (const std::string stalled = watchdog.check(state.t, st.steps + st.events); !stalled.empty())
+      return finish(atTime(state.t) + stalled + " (step size " + std::to_string(stepper.lastStep()) + " s)");
+    // Stop at the inputs' features (restarting there) and keep the step short inside them.
+    const double tStop = std::min(tEnd, inputs.nextStop(state.t));
+    stepper.setMaxStep(inputs.maxStepAt(state.t));
+    AdamsStepper::Status status;
+    lastFailure.clear();
+    try {
+      status = stepper.step(rhs, tStop);
+    } catch (const NonFiniteError& e) {
+      st.rejectedSteps = rejectedBefore + stepper.rejections();
+      return finish(atTime(stepper.t()) + e.what());
+    }
     if (status != AdamsStepper::Status::Ok) {
       st.rejectedSteps = rejectedBefore + stepper.rejections();
       const std::string why = status == AdamsStepper::Status::StepSizeUnderflow
-                                  ? "the step size fell below the time resolution"
-                                  : "the dependent coordinates could not be recovered at any step size";
+                                  ? "the step size fell below the time resolution" +
+                                        (lastFailure.empty() ? std::string() : " (last evaluation failure: " + lastFailure + ")")
+                                  : "no step size gave an evaluable state (last: " + lastFailure + ")";
       return finish(part.diagnose(state.t, state.q, why));
     }
     ++st.steps;
     const double tn = stepper.t();
+    if (stepper.checkOverrides() > overridesSeen) {
+      overridesSeen = stepper.checkOverrides();
+      result.warn(atTime(tn) + "the projection moved the dependent coordinates by more than the tolerance even at a "
+                  "reduced step (rcond of the dependent block " + std::to_string(part.lastRcond()) +
+                  "): near a singular configuration, accuracy there is not guaranteed");
+    }
     // The stepper's final E projected the accepted point into q, qd: keep that, and check
     // the partition's conditioning there.
     part.checkConditioning();
@@ -327,6 +399,17 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     }
     state = now;
     track(state);
+    if (tn == tStop && tStop < tEnd) {
+      // An input's feature begins or ends: restart there (low order, a fresh step) so the
+      // history of the smooth part before it does not carry over.
+      try {
+        start();
+      } catch (const AnalysisError& e) {
+        return finish(e.what());
+      }
+      for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+      continue;
+    }
     for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
     if (part.needRepartition()) {
       ++st.repartitions;

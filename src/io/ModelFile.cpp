@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -104,11 +105,14 @@ class Reader {
       fail(n, who + ": missing required key '" + key + "'");
     }
     if (!v.IsScalar()) fail(v, who + ": '" + key + "' must be a number");
+    double x = 0;
     try {
-      return v.as<double>();
+      x = v.as<double>();
     } catch (const YAML::Exception&) {
       fail(v, who + ": '" + key + "' must be a number, got '" + v.Scalar() + "'");
     }
+    if (!std::isfinite(x)) fail(v, who + ": '" + key + "' must be a finite number, got '" + v.Scalar() + "'");
+    return x;
   }
   int integer(const YAML::Node& n, const std::string& key, const std::string& who, int def) const {
     const YAML::Node v = n[key];
@@ -146,6 +150,7 @@ class Reader {
       } catch (const YAML::Exception&) {
         fail(e, what + " must be a list of numbers");
       }
+      if (!std::isfinite(out.back())) fail(e, what + " must be finite numbers, got '" + e.Scalar() + "'");
     }
     return out;
   }
@@ -169,8 +174,21 @@ class Reader {
   }
   // A function of time: a number, {constant}, {linear: [v0, rate]}, {polynomial: [...]},
   // {table: {t: [...], value: [...]}} (smooth cubic spline), {step: [t0, v0, t1, v1]}.
+  // A function of time: its features (TimeFunction.h) go to the step control.
   TimeFunctionPtr function(const YAML::Node& n, const std::string& key, const std::string& who,
                            TimeFunctionPtr def = nullptr) const {
+    TimeFunctionPtr f = parseFunction(n, key, who, def);
+    if (f && f != def) f->features(features_);
+    return f;
+  }
+  // A function of something else (a road profile of distance): no time features.
+  TimeFunctionPtr profile(const YAML::Node& n, const std::string& key, const std::string& who) const {
+    return parseFunction(n, key, who, nullptr);
+  }
+  const std::vector<TimeFeature>& features() const { return features_; }
+
+  TimeFunctionPtr parseFunction(const YAML::Node& n, const std::string& key, const std::string& who,
+                                TimeFunctionPtr def = nullptr) const {
     const YAML::Node v = n[key];
     if (!v) {
       if (def) return def;
@@ -182,7 +200,11 @@ class Reader {
     const std::string kind = v.begin()->first.as<std::string>();
     const YAML::Node a = v.begin()->second;
     try {
-      if (kind == "constant") return constant(a.as<double>());
+      if (kind == "constant") {
+        const double c = a.as<double>();
+        if (!std::isfinite(c)) fail(a, what + ": constant must be a finite number");
+        return constant(c);
+      }
       if (kind == "linear") {
         const auto c = numbers(a, what + " linear");
         if (c.size() != 2) fail(a, what + ": linear needs [value at 0, rate]");
@@ -197,7 +219,7 @@ class Reader {
       if (kind == "lookup") {  // {lookup: {input: <function>, x: [...], y: [...]}}: y(x) at x = input(t)
         checkKeys(a, what + " lookup", {"input", "x", "y"});
         auto table = std::make_shared<CubicSpline>(numbers(a["x"], what + " lookup x"), numbers(a["y"], what + " lookup y"));
-        return std::make_shared<Composition>(table, function(a, "input", what + " lookup"));
+        return std::make_shared<Composition>(table, parseFunction(a, "input", what + " lookup"));
       }
       if (kind == "bump") {
         const auto c = numbers(a, what + " bump");
@@ -218,6 +240,7 @@ class Reader {
 
  private:
   std::string file_;
+  mutable std::vector<TimeFeature> features_;
 };
 
 Mat3 frameOf(const Reader& r, const YAML::Node& n, const std::string& who) {
@@ -721,7 +744,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
           p.rollingResistance = r.number(f, "rolling_resistance", who, p.rollingResistance);
           p.lowSpeed = r.number(f, "low_speed", who, p.lowSpeed);
           p.roadHeight = r.number(f, "road_height", who, 0.0);
-          if (f["road_profile"]) p.roadProfile = r.function(f, "road_profile", who);
+          if (f["road_profile"]) p.roadProfile = r.profile(f, "road_profile", who);
           const std::string side = r.text(f, "side", who, std::string("left"));
           if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
           p.mirrored = (side == "right") != tirRightSide;  // the data are mirrored when they are for the other side
@@ -894,7 +917,8 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         }
       }
     if (const YAML::Node s = root["simulation"]) {
-      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed"});
+      r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed",
+                                    "max_step", "initial_step", "max_wall_time"});
       SimulationSettings& ss = out.simulation;
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
       if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
@@ -905,6 +929,14 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
       ss.atol = r.number(s, "atol", "simulation", ss.atol);
       ss.settle = r.boolean(s, "settle", "simulation", ss.settle);
       ss.initialSpeed = r.number(s, "initial_speed", "simulation", ss.initialSpeed);
+      if (s["max_step"]) {
+        ss.maxStep = r.number(s, "max_step", "simulation");
+        if (!(ss.maxStep > 0)) r.fail(s["max_step"], "simulation: max_step must be > 0");
+      }
+      ss.initialStep = r.number(s, "initial_step", "simulation", ss.initialStep);
+      if (!(ss.initialStep >= 0)) r.fail(s["initial_step"], "simulation: initial_step must be >= 0");
+      ss.maxWallTime = r.number(s, "max_wall_time", "simulation", ss.maxWallTime);
+      if (!(ss.maxWallTime >= 0)) r.fail(s["max_wall_time"], "simulation: max_wall_time must be >= 0 (0: no limit)");
       if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || !(ss.rtol > 0) || !(ss.atol > 0))
         r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
     }
@@ -914,6 +946,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
     if (it != where.end()) r.fail(it->second, e.what());
     throw InputError(path, 0, 0, e.what());
   }
+  for (const TimeFeature& f : r.features()) m.addInputFeature(f);
   // The model's own validation pass (references, parameters), placed at the element.
   try {
     m.finalize();

@@ -101,8 +101,11 @@ double SmoothStep::derivative(double t) const {
   return (f1_ - f0_) * 6 * s * (1 - s) / h;
 }
 
+// The second derivative jumps at t0 and t1; it is taken right-continuous (t0 belongs to the
+// ramp, t1 to the end) so that a restart exactly at a feature boundary starts with the
+// accelerations of what follows (TimeFeature).
 double SmoothStep::secondDerivative(double t) const {
-  if (t <= t0_ || t >= t1_) return 0.0;
+  if (t < t0_ || t >= t1_) return 0.0;
   const double h = t1_ - t0_, s = (t - t0_) / h;
   return (f1_ - f0_) * 6 * (1 - 2 * s) / (h * h);
 }
@@ -122,8 +125,8 @@ double CosineBump::derivative(double x) const {
   return 0.5 * h_ * w * std::sin(w * (x - x0_));
 }
 
-double CosineBump::secondDerivative(double x) const {
-  if (x <= x0_ || x >= x0_ + L_) return 0.0;
+double CosineBump::secondDerivative(double x) const {  // right-continuous, as SmoothStep's
+  if (x < x0_ || x >= x0_ + L_) return 0.0;
   const double w = 2 * M_PI / L_;
   return 0.5 * h_ * w * w * std::cos(w * (x - x0_));
 }
@@ -132,5 +135,17 @@ TimeFunctionPtr constant(double value) { return std::make_shared<Polynomial>(std
 TimeFunctionPtr linear(double value0, double rate) {
   return std::make_shared<Polynomial>(std::vector{value0, rate});
 }
+
+// A table: its knots bound the segments; a step no longer than half the shortest segment
+// samples each one.
+void CubicSpline::features(std::vector<TimeFeature>& out) const {
+  double shortest = INFINITY;
+  for (std::size_t k = 1; k < t_.size(); ++k) shortest = std::min(shortest, t_[k] - t_[k - 1]);
+  out.push_back({t_.front(), t_.back(), 0.5 * shortest});
+}
+
+// A step or a bump: at least 8 steps across it.
+void SmoothStep::features(std::vector<TimeFeature>& out) const { out.push_back({t0_, t1_, (t1_ - t0_) / 8}); }
+void CosineBump::features(std::vector<TimeFeature>& out) const { out.push_back({x0_, x0_ + L_, L_ / 8}); }
 
 }  // namespace odyn

@@ -184,6 +184,46 @@ std::unique_ptr<Model> parallelFourBar() {
   return model;
 }
 
+std::unique_ptr<Model> parallelCrankChain(int n, double omega0) {
+  auto model = std::make_unique<Model>();
+  Model& m = *model;
+  // A unit slender rod of 1 kg along its body x axis.
+  auto rod = [&](const std::string& name, const Vec3& P, double angle, const Vec3& vCoM, double omegaZ) -> Body& {
+    BodyProperties p;
+    p.mass = 1.0;
+    p.inertia = Vec3(1e-3, 1.0 / 12, 1.0 / 12).asDiagonal();
+    const Vec3 axis(std::cos(angle), std::sin(angle), 0);
+    p.position = P + 0.5 * axis;
+    p.orientation = aboutZ(angle);
+    p.velocity = vCoM;
+    p.angularVelocity = Vec3(0, 0, omegaZ);  // body z is global z
+    Body& b = m.addBody(name, p);
+    b.addMarkerGlobal("p", P);
+    b.addMarkerGlobal("q", P + axis);
+    return b;
+  };
+  const double half = std::numbers::pi / 2;
+  // Crank tip velocity omega0 z x (0, 1, 0) = (-omega0, 0, 0); the couplers translate with it.
+  const Vec3 tip(-omega0, 0, 0);
+  // Names by append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::to_string(i).
+  auto named = [](std::string prefix, int i) { return prefix.append(std::to_string(i)); };
+  for (int i = 0; i <= n; ++i) {
+    const std::string crank = named("crank", i), pin = named("O", i);
+    rod(crank, Vec3(i, 0, 0), half, 0.5 * tip, omega0);
+    m.ground().addMarker(pin, Vec3(i, 0, 0));
+    m.add<RevoluteJoint>(named("rO", i), MarkerRef{"ground", pin}, MarkerRef{crank, "p"});
+  }
+  for (int i = 1; i <= n; ++i) {
+    const std::string coupler = named("coupler", i);
+    rod(coupler, Vec3(i - 1, 1, 0), 0.0, tip, 0.0);
+    m.add<RevoluteJoint>(named("rA", i), MarkerRef{named("crank", i - 1), "q"}, MarkerRef{coupler, "p"});
+    m.add<RevoluteJoint>(named("rB", i), MarkerRef{coupler, "q"}, MarkerRef{named("crank", i), "q"});
+  }
+  m.add<Gravity>("gravity", Vec3(0, -9.81, 0));
+  m.finalize();
+  return model;
+}
+
 std::unique_ptr<Model> haugSliderCrank() {
   auto model = std::make_unique<Model>();
   Model& m = *model;

@@ -55,6 +55,7 @@ class DenseAugmentedSolver final : public AugmentedSolver {
     }
     lu_.compute(K_);
     const double rc = lu_.rcond();
+    rcond_ = rc;
     if (!(rc > 1e-14)) {
       std::ostringstream os;
       os << "augmented matrix [M Phi_q^T; Phi_q 0] is singular (reciprocal condition " << rc << ")";
@@ -175,6 +176,7 @@ class SparseAugmentedSolver final : public AugmentedSolver {
         throw AnalysisError(os.str());
       }
     }
+    rcond_ = common_.rcond;
   }
 
   void solve(Vec& rhs) override {

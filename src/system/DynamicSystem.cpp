@@ -2,8 +2,10 @@
 
 #include <sstream>
 
+#include "odyn/core/Error.h"
 #include "odyn/integrators/Integrator.h"
 #include "odyn/system/Evaluation.h"
+#include "odyn/system/SingularAccelerations.h"
 
 namespace odyn {
 
@@ -204,7 +206,24 @@ void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdo
   updateKinematics(model_, q, v, ws_);
   evaluateConstraints(model_, t, ws_);
   evaluateAppliedLoads(t, z);
-  solver_->factorize(model_, ws_);
+  // A singular configuration: the rows lose rank for an instant, and near it the direct
+  // solve divides by a vanishing pivot (accelerations of 1e5 and more that are rounding).
+  // Without powertrain rows tied to the bodies (whose elimination needs the
+  // factorization), eq. 7 is then solved with the minimum-norm multipliers, which stay
+  // bounded there (SingularAccelerations.h).
+  bool singular = false;
+  try {
+    solver_->factorize(model_, ws_);
+    singular = solver_->rcond() < kSingularRcond;
+  } catch (const AnalysisError&) {
+    if (coupled()) throw;
+    singular = true;
+  }
+  if (singular && !coupled()) {
+    minimumNormAccelerations(model_, ws_, ws_.Q, vdot, lambda);
+    ++singularSolves_;
+    return;
+  }
   rhs_.resize(solver_->size());
   rhs_.head(nv()) = ws_.Q;
   for (int r = 0; r < ws_.gamma.size(); ++r) {

@@ -1,5 +1,7 @@
 #include "odyn/system/Evaluation.h"
 
+#include "odyn/core/Error.h"
+
 #include <vector>
 
 #include "odyn/math/Rotation.h"
@@ -38,6 +40,20 @@ void evaluateForces(const Model& model, double t, Workspace& ws) {
   ForceAccumulator acc(ws.Q);
   const KinematicsView view(ws.kin, ws.modes);
   for (const auto& f : model.forces()) f->addForces(view, t, acc);
+  if (!ws.Q.allFinite()) {
+    // Only on failure: find the first element whose own loads are not finite.
+    Vec single = Vec::Zero(ws.Q.size());
+    for (const auto& f : model.forces()) {
+      single.setZero();
+      ForceAccumulator one(single);
+      f->addForces(view, t, one);
+      if (!single.allFinite())
+        throw NonFiniteError(std::string(f->kind()) + " '" + f->name() + "' produced a non-finite load at t = " +
+                             std::to_string(t) + " s");
+    }
+    // Every element is finite on its own: the kinematics were not (a solver's trial point).
+    throw AnalysisError("the body kinematics are not finite at t = " + std::to_string(t) + " s");
+  }
   // Gyroscopic term of the Newton-Euler equations in body axes.
   for (const auto& b : model.bodies()) {
     if (b->isGround()) continue;

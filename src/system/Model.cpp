@@ -1,5 +1,7 @@
 #include "odyn/system/Model.h"
 
+#include <cmath>
+
 #include "odyn/core/Error.h"
 
 namespace odyn {
@@ -152,6 +154,13 @@ Vec Model::initialVelocities() const {
     v.segment<3>(b->velocityOffset() + 3) = b->properties().angularVelocity;
   }
   return v;
+}
+
+void Model::addInputFeature(const TimeFeature& f) {
+  if (finalized_) throw Error("input features must be declared before Model::finalize()");
+  if (!(f.end >= f.start) || !std::isfinite(f.start) || !std::isfinite(f.end) || !(f.maxStep > 0))
+    throw Error("an input feature needs finite start <= end and a positive maximum step");
+  inputFeatures_.push_back(f);
 }
 
 }  // namespace odyn

@@ -49,7 +49,12 @@ void PowertrainAssembly::addBodyLoads(double t, const Vec& z, const std::vector<
   const PowertrainContext ctx = context(t, z, modes, nullptr, nullptr, nullptr);
   ForceAccumulator acc(Q);
   for (const auto& e : model_.powertrain())
-    if (e->loadsBodies()) e->addBodyLoads(ctx, acc);
+    if (e->loadsBodies()) {
+      e->addBodyLoads(ctx, acc);
+      if (!Q.allFinite())
+        throw NonFiniteError(std::string(e->kind()) + " '" + e->name() + "' produced a non-finite body load at t = " +
+                             std::to_string(t) + " s");
+    }
 }
 
 double PowertrainAssembly::potentialEnergy(double t, const Vec& z, const std::vector<int>& modes) const {
@@ -91,6 +96,25 @@ void PowertrainAssembly::linearize(double t, const Vec& z, const std::vector<int
     Writer w(l, e->rowIndex(0));
     e->writeRows(ctx, w);
     for (int k = 0; k < e->numRows(); ++k) l.active[static_cast<std::size_t>(e->rowIndex(k))] = e->rowActive(ctx, k);
+  }
+  const auto finite = [&]() {
+    return l.f.allFinite() && l.gamma.allFinite() && l.g.allFinite() && l.Psi.allFinite() && l.R.allFinite() &&
+           l.PsiQ.allFinite() && l.RQ.allFinite();
+  };
+  if (finite()) return;
+  // Only on failure: evaluate again element by element to name the first culprit.
+  l.f.setZero(); l.gamma.setZero(); l.g.setZero(); l.Psi.setZero(); l.R.setZero(); l.PsiQ.setZero(); l.RQ.setZero();
+  std::string state = "the powertrain states are not finite";
+  if (z.allFinite()) state = "";
+  for (const auto& e : model_.powertrain()) {
+    e->computeRates(ctx, acc);
+    if (e->numRows() > 0) {
+      Writer w(l, e->rowIndex(0));
+      e->writeRows(ctx, w);
+    }
+    if (!finite())
+      throw NonFiniteError(std::string(e->kind()) + " '" + e->name() + "' produced a non-finite rate or row at t = " +
+                           std::to_string(t) + " s" + (state.empty() ? "" : " (" + state + ")"));
   }
 }
 

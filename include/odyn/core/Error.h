@@ -46,4 +46,12 @@ class AnalysisError : public Error {
   using Error::Error;
 };
 
+/// A force, rate or residual came out NaN or infinite. The message names the element (or
+/// the quantity) that produced it. Integrators do not retry with a smaller step: a
+/// non-finite value is a defect of the model's data, not of the step size.
+class NonFiniteError : public AnalysisError {
+ public:
+  using AnalysisError::AnalysisError;
+};
+
 }  // namespace odyn

@@ -29,6 +29,8 @@ class AdamsStepper {
   AdamsStepper() = default;
   explicit AdamsStepper(const Options& o) : opt_(o) {}
   void setOptions(const Options& o) { opt_ = o; }
+  /// The largest step from now on (an input's feature limits it for a while).
+  void setMaxStep(double h) { opt_.maxStep = h; }
 
   /// Starts (or restarts, after an event or re-partition) at (t0, y0) at order 1. f0 must be
   /// f(t0, y0). h0 = 0 chooses the first step from the tolerances and one trial evaluation
@@ -43,6 +45,18 @@ class AdamsStepper {
   void setErrorMask(std::vector<char> mask) { mask_ = std::move(mask); }
   /// Replaces the current y (after a projection onto constraints; f at it is unchanged).
   void replaceCurrent(const Vec& y) { y_ = y; }
+  /// An extra acceptance test after the final evaluation of a step: the measure it returns
+  /// (in units of the error tolerance, like the local error estimate) must be <= 1 for the
+  /// step to be accepted, else the step is retried smaller. PECE measures there how far the
+  /// projection moved the dependent coordinates, which its error estimate cannot see.
+  using AcceptanceCheck = std::function<double(const Vec& yCorrected)>;
+  void setAcceptanceCheck(AcceptanceCheck check) { accept_ = std::move(check); }
+  static constexpr int kMaxCheckRejections = 12;
+  /// Steps accepted although the acceptance check still failed after kMaxCheckRejections.
+  long checkOverrides() const { return checkOverrides_; }
+  /// The error-weighted max norm of e at the points y0 and y1 over the error mask (or over
+  /// every component where `all`); NaN counts as infinite.
+  double weightedNorm(const Vec& e, const Vec& y0, const Vec& y1, bool all) const;
 
   double t() const { return t_; }
   double tPrevious() const { return tPrev_; }
@@ -61,6 +75,7 @@ class AdamsStepper {
 
   Options opt_;
   std::vector<char> mask_;
+  AcceptanceCheck accept_;
   double t_ = 0, tPrev_ = 0, h_ = 0;
   int k_ = 1;
   int nHist_ = 0;        // accepted points held (f values), most recent first
@@ -69,7 +84,7 @@ class AdamsStepper {
   Vec y_, yPrev_;
   int equalSteps_ = 0;   // consecutive steps taken with the same h
   bool startPhase_ = true;
-  long evals_ = 0, rejected_ = 0;
+  long evals_ = 0, rejected_ = 0, checkOverrides_ = 0;
   // Work arrays.
   int kLast_ = 1;         // order of the last accepted step (for interpolation)
   mutable Mat F_, D_;

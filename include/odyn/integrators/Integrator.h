@@ -1,9 +1,11 @@
 #pragma once
 // The interface every integrator offers: the same model, output, events and statistics.
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "odyn/math/TimeFunction.h"
 #include "odyn/system/AugmentedSystem.h"
 #include "odyn/system/DynamicSystem.h"
 #include "odyn/system/State.h"
@@ -20,6 +22,41 @@ struct IntegratorOptions {
   /// IDA: absolute weight of the algebraic variables (multipliers) in the corrector's
   /// convergence test; they are never in the error test.
   double algebraicAtol = 1.0;
+  /// Wall-clock seconds after which the run stops with a message (0: no limit).
+  double maxWallSeconds = 0.0;
+};
+
+/// The step control's view of the model's inputs (Model::inputFeatures): where to stop and
+/// restart, and the largest step at a time.
+class InputSchedule {
+ public:
+  InputSchedule(const std::vector<TimeFeature>& features, double maxStep);
+  /// The first feature boundary after t (INFINITY when none).
+  double nextStop(double t) const;
+  /// The largest step allowed from t on: the options' maxStep, or less inside a feature.
+  double maxStepAt(double t) const;
+
+ private:
+  std::vector<TimeFeature> features_;
+  std::vector<double> stops_;
+  double maxStep_;
+};
+
+/// Stops a run that no longer advances: a wall-clock limit, and a floor on the progress
+/// of time over a window of steps (a step size stuck near the time resolution, or events
+/// firing again and again at one instant).
+class ProgressWatchdog {
+ public:
+  ProgressWatchdog(double t0, double tEnd, double maxWallSeconds);
+  /// Call after every step or event; returns a message when the run must stop, else "".
+  std::string check(double t, long steps);
+  static constexpr long kWindow = 5000;  ///< steps (or events) over which progress is judged
+
+ private:
+  double span_, maxWall_;
+  double tWindow_;
+  long stepsWindow_ = 0;
+  std::chrono::steady_clock::time_point wall0_;
 };
 
 struct IntegratorStats {
@@ -65,6 +102,15 @@ struct RunResult {
   std::string message;      ///< termination reason ("completed" or the error)
   IntegratorStats stats;
   std::vector<EventRecord> events;
+  /// What the integrator could not guarantee although it went on (each "at t = ... s: ...");
+  /// the first kMaxWarnings are kept, warningCount counts them all.
+  std::vector<std::string> warnings;
+  long warningCount = 0;
+  static constexpr std::size_t kMaxWarnings = 20;
+  void warn(const std::string& w) {
+    ++warningCount;
+    if (warnings.size() < kMaxWarnings) warnings.push_back(w);
+  }
   double wallSeconds = 0.0;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Reading YAML model files (docs/model-format.md) into a finalized Model. This header does
 // not expose yaml-cpp; the reader lives in its own library target (odyn_modelfile).
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct SimulationSettings {
   bool settle = false;
   /// Start moving at this speed along global x (m/s), wheels rolling without slip.
   double initialSpeed = 0.0;
+  double maxStep = INFINITY;   ///< s, the integrators' largest step
+  double initialStep = 0.0;    ///< s, 0: the integrator chooses
+  double maxWallTime = 0.0;    ///< s of wall-clock time before the run is stopped (0: no limit)
 };
 
 struct LoadedModel {

@@ -1,10 +1,18 @@
 #pragma once
 // Scalar functions of time for drivers and applied loads, with exact first and second
 // derivatives (drivers need them for nu and gamma).
+#include <cmath>
 #include <memory>
 #include <vector>
 
 namespace odyn {
+
+/// Where a function of time changes, for the step control: the integrators stop at `start`
+/// and `end` (restarting there) and take no step longer than `maxStep` in between, so a
+/// short input (a 50 ms bump, a step) is never stepped over.
+struct TimeFeature {
+  double start = 0, end = 0, maxStep = INFINITY;
+};
 
 class TimeFunction {
  public:
@@ -12,6 +20,9 @@ class TimeFunction {
   virtual double value(double t) const = 0;
   virtual double derivative(double t) const = 0;
   virtual double secondDerivative(double t) const = 0;
+  /// Appends the intervals in which the function varies other than polynomially (none for
+  /// a polynomial).
+  virtual void features(std::vector<TimeFeature>& /*out*/) const {}
 };
 using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;
 
@@ -36,6 +47,7 @@ class CubicSpline final : public TimeFunction {
   double value(double t) const override;
   double derivative(double t) const override;
   double secondDerivative(double t) const override;
+  void features(std::vector<TimeFeature>& out) const override;
 
  private:
   std::size_t segment(double t) const;
@@ -49,6 +61,7 @@ class SmoothStep final : public TimeFunction {
   double value(double t) const override;
   double derivative(double t) const override;
   double secondDerivative(double t) const override;
+  void features(std::vector<TimeFeature>& out) const override;
 
  private:
   double t0_, f0_, t1_, f1_;
@@ -66,6 +79,8 @@ class Composition final : public TimeFunction {
     const double u = f_->value(t), du = f_->derivative(t);
     return g_->secondDerivative(u) * du * du + g_->derivative(u) * f_->secondDerivative(t);
   }
+  /// The inner signal's features (the outer map is smooth in its argument).
+  void features(std::vector<TimeFeature>& out) const override { f_->features(out); }
 
  private:
   TimeFunctionPtr g_, f_;
@@ -79,6 +94,7 @@ class CosineBump final : public TimeFunction {
   double value(double x) const override;
   double derivative(double x) const override;
   double secondDerivative(double x) const override;
+  void features(std::vector<TimeFeature>& out) const override;
 
  private:
   double x0_, L_, h_;

@@ -46,6 +46,15 @@ std::unique_ptr<Model> haugSliderCrank();
 /// 9.81 along -y, released from rest at (x0, 0, 0).
 std::unique_ptr<Model> simplePendulum(double x0 = 1.0);
 
+/// The IFToMM A02 "N four-bar" type: n + 1 unit cranks "crank0".."crank<n>" pinned to ground
+/// at x = 0, 1, ..., n (revolutes about z), their tops joined by n unit couplers
+/// "coupler1".."coupler<n>"; every link a 1 kg slender rod, gravity 9.81 along -y. Starts with
+/// the cranks vertical and crank angular velocity omega0 (rad/s, about z), so with
+/// omega0 = -1 it swings through the singular horizontal positions. 1 DOF, 3 n redundant
+/// equations. Its minimal-coordinate equation (crank angle theta from +x):
+/// ((n+1)/3 + n) theta'' = -g cos(theta) ((n+1)/2 + n).
+std::unique_ptr<Model> parallelCrankChain(int n, double omega0 = -1.0);
+
 /// A chain of n bodies hanging from ground by spherical joints (n >= 1), under gravity.
 std::unique_ptr<Model> sphericalChain(int n);
 

@@ -24,11 +24,14 @@ class AugmentedSolver {
   virtual void solve(Vec& rhs) = 0;
   /// 6 n + active rows.
   int size() const { return n_; }
+  /// Reciprocal condition estimate of the last factorization (1 before any).
+  double rcond() const { return rcond_; }
 
  protected:
   /// True when the pattern was prepared for a different active row set.
   bool stale(const Workspace& ws) const { return ws.activeRow != mask_; }
   int n_ = 0;
+  double rcond_ = 1;
   std::vector<char> mask_;  ///< the active rows the pattern was prepared for
 };
 

@@ -97,6 +97,12 @@ class DynamicSystem {
   /// equation nearest to dependence ("" when it is well conditioned).
   std::string diagnoseSingularity(double t, const Vec& q);
 
+  /// How many eq. 7 solves met a singular augmented matrix and were done with the
+  /// minimum-norm multipliers instead (singular configurations; SingularAccelerations.h).
+  long singularSolves() const { return singularSolves_; }
+  /// Below this reciprocal condition of eq. 7's matrix the minimum-norm solve is used.
+  static constexpr double kSingularRcond = 1e-14;
+
   /// Largest |Phi| over every row (redundant ones included) and largest |Phi_q v - nu|.
   std::pair<double, double> violations(double t, const Vec& q, const Vec& v);
 
@@ -116,6 +122,7 @@ class DynamicSystem {
   } eventCache_;
   const SolvedState& solvedForEvents(const State& s);
   std::unique_ptr<AugmentedSolver> solver_;
+  long singularSolves_ = 0;
   Vec rhs_, Jv_;
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "odyn/core/Types.h"
+#include "odyn/math/TimeFunction.h"
 #include "odyn/multibody/Body.h"
 #include "odyn/multibody/Constraint.h"
 #include "odyn/multibody/Force.h"
@@ -40,6 +41,10 @@ class Model {
   /// Resolve_Ref (elements find their markers), Initialize (elements check their data).
   /// Throws ModelError naming the first offending element. Call once, before analysis.
   void finalize();
+  /// Declares an interval in which one of the model's inputs varies (a time function's
+  /// features): the integrators stop at its ends and limit their step inside it.
+  void addInputFeature(const TimeFeature& f);
+  const std::vector<TimeFeature>& inputFeatures() const { return inputFeatures_; }
   bool finalized() const { return finalized_; }
 
   /// Moving bodies (ground excluded).
@@ -91,6 +96,7 @@ class Model {
   int numEquations_ = 0;
   int numModes_ = 0;
   bool finalized_ = false;
+  std::vector<TimeFeature> inputFeatures_;
 };
 
 }  // namespace odyn

@@ -1,0 +1,285 @@
+// Runs are right or loudly wrong (issue 10): the parallel-crank chain through its singular
+// positions against an independent minimal-coordinate solution, output-interval
+// independence, non-finite values stopped with the element named, step control that sees
+// the inputs' breakpoints.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "odyn/core/Error.h"
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/io/ModelFile.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/math/Rotation.h"
+#include "odyn/models/ReferenceModels.h"
+
+using namespace odyn;
+
+namespace {
+
+struct Recorder final : OutputSink {
+  std::vector<State> states;
+  void output(const State& s, DynamicSystem&) override { states.push_back(s); }
+};
+
+// The chain's minimal-coordinate ODE (ReferenceModels.h), integrated by classical RK4 at a
+// step of 1e-4 s: independent of everything in odyn. Returns theta at the requested times.
+struct CrankReference {
+  int n;
+  double theta0 = std::numbers::pi / 2, omega0 = -1.0, g = 9.81;
+  std::vector<double> thetaAt(const std::vector<double>& times) const {
+    const double M = (n + 1) / 3.0 + n, G = g * ((n + 1) / 2.0 + n);
+    auto acc = [&](double th) { return -G * std::cos(th) / M; };
+    std::vector<double> out;
+    double t = 0, th = theta0, w = omega0;
+    const double h = 1e-4;
+    for (double target : times) {
+      while (t < target - 1e-12) {
+        const double hh = std::min(h, target - t);
+        const double k1t = w, k1w = acc(th);
+        const double k2t = w + 0.5 * hh * k1w, k2w = acc(th + 0.5 * hh * k1t);
+        const double k3t = w + 0.5 * hh * k2w, k3w = acc(th + 0.5 * hh * k2t);
+        const double k4t = w + hh * k3w, k4w = acc(th + hh * k3t);
+        th += hh / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+        w += hh / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+        t += hh;
+      }
+      out.push_back(th);
+    }
+    return out;
+  }
+};
+
+// Kinetic plus gravitational energy of a model's bodies (gravity 9.81 along -y).
+double mechanicalEnergy(const Model& m, const State& s) {
+  double E = 0;
+  for (const auto& b : m.bodies()) {
+    if (b->isGround()) continue;
+    const Vec3 r = s.q.segment<3>(b->coordinateOffset());
+    const Vec3 rd = s.v.segment<3>(b->velocityOffset()), w = s.v.segment<3>(b->velocityOffset() + 3);
+    E += 0.5 * b->mass() * rd.squaredNorm() + 0.5 * w.dot(b->inertia() * w) + b->mass() * 9.81 * r.y();
+  }
+  return E;
+}
+
+// The first crank's tip (the first coupler's pin), global.
+Vec3 crankTip(const Model& m, const State& s) {
+  const Body& b = *m.findBody("crank0");
+  const Vec3 r = s.q.segment<3>(b.coordinateOffset());
+  const Mat3 A = rotationMatrix(s.q.segment<4>(b.coordinateOffset() + 3).normalized());
+  return r + A * Vec3(0.5, 0, 0);
+}
+
+struct ChainRun {
+  RunResult result;
+  double maxTipError = 0, maxEnergyDrift = 0;
+  std::vector<State> states;
+};
+
+ChainRun runChain(int n, Integrator& integ, double tEnd, double dt) {
+  auto model = models::parallelCrankChain(n);
+  DynamicSystem sys(*model, LinearAlgebra::Sparse);
+  State s = model->initialState();
+  Recorder rec;
+  ChainRun run;
+  run.result = integ.run(sys, s, tEnd, dt, &rec, {});
+  std::vector<double> times;
+  for (const State& st : rec.states) times.push_back(st.t);
+  const auto theta = CrankReference{n}.thetaAt(times);
+  const double E0 = mechanicalEnergy(*model, rec.states.front());
+  for (std::size_t k = 0; k < rec.states.size(); ++k) {
+    const Vec3 ref(std::cos(theta[k]), std::sin(theta[k]), 0);
+    run.maxTipError = std::max(run.maxTipError, (crankTip(*model, rec.states[k]) - ref).norm());
+    run.maxEnergyDrift = std::max(run.maxEnergyDrift, std::abs(mechanicalEnergy(*model, rec.states[k]) - E0) / std::abs(E0));
+  }
+  run.states = std::move(rec.states);
+  return run;
+}
+
+}  // namespace
+
+// The reference itself: energy of the minimal-coordinate solution is conserved, and the
+// chain's initial state has the energy the closed form says.
+TEST(ParallelCrankChain, ReferenceAndModelAgreeAtStart) {
+  auto model = models::parallelCrankChain(2);
+  const State s = model->initialState();
+  // T = ((n+1)/3 + n) w^2 / 2 = (1 + 2) / 2 = 1.5; V = g ((n+1)/2 + n) sin(theta) = 9.81 * 3.5.
+  EXPECT_NEAR(mechanicalEnergy(*model, s), 1.5 + 9.81 * 3.5, 1e-12);
+  EXPECT_NEAR((crankTip(*model, s) - Vec3(0, 1, 0)).norm(), 0.0, 1e-14);
+}
+
+// Issue 10, reproducer 1: PECE ran through a turning point of the independent coordinate and
+// finished "completed" with an 8.6 J energy jump (rtol 1e-8) because the re-partition gate
+// compared |det G_u| with a tiny baseline taken near a singular pose.
+// At the model files' and the command line's default tolerance (rtol = atol = 1e-8).
+TEST(ParallelCrankChain, PeceThroughSingularPositionsN2) {
+  for (double rtol : {1e-8}) {
+    IntegratorOptions o;
+    o.rtol = rtol;
+    o.atol = rtol;
+    PeceIntegrator pece(o);
+    const ChainRun run = runChain(2, pece, 20.0, 0.01);
+    ASSERT_TRUE(run.result.completed) << run.result.message;
+    EXPECT_LT(run.maxTipError, 1e-3) << "rtol " << rtol << ", " << run.result.stats.steps << " steps, "
+                                     << run.result.stats.repartitions << " re-partitions";
+    EXPECT_LT(run.maxEnergyDrift, 1e-4) << "rtol " << rtol;
+  }
+}
+
+// Through 26 singular crossings the error falls as the tolerance tightens, and at a
+// tolerance tight enough to land a step within 1e-8 of the singular pose the run either
+// stays on the reference or stops naming the singular configuration: it never completes
+// off the reference. (Measured errors: docs/integrators.md.)
+TEST(ParallelCrankChain, PeceErrorFallsWithToleranceAndNeverSilentlyOff) {
+  std::vector<double> errors;
+  for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+    IntegratorOptions o;
+    o.rtol = o.atol = rtol;
+    PeceIntegrator pece(o);
+    const ChainRun run = runChain(2, pece, 20.0, 0.01);
+    std::printf("rtol %.0e: %s, tip error %.3e m, energy drift %.3e, steps %ld, re-partitions %ld, warnings %ld\n", rtol,
+                run.result.completed ? "completed" : run.result.message.c_str(), run.maxTipError, run.maxEnergyDrift,
+                run.result.stats.steps, run.result.stats.repartitions, run.result.warningCount);
+    if (run.result.completed) {
+      errors.push_back(run.maxTipError);
+      if (rtol <= 1e-8) {
+        EXPECT_LT(run.maxTipError, 1e-3) << "rtol " << rtol;
+      }
+    } else {
+      EXPECT_NE(run.result.message.find("singular configuration"), std::string::npos) << run.result.message;
+      EXPECT_LE(rtol, 1e-10) << "only a tolerance tighter than the default may stop at a singular pose";
+    }
+  }
+  ASSERT_GE(errors.size(), 3u);
+  for (std::size_t k = 1; k < errors.size(); ++k) EXPECT_LT(errors[k], errors[k - 1]);
+}
+
+TEST(ParallelCrankChain, PeceThroughSingularPositionsN10) {
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-8;
+  PeceIntegrator pece(o);
+  const ChainRun run = runChain(10, pece, 20.0, 0.01);
+  ASSERT_TRUE(run.result.completed) << run.result.message;
+  EXPECT_LT(run.maxTipError, 1e-3);
+  EXPECT_LT(run.maxEnergyDrift, 1e-4);
+}
+
+// Issue 10, reproducer 2: writing an output point must not change the integration. The same
+// run with outputs every 0.1, 0.01 and 0.001 s takes the same steps and agrees bitwise at
+// the common output times.
+TEST(OutputIndependence, PeceSameStepsAndBitwiseStates) {
+  std::vector<ChainRun> runs;
+  // Binary fractions, so that common output times are bitwise the same.
+  for (double dt : {1.0 / 8, 1.0 / 64, 1.0 / 512}) {
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-8;
+    PeceIntegrator pece(o);
+    runs.push_back(runChain(2, pece, 14.0, dt));
+    ASSERT_TRUE(runs.back().result.completed) << runs.back().result.message;
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    EXPECT_EQ(runs[r].result.stats.steps, runs[0].result.stats.steps);
+    EXPECT_EQ(runs[r].result.stats.repartitions, runs[0].result.stats.repartitions);
+    const std::size_t stride = r == 1 ? 8 : 64;
+    ASSERT_EQ(runs[r].states.size(), (runs[0].states.size() - 1) * stride + 1);
+    for (std::size_t k = 0; k < runs[0].states.size(); ++k) {
+      const State& a = runs[0].states[k];
+      const State& b = runs[r].states[k * stride];
+      ASSERT_EQ(a.t, b.t);
+      ASSERT_TRUE(a.q == b.q) << "t = " << a.t;
+      ASSERT_TRUE(a.v == b.v) << "t = " << a.t;
+    }
+  }
+}
+
+TEST(OutputIndependence, IdaSameStepsAndBitwiseStates) {
+  std::vector<RunResult> results;
+  std::vector<std::vector<State>> states;
+  for (double dt : {1.0 / 8, 1.0 / 64, 1.0 / 512}) {
+    auto model = models::andrewsMechanism();
+    DynamicSystem sys(*model, LinearAlgebra::Sparse);
+    State s = model->initialState();
+    Recorder rec;
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-7;
+    IdaIntegrator ida(o, LinearAlgebra::Sparse);
+    results.push_back(ida.run(sys, s, 0.03125, dt / 32, &rec, {}));
+    ASSERT_TRUE(results.back().completed) << results.back().message;
+    states.push_back(std::move(rec.states));
+  }
+  for (std::size_t r = 1; r < results.size(); ++r) {
+    EXPECT_EQ(results[r].stats.steps, results[0].stats.steps);
+    const std::size_t stride = r == 1 ? 8 : 64;
+    for (std::size_t k = 0; k < states[0].size(); ++k) {
+      ASSERT_TRUE(states[0][k].q == states[r][k * stride].q) << "t = " << states[0][k].t;
+    }
+  }
+}
+
+namespace {
+
+// The quarter car of models/quarter_car_bump.yaml as a linear 2-DOF ODE with the bump in
+// closed form, integrated by classical RK4 at 1e-5 s: independent of odyn. Returns the
+// sprung mass's displacement from rest at time tEnd.
+double quarterCarBodyDisplacement(double tEnd) {
+  const double ms = 300, mu = 40, ks = 2e4, cs = 1500, kt = 2e5;
+  const double pi = std::numbers::pi;
+  auto road = [&](double t) { return (t > 1.0 && t < 1.05) ? 0.5 * 0.03 * (1 - std::cos(2 * pi * (t - 1.0) / 0.05)) : 0.0; };
+  using S = std::array<double, 4>;  // zs, zu, vs, vu
+  auto f = [&](double t, const S& y) {
+    const double fs = ks * (y[0] - y[1]) + cs * (y[2] - y[3]);
+    return S{y[2], y[3], -fs / ms, (fs - kt * (y[1] - road(t))) / mu};
+  };
+  S y{0, 0, 0, 0};
+  const double h = 1e-5;
+  const long n = std::lround(tEnd / h);
+  for (long i = 0; i < n; ++i) {
+    const double t = i * h;
+    const S k1 = f(t, y);
+    S y2, y3, y4;
+    for (int j = 0; j < 4; ++j) y2[j] = y[j] + 0.5 * h * k1[j];
+    const S k2 = f(t + 0.5 * h, y2);
+    for (int j = 0; j < 4; ++j) y3[j] = y[j] + 0.5 * h * k2[j];
+    const S k3 = f(t + 0.5 * h, y3);
+    for (int j = 0; j < 4; ++j) y4[j] = y[j] + h * k3[j];
+    const S k4 = f(t + h, y4);
+    for (int j = 0; j < 4; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  return y[0];
+}
+
+}  // namespace
+
+// Issue 10, reproducer 5: a 50 ms bump with output every 0.1 s was stepped over (PECE took a
+// 3 s step, IDA ended with max |Phi| = 0.05 m; both "completed"). The time functions now
+// declare their features and both integrators stop at them and step through them.
+TEST(ShortInputs, QuarterCarBumpIsSeenByBothIntegrators) {
+  const double reference = quarterCarBodyDisplacement(1.1);
+  ASSERT_GT(std::abs(reference), 1e-3);  // the bump moves the body by millimetres
+  for (const char* which : {"pece", "ida"}) {
+    LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/quarter_car_bump.yaml");
+    ASSERT_EQ(lm.model->inputFeatures().size(), 1u);
+    DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+    State s = lm.model->initialState();
+    Recorder rec;
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-8;
+    std::unique_ptr<Integrator> integ;
+    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
+    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
+    const RunResult r = integ->run(sys, s, 3.0, 0.1, &rec, {});
+    ASSERT_TRUE(r.completed) << which << ": " << r.message;
+    const Body& body = *lm.model->findBody("body");
+    const State* at = nullptr;
+    for (const State& st : rec.states)
+      if (std::abs(st.t - 1.1) < 1e-12) at = &st;
+    ASSERT_NE(at, nullptr);
+    const double z = at->q[body.coordinateOffset() + 2] - 0.8;
+    EXPECT_NEAR(z, reference, 0.05 * std::abs(reference)) << which;
+    EXPECT_LT(r.stats.maxPositionViolation, 1e-6) << which;
+  }
+}

@@ -1,4 +1,5 @@
 // odyn: the command-line front end.
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -36,6 +37,36 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitBadInput = 3;
 constexpr int kExitAnalysisFailed = 4;
+constexpr int kExitOutputFailed = 5;
+
+// A command-line usage error (exit 2).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A finite number for an option, or a usage error naming the option.
+double optionNumber(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw UsageError(option + " needs a number, got '" + text + "'");
+  }
+  if (used != text.size() || !std::isfinite(x)) throw UsageError(option + " needs a finite number, got '" + text + "'");
+  return x;
+}
+
+// The model's name as a file name: results always go inside -o, whatever the name holds
+// ('/', '..', control characters, non-ASCII bytes become '_').
+std::string safeFileStem(const std::string& name) {
+  std::string s;
+  for (unsigned char c : name) s += (std::isalnum(c) || c == '-' || c == '_' || c == '.') ? static_cast<char>(c) : '_';
+  while (!s.empty() && s.front() == '.') s.front() = '_';  // no "..", no hidden files
+  if (s.empty()) s = "model";
+  if (s.size() > 200) s.resize(200);
+  return s;
+}
 
 const std::map<std::string, std::function<std::unique_ptr<Model>()>>& builtins() {
   static const std::map<std::string, std::function<std::unique_ptr<Model>()>> b = {
@@ -86,6 +117,7 @@ void usage(std::ostream& os) {
         "                              DIR/MODEL_summary.json\n"
         "      --integrator pece|ida|ida-dense   (pece)\n"
         "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R (1e-8)  --atol A (1e-8)\n"
+        "      --max-step H  --initial-step H0 (s)  --max-wall-time S (stop after S s of wall time)\n"
         "      --quiet        no progress display\n"
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
@@ -96,7 +128,7 @@ void usage(std::ostream& os) {
         "  --set element.key=value  overrides a parameter (repeatable; simulation.t_end=2 too)\n"
         "built-in models:";
   for (const auto& [k, v] : builtins()) os << " " << k;
-  os << "\nexit codes: 0 success, 2 usage error, 3 bad model input, 4 analysis failed\n";
+  os << "\nexit codes: 0 success, 2 usage error, 3 bad model input, 4 analysis failed, 5 results could not be written\n";
 }
 
 int check(const std::string& name, const std::vector<ParameterOverride>& overrides) {
@@ -212,7 +244,8 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
     rollingStart(*model, s, ws, Vec3(initialSpeed, 0, 0));
     std::cout << "rolling start at " << initialSpeed << " m/s\n";
   }
-  const std::string csvPath = outDir + "/" + name + ".csv";
+  const std::string stem = safeFileStem(name);
+  const std::string csvPath = outDir + "/" + stem + ".csv";
   ResultWriter writer(csvPath, *model);
   const bool tty = !quiet && isatty(2);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -227,12 +260,17 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   }
   const RunResult r = integ->run(sys, s, tEnd, dt, &writer, {});
   if (tty) std::fprintf(stderr, "\n");
-  const std::string summary = outDir + "/" + name + "_summary.json";
+  const std::string summary = outDir + "/" + stem + "_summary.json";
   writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r);
   std::cout << (r.completed ? "completed" : "FAILED") << ": " << r.message << "\n"
             << "  " << writer.rows() << " rows in " << csvPath << "\n  summary in " << summary << "\n"
             << "  events " << r.events.size() << ", steps " << r.stats.steps << ", evaluations " << r.stats.functionEvaluations << ", wall "
             << r.wallSeconds << " s, max |Phi| " << r.stats.maxPositionViolation << "\n";
+  if (r.stats.singularSolves > 0)
+    std::cout << "  " << r.stats.singularSolves << " accelerations solved at a singular configuration (minimum norm)\n";
+  for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
+  if (r.warningCount > static_cast<long>(r.warnings.size()))
+    std::cout << "  (" << r.warningCount - static_cast<long>(r.warnings.size()) << " more warnings)\n";
   return r.completed ? kExitOk : kExitAnalysisFailed;
 }
 
@@ -270,14 +308,20 @@ int main(int argc, char** argv) {
       IntegratorOptions opt;
       opt.rtol = lm.simulation.rtol;
       opt.atol = lm.simulation.atol;
+      opt.maxStep = lm.simulation.maxStep;
+      opt.initialStep = lm.simulation.initialStep;
+      opt.maxWallSeconds = lm.simulation.maxWallTime;
       for (std::size_t i = 2; i < args.size(); ++i) {
         const bool hasValue = i + 1 < args.size();
         if (args[i] == "-o" && hasValue) out = args[++i];
         else if (args[i] == "--integrator" && hasValue) integrator = args[++i];
-        else if (args[i] == "--t-end" && hasValue) tEnd = std::stod(args[++i]);
-        else if (args[i] == "--dt" && hasValue) dt = std::stod(args[++i]);
-        else if (args[i] == "--rtol" && hasValue) opt.rtol = std::stod(args[++i]);
-        else if (args[i] == "--atol" && hasValue) opt.atol = std::stod(args[++i]);
+        else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--rtol" && hasValue) opt.rtol = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--atol" && hasValue) opt.atol = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--max-step" && hasValue) opt.maxStep = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--quiet") quiet = true;
         else if (args[i] == "--settle") settle = true;
         else if (args[i] == "--no-settle") settle = false;
@@ -286,8 +330,14 @@ int main(int argc, char** argv) {
           return kExitUsage;
         }
       }
-      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0)) {
-        std::cerr << "odyn: --dt, --rtol and --atol must be > 0 and --t-end >= 0\n";
+      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) ||
+          !(opt.initialStep >= 0) || !(opt.maxWallSeconds >= 0)) {
+        std::cerr << "odyn: --dt, --rtol, --atol and --max-step must be > 0, --t-end, --initial-step and "
+                     "--max-wall-time >= 0\n";
+        return kExitUsage;
+      }
+      if (tEnd / dt > 1e8) {
+        std::cerr << "odyn: --t-end / --dt asks for more than 1e8 output rows\n";
         return kExitUsage;
       }
       return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model));
@@ -298,8 +348,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 2; i < args.size(); ++i) {
         const bool hasValue = i + 1 < args.size();
         if (args[i] == "-o" && hasValue) out = args[++i];
-        else if (args[i] == "--t-end" && hasValue) tEnd = std::stod(args[++i]);
-        else if (args[i] == "--dt" && hasValue) dt = std::stod(args[++i]);
+        else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
         else {
           std::cerr << "odyn: unknown option '" << args[i] << "'\n";
           return kExitUsage;
@@ -314,6 +364,15 @@ int main(int argc, char** argv) {
     std::cerr << "odyn: bad command line\n";
     usage(std::cerr);
     return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "odyn: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const OutputError& e) {
+    std::cerr << "odyn: output failed: " << e.what() << "\n";
+    return kExitOutputFailed;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "odyn: output failed: " << e.what() << "\n";
+    return kExitOutputFailed;
   } catch (const InputError& e) {
     std::cerr << "odyn: error: " << e.what() << "\n";
     return kExitBadInput;

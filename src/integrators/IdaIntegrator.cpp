@@ -520,9 +520,11 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     IDAGetNumNonlinSolvConvFails(s.mem, &w);
     st.rejectedSteps = accFails + v + w;
   };
+  const long singularBefore = sys.singularSolves();
   auto finish = [&](const std::string& message) {
     collect();
     result.t = state.t;
+    result.stats.singularSolves = sys.singularSolves() - singularBefore;
     result.completed = message.empty();
     result.message = message.empty() ? "completed" : message;
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -559,7 +561,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
   double restartStep = 0.0, tStop = tEnd;
   const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
-  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds);
+  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
   auto setup = [&]() {
     if (s.mem) {
       // Restart at the step size IDA had reached: from a tiny first step the index-2
@@ -655,10 +657,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       long nst = 0;
       IDAGetNumSteps(s.mem, &nst);
       const long steps = accSteps + nst;
-      double h = 0;
-      IDAGetLastStep(s.mem, &h);
-      if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty())
-        return finish(atTime(tret) + stalled + " (step size " + std::to_string(h) + " s)");
+      if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty()) {
+        const std::string sing = sys.diagnoseSingularity(state.t, state.q);
+        return finish(atTime(tret) + stalled + (sing.empty() ? "" : "; " + sing));
+      }
       if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
       continue;
     }

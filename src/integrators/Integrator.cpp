@@ -47,8 +47,8 @@ double InputSchedule::maxStepAt(double t) const {
   return h;
 }
 
-ProgressWatchdog::ProgressWatchdog(double t0, double tEnd, double maxWallSeconds)
-    : span_(std::max(tEnd - t0, 1e-300)), maxWall_(maxWallSeconds), tWindow_(t0),
+ProgressWatchdog::ProgressWatchdog(double t0, double tEnd, double maxWallSeconds, long maxSteps)
+    : tEnd_(tEnd), span_(std::max(tEnd - t0, 1e-300)), maxWall_(maxWallSeconds), maxSteps_(maxSteps), tWindow_(t0),
       wall0_(std::chrono::steady_clock::now()) {}
 
 std::string ProgressWatchdog::check(double t, long steps) {
@@ -62,11 +62,15 @@ std::string ProgressWatchdog::check(double t, long steps) {
   }
   if (steps - stepsWindow_ >= kWindow) {
     // A window of steps that advanced time by less than 1e-9 of the run: stalled.
-    if (t - tWindow_ < 1e-9 * span_) {
+    const long n = steps - stepsWindow_;
+    const double advanced = t - tWindow_;
+    const double projected = advanced > 0 ? (tEnd_ - t) / (advanced / static_cast<double>(n)) : INFINITY;
+    if (advanced < 1e-9 * span_ || projected > static_cast<double>(maxSteps_)) {
       std::ostringstream os;
       os.precision(3);
-      os << "no progress: the last " << (steps - stepsWindow_) << " steps advanced time by only " << (t - tWindow_)
-         << " s";
+      os << "no progress: the last " << n << " steps advanced time by only " << advanced << " s (mean step "
+         << advanced / static_cast<double>(n) << " s; " << projected << " more steps to the end, limit " << maxSteps_
+         << ")";
       return os.str();
     }
     tWindow_ = t;

@@ -154,8 +154,10 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   if (state.modes.empty()) state.modes = model.initialModes();
   sys.setModes(state.modes);
 
+  const long singularBefore = sys.singularSolves();
   auto finish = [&](const std::string& message) {
     result.t = state.t;
+    result.stats.singularSolves = sys.singularSolves() - singularBefore;
     result.completed = message.empty();
     result.message = message.empty() ? "completed" : message;
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -235,7 +237,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
 
   // (Re)starts at the current state: after the start and after every event.
   const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
-  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds);
+  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
   auto start = [&]() {
     stepper.setMaxStep(inputs.maxStepAt(state.t));
     sys.selectIndependentRows(state.t, state.q);
@@ -292,7 +294,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   while (state.t < tEnd) {
     if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
     if (const std::string stalled = watchdog.check(state.t, st.steps + st.events); !stalled.empty())
-      return finish(atTime(state.t) + stalled + " (step size " + std::to_string(stepper.lastStep()) + " s)");
+      return finish(part.diagnose(state.t, state.q, stalled + (lastFailure.empty() ? "" : " (last evaluation failure: " + lastFailure + ")")));
     // Stop at the inputs' features (restarting there) and keep the step short inside them.
     const double tStop = std::min(tEnd, inputs.nextStop(state.t));
     stepper.setMaxStep(inputs.maxStepAt(state.t));

@@ -64,9 +64,16 @@ void Driver::computeRates(const PowertrainContext& ctx, RateAccumulator& f) cons
   if (!followsSpeed()) return;
   const double e = p_.speedTarget->value(ctx.t) - vehicleSpeed(ctx);
   const double u = rawPi(ctx);
-  // Anti-windup: stop integrating while saturated in the direction of the error.
-  const bool windup = (u >= 1 && e > 0) || (u <= 0 && e < 0);
-  f.add(stateIndex(0), windup ? 0.0 : e);
+  // Anti-windup by back-calculation (Astrom & Hagglund, Advanced PID Control, 2006, sec.
+  // 3.5): the integral is pulled back by the excess of u over the pedal's range with the
+  // tracking time Tt = Ti / 4 = kp / (4 ki). Unlike conditional integration (a rate
+  // switching between e and 0) the rate stays continuous, so a controller resting on its
+  // limit does not chatter and the step size does not collapse there (issue 10: IDA took
+  // 4e-8 s steps on the speed-following car at the pedal's limit).
+  const double excess = u - sat01(u);
+  // 1 / (ki Tt); without a proportional gain, Tt = 1 s.
+  const double pull = p_.kp > 0 ? 4.0 / p_.kp : (p_.ki > 0 ? 1.0 / p_.ki : 0.0);
+  f.add(stateIndex(0), e - pull * excess);
 }
 
 // ---- Throttle ----------------------------------------------------------------------------

@@ -283,3 +283,52 @@ TEST(ShortInputs, QuarterCarBumpIsSeenByBothIntegrators) {
     EXPECT_LT(r.stats.maxPositionViolation, 1e-6) << which;
   }
 }
+
+// Issue 10, reproducer 6: no hang, ever. A model that would need ~1e9 steps stops after the
+// watchdog's first window with a message that says why, keeping the rows written.
+TEST(Watchdog, StopsAStallingModelWithinItsWindow) {
+  for (const char* which : {"pece", "ida"}) {
+    LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/stalling_stiff_oscillator.yaml");
+    DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+    State s = lm.model->initialState();
+    Recorder rec;
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-8;
+    std::unique_ptr<Integrator> integ;
+    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
+    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
+    const RunResult r = integ->run(sys, s, 10.0, 1e-6, &rec, {});
+    if (r.completed) {  // an implicit integrator may legitimately get through: then it must be right
+      EXPECT_LT(r.stats.steps, o.maxSteps) << which;
+      continue;
+    }
+    EXPECT_NE(r.message.find("no progress"), std::string::npos) << which << ": " << r.message;
+    EXPECT_LE(r.stats.steps, 3 * ProgressWatchdog::kWindow) << which;
+    EXPECT_GE(rec.states.size(), 2u) << which << ": the rows before the stop are kept";
+  }
+}
+
+TEST(Watchdog, WallClockLimitStopsTheRun) {
+  auto model = models::parallelCrankChain(10);
+  DynamicSystem sys(*model, LinearAlgebra::Sparse);
+  State s = model->initialState();
+  Recorder rec;
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-10;
+  o.maxWallSeconds = 0.2;
+  PeceIntegrator pece(o);
+  const RunResult r = pece.run(sys, s, 1e4, 0.01, &rec, {});
+  ASSERT_FALSE(r.completed);
+  EXPECT_NE(r.message.find("wall-clock limit of 0.2 s"), std::string::npos) << r.message;
+  EXPECT_LT(r.wallSeconds, 0.2 + 5.0);  // stopped at the first step past the limit
+  EXPECT_FALSE(rec.states.empty());
+}
+
+// The watchdog's rule on its own: a window of steps whose rate would need more steps than
+// the limit to reach the end is a stall; a normal rate is not.
+TEST(Watchdog, ProjectsTheStepsToTheEnd) {
+  ProgressWatchdog ok(0.0, 20.0, 0.0, 10'000'000);
+  EXPECT_EQ(ok.check(1.0, ProgressWatchdog::kWindow), "");          // 2e-4 s a step: 1e5 more
+  ProgressWatchdog stalled(0.0, 20.0, 0.0, 10'000'000);
+  EXPECT_NE(stalled.check(2e-4, ProgressWatchdog::kWindow).find("no progress"), std::string::npos);  // 4e-8 s a step
+}

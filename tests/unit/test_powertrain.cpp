@@ -254,8 +254,8 @@ TEST(Powertrain, EnergyClosesOverAWideOpenThrottleLaunch) {
 
 TEST(Powertrain, SpeedFollowingDriverHoldsTheTargetWithoutWindup) {
   // The Table 2 car with the PI driver following 0 -> 60 km/h: the pedal saturates during
-  // the launch; with conditional integration the speed then settles on the target instead
-  // of overshooting by the wound-up integral.
+  // the launch; with back-calculation anti-windup the speed then settles on the target
+  // instead of overshooting by the wound-up integral.
   models::CvtPowertrainOptions o;
   o.speedTarget = std::make_shared<SmoothStep>(0.0, 0.0, 1.0, 60 / 3.6);
   auto model = models::cvtPowertrain(o);

@@ -46,6 +46,13 @@ class AnalysisError : public Error {
   using Error::Error;
 };
 
+/// Results could not be written (a folder that cannot be created, a full disk): not the
+/// model's fault; the command line exits with its own code for it.
+class OutputError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A force, rate or residual came out NaN or infinite. The message names the element (or
 /// the quantity) that produced it. Integrators do not retry with a smaller step: a
 /// non-finite value is a defect of the model's data, not of the step size.

@@ -47,13 +47,16 @@ class InputSchedule {
 /// firing again and again at one instant).
 class ProgressWatchdog {
  public:
-  ProgressWatchdog(double t0, double tEnd, double maxWallSeconds);
+  /// maxSteps: the step limit; a run whose rate of progress over the last window would
+  /// need more steps than that to reach tEnd is stopped now, not after hours.
+  ProgressWatchdog(double t0, double tEnd, double maxWallSeconds, long maxSteps);
   /// Call after every step or event; returns a message when the run must stop, else "".
   std::string check(double t, long steps);
   static constexpr long kWindow = 5000;  ///< steps (or events) over which progress is judged
 
  private:
-  double span_, maxWall_;
+  double tEnd_, span_, maxWall_;
+  long maxSteps_;
   double tWindow_;
   long stepsWindow_ = 0;
   std::chrono::steady_clock::time_point wall0_;
@@ -67,6 +70,7 @@ struct IntegratorStats {
   long factorizations = 0;        ///< iteration-matrix factorizations
   long repartitions = 0;          ///< coordinate re-partitionings (PECE)
   long events = 0;
+  long singularSolves = 0;        ///< eq. 7 solves at a singular configuration (minimum norm)
   double maxPositionViolation = 0.0;  ///< largest |Phi| over every output and step
   double maxVelocityViolation = 0.0;  ///< largest |Phi_q v - nu|
 };

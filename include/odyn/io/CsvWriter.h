@@ -24,6 +24,7 @@ class CsvWriter {
   std::string path_;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
+  std::string row_;  // formatting buffer, reused
 };
 
 }  // namespace odyn

@@ -171,3 +171,41 @@ add_test(NAME cli_run_vehicle14_ramp_steer
          COMMAND odyn_cli run ${PROJECT_SOURCE_DIR}/models/vehicle14_ramp_steer.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/model_runs/ramp_steer
                  --t-end 3 --quiet)
 set_tests_properties(cli_run_vehicle14_ramp_steer PROPERTIES PASS_REGULAR_EXPRESSION "settled.*rolling start.*completed: completed")
+
+# Runs that must be right or loudly wrong (issues 10 and 18): exit codes by cause, the
+# element named, results only inside -o.
+function(odyn_expect name rc regex)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECT_RC=${rc} "-DEXPECT_RE=${regex}"
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/expect/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+endfunction()
+set(_cvt ${PROJECT_SOURCE_DIR}/models/cvt_powertrain.yaml)
+odyn_expect(cli_nonfinite_rate_named 4 "wet_clutch 'clutch' produced a non-finite"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end 0.5 --set clutch.outer_radius=1e300 --quiet)
+odyn_expect(cli_nan_override_is_bad_input 3 "'pedal' must be a finite number"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end 0.5 --set driver.pedal=.nan --quiet)
+odyn_expect(cli_option_not_a_number 2 "--t-end needs a number, got 'abc'"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end abc)
+odyn_expect(cli_too_many_rows 2 "more than 1e8 output rows"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end 1e20 --dt 1)
+odyn_expect(cli_output_unwritable 5 "output failed"
+            $<TARGET_FILE:odyn_cli> run haug-slider-crank -o /dev/full/out --t-end 0.1 --quiet)
+odyn_expect(cli_empty_model_ida 0 "completed: completed"
+            $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/empty_model.yaml -o out --integrator ida --settle --quiet)
+odyn_expect(cli_bump_quarter_car 0 "completed: completed"
+            $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/quarter_car_bump.yaml -o out --quiet)
+odyn_expect(cli_speed_follow_ida_runs_to_the_end 0 "completed: completed"
+            $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_speed_follow.yaml -o out --integrator ida --quiet)
+set_tests_properties(cli_speed_follow_ida_runs_to_the_end PROPERTIES LABELS slow TIMEOUT 900)
+odyn_expect(cli_stalling_model_stopped 4 "no progress"
+            $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/stalling_stiff_oscillator.yaml -o out --quiet)
+# The model's name holds "../../", a tab, a comma and a newline: the CSV and summary land in
+# -o under a sanitised name, and nothing is written above it.
+add_test(NAME cli_output_name_cannot_escape
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:odyn_cli>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/cli/escaping_name.yaml;-o;a/b/out;--quiet"
+                 -DEXPECT_RC=0 "-DEXPECT_RE=completed: completed"
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/expect/escape
+                 -DCHECK_FILE=${CMAKE_CURRENT_BINARY_DIR}/expect/escape/a/b/out/_._.._escaped_name_with_control.csv
+                 "-DCHECK_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/expect/escape/a/*escaped*.csv"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)

@@ -499,6 +499,20 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   std::vector<EventFunction*> allEvents = events;
   for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
   if (state.z.size() != sys.nz()) state.z = model.initialPowertrainStates();
+  if (model.numCoordinates() == 0 && sys.nz() == 0) {
+    // Nothing to integrate (SUNDIALS cannot take an empty vector): the state is constant.
+    if (sink) sink->output(state, sys);
+    OutputSchedule schedule(state.t, tEnd, outputInterval);
+    for (; !schedule.done(); schedule.advance()) {
+      state.t = schedule.next();
+      if (sink) sink->output(state, sys);
+    }
+    result.t = state.t;
+    result.completed = true;
+    result.message = "completed";
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return result;
+  }
   Dae dae(sys, form_, allEvents);
   Sundials s;
   std::string idaMessage;

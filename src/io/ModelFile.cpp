@@ -250,16 +250,22 @@ Mat3 frameOf(const Reader& r, const YAML::Node& n, const std::string& who) {
   return n["x_axis"] ? frameFromZX(z, r.vec3(n, "x_axis", who)) : frameFromZ(z);
 }
 
-Quat orientationOf(const Reader& r, const YAML::Node& n, const std::string& who) {
+// checkZero: placements (includes, URDF entries, part bodies) reject a zero rotation here;
+// a body's own orientation is validated by the Body (with the element's place).
+Quat orientationOf(const Reader& r, const YAML::Node& n, const std::string& who, bool checkZero = true) {
   const YAML::Node o = n["orientation"];
   if (!o) return Quat(1, 0, 0, 0);
   if (o.IsSequence()) {
     const auto p = r.numbers(o, who + ": 'orientation'");
     if (p.size() != 4) r.fail(o, who + ": 'orientation' as Euler parameters needs 4 values");
-    return Quat(p[0], p[1], p[2], p[3]);
+    const Quat q(p[0], p[1], p[2], p[3]);
+    if (checkZero && !(q.norm() > 1e-12)) r.fail(o, who + ": 'orientation' Euler parameters must not all be zero");
+    return q;
   }
   r.checkKeys(o, who + " orientation", {"axis", "angle"});
-  return quatFromAxisAngle(r.vec3(o, "axis", who), r.number(o, "angle", who));
+  const Vec3 axis = r.vec3(o, "axis", who);
+  if (!(axis.norm() > 1e-12)) r.fail(o["axis"], who + ": orientation axis must not be zero");
+  return quatFromAxisAngle(axis, r.number(o, "angle", who));
 }
 
 Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
@@ -578,7 +584,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
         p.mass = r.number(b, "mass", who);
         p.inertia = inertiaOf(r, b, who);
         p.position = r.vec3(b, "position", who, Vec3::Zero());
-        p.orientation = orientationOf(r, b, who);
+        p.orientation = orientationOf(r, b, who, false);
         p.velocity = r.vec3(b, "velocity", who, Vec3::Zero());
         p.angularVelocity = r.vec3(b, "angular_velocity", who, Vec3::Zero());
         if (n.find('.') != std::string::npos) r.fail(b["name"], who + ": body names must not contain '.'");

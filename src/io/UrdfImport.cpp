@@ -110,9 +110,13 @@ void addUrdf(Model& model, const std::string& path, const UrdfPlacement& pl) {
       Body& parent = *model.findBody(thisBody);
       Body& childBody = *model.findBody(cb);
       Vec3 axis = childFrame.R * toVec(j->axis);
-      if (axis.norm() < 1e-12) axis = childFrame.R * Vec3::UnitX();
+      if (j->type != urdf::Joint::FIXED && !(axis.norm() > 1e-12))
+        reject("axis must be a non-zero, finite vector");
       const Mat3 jf = j->type == urdf::Joint::FIXED ? childFrame.R : frameFromZ(axis);
-      const std::string mk = "urdf_" + std::to_string(markerCount++);
+      // Prefixed: the same URDF mounted twice with two prefixes gets distinct markers.
+      std::string mk = pl.prefix;
+      mk += "urdf_";
+      mk += std::to_string(markerCount++);
       parent.addMarkerGlobal(mk, childFrame.p, jf);
       childBody.addMarkerGlobal(mk, childFrame.p, jf);
       const MarkerRef I{thisBody, mk}, J{cb, mk};

@@ -1,6 +1,7 @@
 #include "odyn/math/Tables.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace odyn {
@@ -16,7 +17,10 @@ std::string checkAxis(const std::vector<double>& v, const std::string& name) {
 
 namespace {
 // Index of the segment containing x (clamped) and the fraction along it.
+// NaN gives segment 0 and a NaN fraction: the lookup returns NaN (never reads past the
+// table), and the non-finite check of the element that asked names it.
 std::pair<std::size_t, double> locate(const std::vector<double>& a, double x) {
+  if (std::isnan(x)) return {0, x};
   if (x <= a.front()) return {0, 0.0};
   if (x >= a.back()) return {a.size() - 2, 1.0};
   const auto it = std::upper_bound(a.begin(), a.end(), x);

@@ -31,6 +31,7 @@ Vec residual(const Model& model, const Vec& q, double t, const Vec& lam, Workspa
 
 StaticResult solveStaticEquilibrium(const Model& model, State& state, Workspace& ws,
                                     const StaticOptions& options) {
+  if (model.numVelocities() == 0) return StaticResult{};  // no bodies: nothing to balance
   assemblePositions(model, state, ws);
   state.v.setZero();
   const int nv = model.numVelocities();

@@ -173,6 +173,7 @@ void PointForce::resolveReferences(const Model& model) { marker_ = &model.resolv
 
 void PointForce::initialize() {
   if (!direction_.allFinite()) fail("direction is not finite");
+  if (!(direction_.norm() > 0)) fail("direction must not be zero");
   if (!magnitude_) fail("no magnitude function given");
 }
 
@@ -191,6 +192,7 @@ void PointTorque::resolveReferences(const Model& model) { marker_ = &model.resol
 
 void PointTorque::initialize() {
   if (!direction_.allFinite()) fail("direction is not finite");
+  if (!(direction_.norm() > 0)) fail("direction must not be zero");
   if (!magnitude_) fail("no magnitude function given");
 }
 

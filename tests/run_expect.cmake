@@ -1,0 +1,25 @@
+# Runs a command and checks its exit code and that its output matches a pattern:
+#   -DCOMMAND="prog;arg;..." -DEXPECT_RC=N -DEXPECT_RE=<regular expression>
+#   [-DWORK_DIR=dir] [-DCHECK_FILE=path that must exist] [-DCHECK_ABSENT=glob that must match nothing]
+if(WORK_DIR)
+  file(REMOVE_RECURSE "${WORK_DIR}")
+  file(MAKE_DIRECTORY "${WORK_DIR}")
+endif()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY "${WORK_DIR}")
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "expected exit code ${EXPECT_RC}, got '${rc}'\n${out}${err}")
+endif()
+if(NOT "${out}${err}" MATCHES "${EXPECT_RE}")
+  message(FATAL_ERROR "output does not match\n  expected: ${EXPECT_RE}\n  got:      ${out}${err}")
+endif()
+if(CHECK_FILE AND NOT EXISTS "${CHECK_FILE}")
+  message(FATAL_ERROR "expected file '${CHECK_FILE}' is missing\n${out}${err}")
+endif()
+if(CHECK_ABSENT)
+  file(GLOB stray "${CHECK_ABSENT}")
+  if(stray)
+    message(FATAL_ERROR "files written where they must not be: ${stray}")
+  endif()
+endif()
+message(STATUS "ok (exit ${rc}): ${out}${err}")

@@ -116,7 +116,7 @@ void usage(std::ostream& os) {
         "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
         "                              DIR/MODEL_summary.json\n"
         "      --integrator pece|ida|ida-dense   (pece)\n"
-        "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R (1e-8)  --atol A (1e-8)\n"
+        "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R  --atol A (the model file's, else 1e-10)\n"
         "      --max-step H  --initial-step H0 (s)  --max-wall-time S (stop after S s of wall time)\n"
         "      --quiet        no progress display\n"
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"

@@ -3,3 +3,6 @@ target_link_libraries(odyn_bench_eq7 PRIVATE odyn odyn_warnings benchmark::bench
 
 add_executable(odyn_work_precision work_precision.cpp)
 target_link_libraries(odyn_work_precision PRIVATE odyn odyn_warnings)
+
+add_executable(odyn_long_pendulum long_pendulum.cpp)
+target_link_libraries(odyn_long_pendulum PRIVATE odyn odyn_warnings)

@@ -195,9 +195,11 @@ odyn_expect(cli_empty_model_ida 0 "completed: completed"
             $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/empty_model.yaml -o out --integrator ida --settle --quiet)
 odyn_expect(cli_bump_quarter_car 0 "completed: completed"
             $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/quarter_car_bump.yaml -o out --quiet)
-odyn_expect(cli_speed_follow_ida_runs_to_the_end 0 "completed: completed"
-            $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_speed_follow.yaml -o out --integrator ida --quiet)
-set_tests_properties(cli_speed_follow_ida_runs_to_the_end PROPERTIES LABELS slow TIMEOUT 900)
+if(NOT ODYN_SANITIZE)  # 20 s in release, many minutes under ASan
+  odyn_expect(cli_speed_follow_ida_runs_to_the_end 0 "completed: completed"
+              $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_speed_follow.yaml -o out --integrator ida --quiet)
+  set_tests_properties(cli_speed_follow_ida_runs_to_the_end PROPERTIES TIMEOUT 900)
+endif()
 odyn_expect(cli_stalling_model_stopped 4 "no progress"
             $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/stalling_stiff_oscillator.yaml -o out --quiet)
 # The model's name holds "../../", a tab, a comma and a newline: the CSV and summary land in

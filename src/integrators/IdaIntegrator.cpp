@@ -544,10 +544,18 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return result;
   };
+  // Tracks the violations; a violation beyond the limit (a redundant row that is not, an
+  // input the constraints cannot follow) is a failure: the message names the equations.
+  std::string violated;
+  const double violationLimit = opt_.violationLimit();
   auto track = [&](const State& x) {
     const auto [pv, vv] = sys.violations(x.t, x.q, x.v);
     st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
     st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
+    if (!(pv <= violationLimit) && violated.empty())
+      violated = atTime(x.t) + "the constraints are violated beyond " + std::to_string(violationLimit) + ": " +
+                 sys.describeViolations(violationLimit);
+    return violated.empty();
   };
 
   // Consistent y, yp at the current state (assembled, rows selected): eq. 7 gives vdot, lambda.
@@ -658,6 +666,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   }
   track(state);
   if (sink) sink->output(state, sys);
+  if (!violated.empty()) return finish(violated);
   if (!(outputInterval > 0) || !(tEnd >= state.t))
     return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
@@ -706,6 +715,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
         track(state);
         if (sink) sink->output(state, sys);
+        if (!violated.empty()) return finish(violated);
         schedule.advance();
       }
       try {
@@ -722,6 +732,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
         track(state);
         if (sink) sink->output(state, sys);
+        if (!violated.empty()) return finish(violated);
         schedule.advance();
       }
       std::vector<int> which(allEvents.size(), 0);
@@ -744,6 +755,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     track(state);
     if (sink) sink->output(state, sys);
+    if (!violated.empty()) return finish(violated);
     schedule.advance();
   }
   return finish("");

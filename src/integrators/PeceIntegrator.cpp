@@ -266,10 +266,18 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     if (nz > 0) sys.projectPowertrain(t, s.q, s.v, s.z);
     return true;
   };
+  // Tracks the violations; a violation beyond the limit (a redundant row that is not, an
+  // input the constraints cannot follow) is a failure: the message names the equations.
+  std::string violated;
+  const double violationLimit = opt_.violationLimit();
   auto track = [&](const State& s) {
     const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
     st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
     st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
+    if (!(pv <= violationLimit) && violated.empty())
+      violated = atTime(s.t) + "the constraints are violated beyond " + std::to_string(violationLimit) + ": " +
+                 sys.describeViolations(violationLimit);
+    return violated.empty();
   };
   auto eventValue = [&](EventFunction& e, const State& s) {
     sys.violations(s.t, s.q, s.v);  // leaves the kinematics of s in the workspace
@@ -283,6 +291,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   }
   track(state);
   if (sink) sink->output(state, sys);
+  if (!violated.empty()) return finish(violated);
   if (!(outputInterval > 0) || !(tEnd >= state.t))
     return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
@@ -377,6 +386,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       else if (!stateAt(to, out)) return finish(part.diagnose(to, q, "no consistent output state"));
       track(out);
       if (sink) sink->output(out, sys);
+      if (!violated.empty()) return finish(violated);
       schedule.advance();
     }
 
@@ -400,7 +410,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       continue;
     }
     state = now;
-    track(state);
+    if (!track(state)) return finish(violated);
     if (tn == tStop && tStop < tEnd) {
       // An input's feature begins or ends: restart there (low order, a fresh step) so the
       // history of the smooth part before it does not carry over.

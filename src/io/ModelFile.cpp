@@ -561,7 +561,9 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
       const std::string n = r.text(mk, "name", mw);
       try {
         if (mk["point_global"])
-          b.addMarkerGlobal(n, r.vec3(mk, "point_global", mw), rotationMatrix(b.properties().orientation.normalized()) * frameOf(r, mk, mw));
+          // With point_global the axes are global too (model-format.md), as the composer
+          // already takes them when it places a part.
+          b.addMarkerGlobal(n, r.vec3(mk, "point_global", mw), frameOf(r, mk, mw));
         else
           b.addMarker(n, r.vec3(mk, "point", mw, Vec3::Zero()), frameOf(r, mk, mw));
       } catch (const ModelError& e) {

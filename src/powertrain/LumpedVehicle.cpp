@@ -100,11 +100,12 @@ void LumpedVehicle::writeRows(const PowertrainContext& ctx, PowertrainRowWriter&
 }
 
 std::string LumpedVehicle::channelName(int k) const {
-  static const char* const n[] = {"speed_kmh", "acceleration", "distance", "slip", "tire_force", "front_load", "drag"};
+  // The distance is a state, written as such: no channel repeats it (it was written twice).
+  static const char* const n[] = {"speed_kmh", "acceleration", "slip", "tire_force", "front_load", "drag"};
   return n[k];
 }
 std::string LumpedVehicle::channelUnit(int k) const {
-  static const char* const u[] = {"km/h", "m/s^2", "m", "-", "N", "N", "N"};
+  static const char* const u[] = {"km/h", "m/s^2", "-", "N", "N", "N"};
   return u[k];
 }
 double LumpedVehicle::channelValue(const PowertrainContext& ctx, int k) const {
@@ -112,10 +113,9 @@ double LumpedVehicle::channelValue(const PowertrainContext& ctx, int k) const {
   switch (k) {
     case 0: return 3.6 * ctx.state(stateIndex(0));
     case 1: return ctx.rate(stateIndex(0));
-    case 2: return ctx.state(stateIndex(1));
-    case 3: return F.slip;
-    case 4: return p_.rigidTire ? -ctx.multiplier(rowIndex(0)) : F.Fx;
-    case 5: return F.Fz;
+    case 2: return F.slip;
+    case 3: return p_.rigidTire ? -ctx.multiplier(rowIndex(0)) : F.Fx;
+    case 4: return F.Fz;
     default: return F.drag;
   }
 }

@@ -371,4 +371,22 @@ std::pair<double, double> DynamicSystem::violations(double t, const Vec& q, cons
   return {pos, vel};
 }
 
+std::string DynamicSystem::describeViolations(double limit) const {
+  std::ostringstream os;
+  os.precision(3);
+  int listed = 0;
+  const auto& cs = model_.constraints();
+  for (std::size_t c = 0; c < cs.size() && listed < 5; ++c)
+    for (int k = 0; k < cs[c]->numEquations() && listed < 5; ++k) {
+      const int row = model_.rowOffset(c) + k;
+      const double v = std::abs(ws_.phi[row]);
+      if (!(v <= limit)) {
+        os << (listed++ ? "; " : "") << "equation '" << cs[c]->equationName(k) << "' of " << cs[c]->kind() << " '"
+           << cs[c]->name() << "' by " << v
+           << (ws_.reducedRow[static_cast<std::size_t>(row)] < 0 ? " (dropped as redundant at the start: it is not)" : "");
+      }
+    }
+  return os.str();
+}
+
 }  // namespace odyn

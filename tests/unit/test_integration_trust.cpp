@@ -332,3 +332,49 @@ TEST(Watchdog, ProjectsTheStepsToTheEnd) {
   ProgressWatchdog stalled(0.0, 20.0, 0.0, 10'000'000);
   EXPECT_NE(stalled.check(2e-4, ProgressWatchdog::kWindow).find("no progress"), std::string::npos);  // 4e-8 s a step
 }
+
+// IDA does not pass the chain's singular positions yet (its Newton iteration matrix is itself
+// singular there); it must stop loudly with the equation named, never complete off the
+// reference.
+TEST(ParallelCrankChain, IdaRightOrLoudlyWrong) {
+  for (LinearAlgebra la : {LinearAlgebra::Sparse, LinearAlgebra::Dense}) {
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-8;
+    IdaIntegrator ida(o, la);
+    const ChainRun run = runChain(2, ida, 20.0, 0.01);
+    std::printf("ida %s: %s, tip error %.3e m up to t = %.4f s\n", la == LinearAlgebra::Sparse ? "sparse" : "dense",
+                run.result.completed ? "completed" : run.result.message.c_str(), run.maxTipError, run.result.t);
+    if (run.result.completed) {
+      EXPECT_LT(run.maxTipError, 1e-3);
+      EXPECT_LT(run.maxEnergyDrift, 1e-4);
+    } else {
+      EXPECT_NE(run.result.message.find("singular configuration"), std::string::npos) << run.result.message;
+      EXPECT_LT(run.maxTipError, 1e-3) << "wrong before it stopped";
+    }
+  }
+}
+
+// Issue 18: rows dropped as redundant at the start were never checked again. A dropped row
+// that is in fact inconsistent stops the run with the equation named (both integrators).
+TEST(RedundantRows, AnInconsistentDroppedRowStopsTheRunNamingIt) {
+  for (const char* file : {"locked_by_redundant_rows.yaml", "driver_along_revolute_axis.yaml"}) {
+    for (const char* which : {"pece", "ida"}) {
+      LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/" + file);
+      DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+      State s = lm.model->initialState();
+      Recorder rec;
+      IntegratorOptions o;
+      o.rtol = o.atol = 1e-8;
+      std::unique_ptr<Integrator> integ;
+      if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
+      else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
+      const RunResult r = integ->run(sys, s, 1.0, 0.01, &rec, {});
+      EXPECT_FALSE(r.completed) << file << " " << which;
+      EXPECT_NE(r.message.find("the constraints are violated"), std::string::npos) << file << " " << which << ": " << r.message;
+      EXPECT_NE(r.message.find("dropped as redundant"), std::string::npos) << file << " " << which << ": " << r.message;
+      // Checked at every output (IDA) or step (PECE): stopped within an output interval or two
+      // (without the check: 1 m and 7.95 m).
+      EXPECT_LT(r.stats.maxPositionViolation, 0.05) << file << " " << which << ": stopped early";
+    }
+  }
+}

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "odyn/core/Error.h"
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/system/Evaluation.h"
+#include "odyn/system/KinematicAnalysis.h"
 #include "odyn/models/CvtPowertrain.h"
 
 using namespace odyn;
@@ -49,6 +51,28 @@ TEST(ModelFiles, MirroredAndPlacedPartsMoveAsTheirImages) {
   // Names carry the prefixes.
   EXPECT_NE(m.findBody("right_arm"), nullptr);
   EXPECT_EQ(m.findBody("arm"), nullptr);
+}
+
+// Issue 10: a part placed with a rotation was silently re-oriented by the assembly, because
+// marker axes given with point_global were read in the body frame (the composer, rightly,
+// had turned them as global). Now the placed part is consistent as written: the assembly
+// moves nothing, and the turned arm swings as the turned image of the original.
+TEST(ModelFiles, RotatedPartIsConsistentAsPlacedAndMovesAsItsImage) {
+  LoadedModel lm = loadModelFile(kData + "parts/turned_arms.yaml");
+  const Model& m = *lm.model;
+  State s0 = m.initialState();
+  const Vec q0 = s0.q;
+  Workspace ws(m);
+  assemblePositions(m, s0, ws);
+  EXPECT_LT((s0.q - q0).cwiseAbs().maxCoeff(), 1e-12) << "the assembly had to move the bodies";
+  const State s = runToEnd(m, 2.0);
+  const int L = m.findBody("left_arm")->coordinateOffset(), T = m.findBody("turned_arm")->coordinateOffset();
+  const Mat3 Rz = rotationMatrix(quatFromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2));
+  const Vec3 rl = s.q.segment<3>(L), rt = s.q.segment<3>(T);
+  EXPECT_LT((rt - (Rz * rl + Vec3(1, 2, 0))).norm(), 1e-9);
+  const Mat3 Al = rotationMatrix(s.q.segment<4>(L + 3).normalized()), At = rotationMatrix(s.q.segment<4>(T + 3).normalized());
+  EXPECT_LT((At - Rz * Al).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT((s.q.segment<3>(L) - q0.segment<3>(L)).norm(), 0.05);  // it did swing
 }
 
 TEST(ModelFiles, OverridesChangeNamedParameters) {

@@ -1,5 +1,6 @@
 #pragma once
 // The interface every integrator offers: the same model, output, events and statistics.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -24,6 +25,12 @@ struct IntegratorOptions {
   double algebraicAtol = 1.0;
   /// Wall-clock seconds after which the run stops with a message (0: no limit).
   double maxWallSeconds = 0.0;
+  /// Largest constraint violation |Phi| (every row, the redundant ones too) a run may show
+  /// at an output or step before it stops with the equations named; 0 means
+  /// max(1e-6, 1e3 atol). A dropped redundant row that is in fact inconsistent (two
+  /// distance constraints that lock a body) shows up here.
+  double maxViolation = 0.0;
+  double violationLimit() const { return maxViolation > 0 ? maxViolation : std::max(1e-6, 1e3 * atol); }
 };
 
 /// The step control's view of the model's inputs (Model::inputFeatures): where to stop and

@@ -15,7 +15,10 @@ struct SimulationSettings {
   std::string integrator = "pece";  ///< pece, ida, ida-dense
   double tEnd = 1.0;                ///< s
   double outputInterval = 0.01;     ///< s
-  double rtol = 1e-8, atol = 1e-8;
+  /// Default 1e-10: the tolerance at which a long conservative run stays within 1e-2 with
+  /// both integrators (the A01 pendulum over 2000 s: PECE 6.8e-5 m, IDA 2.6e-3 m of a 1 m
+  /// link; at 1e-8 PECE was 3.6e-2 m and IDA 0.17 m off; docs/integrators.md).
+  double rtol = 1e-10, atol = 1e-10;
   /// Static equilibrium before the dynamic run (a vehicle settles on its tires, it does
   /// not drop); directions without restoring force are left as they are.
   bool settle = false;

@@ -47,7 +47,7 @@ class LumpedVehicle final : public PowertrainElement, public SpeedSource {
   int numRows() const override { return p_.rigidTire ? 1 : 0; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
   int speedIndex(const std::string& port) const override { return port == "vehicle" ? stateIndex(0) : stateIndex(2); }
-  int numChannels() const override { return 7; }
+  int numChannels() const override { return 6; }
   std::string channelName(int k) const override;
   std::string channelUnit(int k) const override;
   double channelValue(const PowertrainContext& ctx, int k) const override;

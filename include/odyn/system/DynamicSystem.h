@@ -105,6 +105,9 @@ class DynamicSystem {
 
   /// Largest |Phi| over every row (redundant ones included) and largest |Phi_q v - nu|.
   std::pair<double, double> violations(double t, const Vec& q, const Vec& v);
+  /// The equations whose |Phi| exceeded `limit` at the last violations() call, named, with
+  /// whether each was kept or dropped as redundant (up to 5 of them).
+  std::string describeViolations(double limit) const;
 
  private:
   const Model& model_;

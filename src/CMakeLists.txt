@@ -1,5 +1,6 @@
 add_library(odyn
   core/PObject.cpp
+  core/InputFile.cpp
   math/Rotation.cpp
   math/TimeFunction.cpp
   math/Tables.cpp

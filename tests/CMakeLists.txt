@@ -17,6 +17,7 @@ add_executable(odyn_unit_tests
   unit/test_vehicle_maneuvers.cpp
   unit/test_coupling.cpp
   unit/test_integration_trust.cpp
+  unit/test_hardening.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/InputFile.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/math/Tables.h"
 #include "odyn/multibody/constraints/Drivers.h"
@@ -78,8 +79,11 @@ class Reader {
   // An element's map: unknown keys are errors, with the nearest known key suggested.
   void checkKeys(const YAML::Node& n, const std::string& who, const std::vector<std::string>& known) const {
     if (!n.IsMap()) fail(n, who + ": expected a map of keys");
+    std::set<std::string> seen;
     for (const auto& kv : n) {
       const std::string k = kv.first.as<std::string>();
+      // YAML keeps the first of two equal keys and drops the second without a word.
+      if (!seen.insert(k).second) fail(kv.first, who + ": duplicate key '" + k + "'");
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
       // Nearest by edit distance; ties go to the longer common prefix ("bodys" -> "bodies").
       std::string best;
@@ -284,7 +288,7 @@ Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
 }
 
 YAML::Node loadYaml(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path, 0, 0, "cannot open the model file: it does not exist");
+  checkInputFile(path, "model file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
@@ -298,6 +302,9 @@ YAML::Node loadYaml(const std::string& path) {
 // (optionally) and placed, and its references to bodies it does not define go to the bodies
 // the include's `connect` map names (or keep their names). Done on the YAML tree, so the
 // part then reads exactly like the including file's own elements.
+// Parts nest by recursion; this bounds the stack a file can ask for.
+constexpr std::size_t kMaxIncludeDepth = 64;
+
 struct Placement {
   std::string prefix;
   Mat3 R = Mat3::Identity();
@@ -341,6 +348,9 @@ class Composer {
       if (!part.IsMap()) Reader(f.string()).fail(part, "an included part must be a map");
       Reader(f.string()).checkKeys(part, "included part", {"odyn", "name", "ground", "bodies", "external_markers", "urdf",
                                                           "joints", "drivers", "forces", "powertrain", "include"});
+      if (stack.size() >= kMaxIncludeDepth)
+        here.fail(entry, "include entry: parts nested more than " + std::to_string(kMaxIncludeDepth) +
+                             " levels deep (from " + std::filesystem::path(stack.front()).filename().string() + ")");
       stack.push_back(abs);
       expand(part, f.string(), stack);  // nested parts first, in their own frame
       stack.pop_back();
@@ -422,6 +432,17 @@ class Composer {
 
   void transform(YAML::Node part, const Placement& pl) const {
     const Mat3 M = pl.mirror ? Vec3(1, -1, 1).asDiagonal().toDenseMatrix() : Mat3::Identity();
+    // Strict: a section that is not a list, or an element without a name, is an error here
+    // (it used to be dropped, or named after the prefix).
+    for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain", "external_markers", "urdf"}) {
+      const YAML::Node sec = part[section];
+      if (!sec) continue;
+      if (!sec.IsSequence()) r_.fail(sec, std::string("included part: '") + section + "' must be a list");
+      if (std::string(section) == "external_markers" || std::string(section) == "urdf") continue;
+      for (const auto& e : sec)
+        if (!e.IsMap() || !e["name"] || !e["name"].IsScalar() || e["name"].Scalar().empty())
+          r_.fail(e, std::string("included part: every entry of '") + section + "' needs a name");
+    }
     if (part["bodies"])
       for (YAML::Node b : part["bodies"]) {
         b["name"] = pl.prefix + b["name"].Scalar();
@@ -558,6 +579,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
     for (const auto& mk : list) {
       const std::string mw = who + " marker";
       r.checkKeys(mk, mw, {"name", "point", "point_global", "z_axis", "x_axis"});
+      if (mk["point"] && mk["point_global"]) r.fail(mk, mw + ": give 'point' or 'point_global', not both");
       const std::string n = r.text(mk, "name", mw);
       try {
         if (mk["point_global"])

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/InputFile.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/multibody/constraints/Joints.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
@@ -37,6 +38,7 @@ Vec3 toVec(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 void addUrdf(Model& model, const std::string& path, const UrdfPlacement& pl) {
   auto fail = [&](const std::string& what) -> void { throw InputError(path, 0, 0, what); };
   if (!std::filesystem::exists(path)) fail("URDF file does not exist");
+  checkInputFile(path, "URDF file");
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(path);
   if (!urdf) fail("malformed URDF: urdfdom could not parse the file");
   const urdf::LinkConstSharedPtr root = urdf->getRoot();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/InputFile.h"
 
 namespace odyn {
 
@@ -31,6 +32,7 @@ const std::set<std::string> kCoefficientSections = {"LONGITUDINAL_COEFFICIENTS",
 }  // namespace
 
 TirData readTirFile(const std::string& path) {
+  checkInputFile(path, "tire data file");
   std::ifstream f(path);
   if (!f) throw InputError(path, 0, 0, "cannot open the tire data file");
   TirData out;

@@ -1,0 +1,66 @@
+// Hardening (issue 18): inputs that used to crash, hang or be accepted silently.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "odyn/core/Error.h"
+#include "odyn/io/ModelFile.h"
+#include "odyn/math/Tables.h"
+
+using namespace odyn;
+
+// A NaN or infinite argument reached `locate` and read past the table (heap-buffer-overflow
+// under ASan, a segfault in release). Now NaN gives NaN (which the element's non-finite
+// check then names) and infinities clamp to the ends.
+TEST(Tables, NonFiniteArgumentsNeverReadPastTheTable) {
+  const LinearTable t({0.0, 1.0, 2.0}, {10.0, 20.0, 40.0});
+  EXPECT_TRUE(std::isnan(t(std::nan(""))));
+  EXPECT_EQ(t(INFINITY), 40.0);
+  EXPECT_EQ(t(-INFINITY), 10.0);
+  EXPECT_EQ(t(1e300), 40.0);
+  const Table2D m({0.0, 1.0}, {0.0, 1.0, 2.0}, {{0.0, 1.0, 2.0}, {3.0, 4.0, 5.0}});
+  EXPECT_TRUE(std::isnan(m(std::nan(""), 0.5)));
+  EXPECT_TRUE(std::isnan(m(0.5, std::nan(""))));
+  EXPECT_EQ(m(INFINITY, INFINITY), 5.0);
+  EXPECT_EQ(m(-1e300, -INFINITY), 0.0);
+}
+
+// Include chains of thousands of levels overflowed the stack in the composer's recursion.
+// Nesting is bounded (64 levels) with an error naming where the chain started.
+TEST(ModelFileLimits, DeepIncludeChainIsAnErrorNotAStackOverflow) {
+  const auto dir = std::filesystem::temp_directory_path() / "odyn_deep_include";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const int depth = 2000;
+  for (int k = 0; k < depth; ++k) {
+    std::string name = "p";  // appended, not "p" + ...: GCC 12's false -Wrestrict
+    name += std::to_string(k);
+    name += ".yaml";
+    std::ofstream f(dir / name);
+    if (k + 1 < depth) f << "include:\n  - {file: p" << k + 1 << ".yaml, prefix: x_}\n";
+    else f << "bodies:\n  - {name: b, mass: 1, inertia: [1, 1, 1]}\n";
+  }
+  try {
+    loadModelFile((dir / "p0.yaml").string());
+    FAIL() << "a 2000-level include chain was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested more than 64 levels deep (from p0.yaml)"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Reading a device or a folder as a model file never hangs or reads without bound.
+TEST(ModelFileLimits, DevicesAndFoldersAreNotReadAsModelFiles) {
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    try {
+      loadModelFile(path);
+      FAIL() << path << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -18,6 +18,7 @@ add_executable(odyn_unit_tests
   unit/test_coupling.cpp
   unit/test_integration_trust.cpp
   unit/test_hardening.cpp
+  unit/test_override_sweep.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -212,3 +213,15 @@ add_test(NAME cli_output_name_cannot_escape
                  -DCHECK_FILE=${CMAKE_CURRENT_BINARY_DIR}/expect/escape/a/b/out/_._.._escaped_name_with_control.csv
                  "-DCHECK_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/expect/escape/a/*escaped*.csv"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+
+# Writing outputs never changes the integration (issue 10): the coupled car with outputs
+# every 1/8 and 1/64 s takes the same steps and writes identical rows at common times.
+if(NOT ODYN_SANITIZE)
+  foreach(integ pece ida)
+    add_test(NAME output_independence_vehicle14_cvt_${integ}
+             COMMAND ${CMAKE_COMMAND} -DODYN=$<TARGET_FILE:odyn_cli> -DMODEL=${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml
+                     -DNAME=vehicle14_cvt -DOUT=${CMAKE_CURRENT_BINARY_DIR}/output_independence/${integ}
+                     -DDT=0.125 -DDT_FINE=0.015625 "-DOPTIONS=--t-end 2 --integrator ${integ}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_output_independence.cmake)
+  endforeach()
+endif()

@@ -522,6 +522,47 @@ class Composer {
 
 }  // namespace
 
+std::vector<ModelParameter> listParameters(const std::string& path) {
+  YAML::Node root = loadYaml(path);
+  Reader r(path);
+  if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
+  std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
+  Composer(r).expand(root, path, stack);
+  std::vector<ModelParameter> out;
+  for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
+    const YAML::Node seq = root[section];
+    if (!seq || !seq.IsSequence()) continue;
+    for (const auto& e : seq) {
+      if (!e.IsMap() || !e["name"]) continue;
+      for (const auto& kv : e) {
+        double x = 0;
+        if (kv.second.IsScalar()) {
+          if (YAML::convert<double>::decode(kv.second, x))
+            out.push_back({e["name"].Scalar(), kv.first.as<std::string>(), kv.second.Scalar()});
+          continue;
+        }
+        if (!kv.second.IsSequence() || kv.second.size() == 0) continue;
+        // A list of numbers, written back as a flow list "[a, b, c]".
+        std::string list = "[";
+        bool numeric = true;
+        for (const auto& c : kv.second) {
+          numeric = numeric && c.IsScalar() && YAML::convert<double>::decode(c, x);
+          if (!numeric) break;
+          list += (list.size() > 1 ? ", " : "") + c.Scalar();
+        }
+        if (numeric) out.push_back({e["name"].Scalar(), kv.first.as<std::string>(), list + "]"});
+      }
+    }
+  }
+  if (const YAML::Node sim = root["simulation"])
+    for (const auto& kv : sim) {
+      double x = 0;
+      if (kv.second.IsScalar() && YAML::convert<double>::decode(kv.second, x))
+        out.push_back({"simulation", kv.first.as<std::string>(), kv.second.Scalar()});
+    }
+  return out;
+}
+
 LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
   YAML::Node root = loadYaml(path);
   Reader r(path);

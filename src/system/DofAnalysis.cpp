@@ -1,5 +1,7 @@
 #include "odyn/system/DofAnalysis.h"
 
+#include "odyn/core/Error.h"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <sstream>
@@ -63,6 +65,12 @@ DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
 
   const Mat J = denseConstraintJacobian(model, ws, false);
   const int m = rep.equations;
+  for (int row = 0; row < m; ++row)
+    if (!J.row(row).allFinite()) {
+      const auto [c, k] = model.rowOwner(row);
+      throw NonFiniteError("equation '" + c->equationName(k) + "' of " + std::string(c->kind()) + " '" + c->name() +
+                           "' has a non-finite Jacobian (a position or a marker far beyond any scale)");
+    }
   RowBasis basis = gramSchmidt(J, tolerance, false);
   std::vector<char> keep(static_cast<std::size_t>(m), 0);
   for (int r : basis.kept) keep[static_cast<std::size_t>(r)] = 1;
@@ -99,6 +107,9 @@ DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
       int piv = -1;
       for (int i = 0; i < m; ++i)
         if (!used[static_cast<std::size_t>(i)] && std::abs(W(i, k)) >= (1 - 1e-6) * best) piv = i;
+      if (piv < 0) throw NonFiniteError(
+            "the redundant rows could not be chosen: their null vectors are not finite (a body position or marker "
+            "far beyond any physical scale?)");
       used[static_cast<std::size_t>(piv)] = 1;
       dropped.push_back(piv);
       for (int j = k + 1; j < d; ++j) W.col(j) -= (W(piv, j) / W(piv, k)) * W.col(k);

@@ -42,6 +42,14 @@ struct ParameterOverride {
   static ParameterOverride parse(const std::string& text);
 };
 
+/// A numeric key of a named element (after parts are composed), as --set can change it;
+/// a list of numbers has the value "[a, b, c]".
+struct ModelParameter {
+  std::string element, key, value;
+};
+/// Every numeric parameter of the file's named elements and of its simulation settings.
+std::vector<ModelParameter> listParameters(const std::string& path);
+
 /// Reads, validates and builds a model. Throws InputError (file, line, column, element and
 /// what is wrong) for anything malformed, including element data the model rejects.
 LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides = {});

@@ -225,3 +225,10 @@ if(NOT ODYN_SANITIZE)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_output_independence.cmake)
   endforeach()
 endif()
+
+# A run killed with SIGTERM or SIGKILL leaves only complete rows (issue 18).
+foreach(sig TERM KILL)
+  add_test(NAME cli_killed_run_keeps_complete_rows_${sig}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_test.sh $<TARGET_FILE:odyn_cli>
+                   ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/killed_${sig} ${sig})
+endforeach()

@@ -64,3 +64,33 @@ TEST(ModelFileLimits, DevicesAndFoldersAreNotReadAsModelFiles) {
     }
   }
 }
+
+// A URDF chain of 8000 links overflowed the stack in the recursive tree walk. The walk is
+// iterative now: the chain loads, every link a body and every joint a revolute.
+TEST(UrdfLimits, LongChainLoadsWithoutStackOverflow) {
+  const auto dir = std::filesystem::temp_directory_path() / "odyn_long_urdf";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const int links = 8000;
+  {
+    std::ofstream u(dir / "chain.urdf");
+    u << "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"base\"/>\n";
+    for (int k = 1; k <= links; ++k)
+      u << "  <link name=\"l" << k << "\"><inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.1\"/>"
+        << "<inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-5\"/></inertial></link>\n";
+    for (int k = 1; k <= links; ++k) {
+      u << "  <joint name=\"j" << k << "\" type=\"continuous\"><parent link=\"";
+      if (k == 1) u << "base";
+      else u << "l" << k - 1;
+      u << "\"/><child link=\"l" << k << "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/></joint>\n";
+    }
+    u << "</robot>\n";
+    std::ofstream m(dir / "chain.yaml");
+    m << "odyn: 1\nurdf:\n  - {file: chain.urdf}\n";
+  }
+  const LoadedModel lm = loadModelFile((dir / "chain.yaml").string());
+  EXPECT_EQ(lm.model->numBodies(), links);
+  EXPECT_EQ(lm.model->numEquations(), 5 * links);
+  EXPECT_NE(lm.model->findBody("l8000"), nullptr);
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Kills a running simulation with a signal and checks that every row of its CSV that was
+# written is complete (issue 18): rows are handed to the OS whole, so a kill leaves no torn
+# row. Usage: run_kill_test.sh ODYN MODEL OUTDIR SIGNAL
+set -u
+odyn=$1 model=$2 out=$3 sig=$4
+rm -rf "$out"
+"$odyn" run "$model" -o "$out" --quiet >/dev/null 2>&1 &
+pid=$!
+# Wait for some rows, then kill.
+for _ in $(seq 1 200); do
+  csv=$(ls "$out"/*.csv 2>/dev/null | head -1)
+  if [[ -n "$csv" ]] && (( $(wc -l < "$csv") > 20 )); then break; fi
+  sleep 0.05
+done
+kill "-$sig" "$pid" 2>/dev/null
+wait "$pid"
+rc=$?
+csv=$(ls "$out"/*.csv | head -1)
+rows=$(wc -l < "$csv")
+if (( rows < 21 )); then echo "only $rows rows were written before the kill"; exit 1; fi
+if [[ $(tail -c 1 "$csv" | od -An -c | tr -d ' ') != '\n' ]]; then echo "the last row is torn"; exit 1; fi
+fields=$(head -1 "$csv" | awk -F, '{print NF}')
+bad=$(awk -F, -v n="$fields" 'NF != n' "$csv" | wc -l)
+if (( bad > 0 )); then echo "$bad rows do not have $fields fields"; exit 1; fi
+echo "killed with SIG$sig (exit $rc) after $rows complete rows of $fields fields"

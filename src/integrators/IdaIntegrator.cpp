@@ -581,7 +581,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   };
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
-  double restartStep = 0.0, tStop = tEnd;
+  double restartStep = 0.0, tStop = tEnd, lastSwitchTime = -INFINITY;
   const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
   ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
   auto setup = [&]() {
@@ -686,6 +686,26 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       }
       if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
       continue;
+    }
+    if (flag < 0 && !dae.error) {
+      // The kept rows may have become dependent while the full Jacobian kept its rank (an
+      // overconstrained loop that moves): choose them anew at the last point reached and go
+      // on, unless that changes nothing or keeps failing at the same time.
+      State last = state;
+      dae.stateOf(tret, N_VGetArrayPointer(s.yy), last);
+      std::string dropped;
+      if (tret > lastSwitchTime && sys.reselectRows(last.t, last.q, &dropped)) {
+        lastSwitchTime = tret;
+        result.switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
+        state = last;
+        try {
+          collect();
+          setup();
+        } catch (const Error& e) {
+          return finish(atTime(state.t) + e.what());
+        }
+        continue;
+      }
     }
     if (flag < 0) {
       std::string why = flagName(flag);

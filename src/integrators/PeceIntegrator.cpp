@@ -299,6 +299,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   std::vector<double> gPrev(evs.size());
   for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
   long rejectedBefore = 0, overridesSeen = 0;
+  double lastSwitchTime = -INFINITY;
 
   while (state.t < tEnd) {
     if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
@@ -316,6 +317,21 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       return finish(atTime(stepper.t()) + e.what());
     }
     if (status != AdamsStepper::Status::Ok) {
+      // The kept rows may have become dependent while the full Jacobian kept its rank (an
+      // overconstrained loop that moves): choose them anew at the last accepted point and
+      // go on, once per point, if that gives a clearly better-conditioned set.
+      std::string dropped;
+      if (state.t > lastSwitchTime && sys.reselectRows(state.t, state.q, &dropped)) {
+        lastSwitchTime = state.t;
+        result.switchedRows(atTime(state.t) + "redundant rows chosen anew after a failed step, dropped: " + dropped);
+        try {
+          start();
+        } catch (const AnalysisError& e) {
+          return finish(e.what());
+        }
+        for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+        continue;
+      }
       st.rejectedSteps = rejectedBefore + stepper.rejections();
       const std::string why = status == AdamsStepper::Status::StepSizeUnderflow
                                   ? "the step size fell below the time resolution" +

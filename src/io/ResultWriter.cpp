@@ -60,6 +60,9 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
     for (int i = 0; i < 6; ++i) row_.push_back(s.v[ov + i]);
     for (int i = 0; i < 3; ++i) row_.push_back(vdot_[ov + i]);
   }
+  // Reactions of redundant rows: the minimum-norm distribution, continuous when the rows
+  // are chosen anew during a run (KinematicAnalysis.h).
+  lambda_ = minimumNormMultipliers(model_, ws, lambda_);
   for (const auto& r : computeReactions(model_, ws, lambda_)) {
     for (int i = 0; i < 3; ++i) row_.push_back(r.forceGlobal[i]);
     for (int i = 0; i < 3; ++i) row_.push_back(r.torqueGlobal[i]);
@@ -126,6 +129,8 @@ void writeRunSummary(const std::string& path, const std::string& modelName,
     f << (i ? ", " : "") << "{\"name\": " << str(r.events[i].name) << ", \"t\": " << r.events[i].t << "}";
   f << "],\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
   for (std::size_t i = 0; i < r.warnings.size(); ++i) f << (i ? ", " : "") << str(r.warnings[i]);
+  f << "],\n  \"redundant_row_switch_count\": " << r.rowSwitchCount << ",\n  \"redundant_row_switches\": [";
+  for (std::size_t i = 0; i < r.rowSwitches.size(); ++i) f << (i ? ", " : "") << str(r.rowSwitches[i]);
   f << "]\n}\n";
   f.flush();
   if (!f) throw OutputError("could not write the run summary '" + path + "' (disk full or not writable)");

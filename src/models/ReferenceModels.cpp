@@ -224,6 +224,46 @@ std::unique_ptr<Model> parallelCrankChain(int n, double omega0) {
   return model;
 }
 
+std::unique_ptr<Model> bennettLinkage(double theta1, double a, double alpha, double beta) {
+  auto model = std::make_unique<Model>();
+  Model& m = *model;
+  const double b = a * std::sin(beta) / std::sin(alpha);
+  const double K = std::sin((beta + alpha) / 2) / std::sin((beta - alpha) / 2);
+  const double theta2 = 2 * std::atan(K / std::tan(theta1 / 2));
+  const double theta[4] = {theta1, theta2, -theta1, -theta2}, len[4] = {a, b, a, b}, twist[4] = {alpha, beta, alpha, beta};
+  // Joint frames F_i (z: joint i's axis) and link frames B_i = F_i Rz(theta_i) (x: along
+  // link i to joint i + 1); F_{i+1} = B_i Tx(len_i) Rx(twist_i).
+  Mat3 F[5], B[4];
+  Vec3 p[5];
+  F[0] = Mat3::Identity();
+  p[0] = Vec3::Zero();
+  for (int i = 0; i < 4; ++i) {
+    B[i] = F[i] * rotationMatrix(quatFromAxisAngle(Vec3::UnitZ(), theta[i]));
+    p[i + 1] = p[i] + len[i] * B[i].col(0);
+    F[i + 1] = B[i] * rotationMatrix(quatFromAxisAngle(Vec3::UnitX(), twist[i]));
+  }
+  auto named = [](std::string prefix, int i) { return prefix.append(std::to_string(i)); };
+  for (int i = 0; i < 3; ++i) {  // links 1..3 move; link 4 is the ground
+    BodyProperties bp;
+    bp.mass = 1.0;
+    bp.inertia = Vec3(1e-3, len[i] * len[i] / 12, len[i] * len[i] / 12).asDiagonal();
+    bp.position = 0.5 * (p[i] + p[i + 1]);
+    bp.orientation = quatFromMatrix(B[i]);
+    Body& body = m.addBody(named("link", i + 1), bp);
+    body.addMarkerGlobal("a", p[i], F[i]);
+    body.addMarkerGlobal("b", p[i + 1], F[i + 1]);
+  }
+  m.ground().addMarker("j1", p[0], F[0]);
+  m.ground().addMarker("j4", p[3], F[3]);
+  m.add<RevoluteJoint>("r1", MarkerRef{"ground", "j1"}, MarkerRef{"link1", "a"});
+  m.add<RevoluteJoint>("r2", MarkerRef{"link1", "b"}, MarkerRef{"link2", "a"});
+  m.add<RevoluteJoint>("r3", MarkerRef{"link2", "b"}, MarkerRef{"link3", "a"});
+  m.add<RevoluteJoint>("r4", MarkerRef{"link3", "b"}, MarkerRef{"ground", "j4"});
+  m.add<Gravity>("gravity", Vec3(0, 0, -9.81));
+  m.finalize();
+  return model;
+}
+
 std::unique_ptr<Model> haugSliderCrank() {
   auto model = std::make_unique<Model>();
   Model& m = *model;

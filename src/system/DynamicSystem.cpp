@@ -192,6 +192,44 @@ DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
   return r;
 }
 
+bool DynamicSystem::reselectRows(double t, const Vec& q, std::string* dropped) {
+  if (nv() == 0) return false;
+  const std::vector<char> before = ws_.activeRow;
+  // Eq. 7's conditioning at (t, q) with the rows now kept, then with a fresh choice. The
+  // fresh choice is taken only when it is clearly better: at a singular configuration (a
+  // crank through its dead centre) every choice is ill-conditioned for an instant, and a
+  // choice made there can drop a row that is dependent only at that instant.
+  auto conditioning = [&]() {
+    updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+    evaluateConstraints(model_, t, ws_);
+    try {
+      solver_->factorize(model_, ws_);
+      return solver_->rcond();
+    } catch (const AnalysisError&) {
+      return 0.0;
+    }
+  };
+  const double rcBefore = conditioning();
+  const DofReport r = selectIndependentRows(t, q);
+  if (ws_.activeRow == before) return false;
+  const double rcAfter = conditioning();
+  if (!(rcAfter > 10 * rcBefore)) {
+    ws_.setActiveRows(before);
+    solver_->analyzePattern(model_, ws_);
+    rhs_.resize(nv() + nc());
+    Jv_.resize(nc());
+    eventCache_.valid = false;
+    return false;
+  }
+  if (dropped) {
+    dropped->clear();
+    for (const auto& e : r.redundant) *dropped += (dropped->empty() ? "" : ", ") + e.equation + " of " + e.element;
+  }
+  return true;
+}
+
+double DynamicSystem::eq7Rcond() const { return solver_->rcond(); }
+
 void DynamicSystem::evaluateAppliedLoads(double t, const Vec* z) {
   evaluateForces(model_, t, ws_);
   if (z) pt_.addBodyLoads(t, *z, ws_.modes, ws_.Q);

@@ -1,5 +1,8 @@
 #include "odyn/system/KinematicAnalysis.h"
 
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseQR>
+
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <sstream>
@@ -165,6 +168,37 @@ std::vector<JointReaction> computeReactions(const Model& model, const Workspace&
     out.push_back(r);
   }
   return out;
+}
+
+Vec minimumNormMultipliers(const Model& model, const Workspace& ws, const Vec& lambda) {
+  const int m = model.numEquations();
+  std::vector<int> kept, dropped;
+  for (int r = 0; r < m; ++r) (ws.activeRow[static_cast<std::size_t>(r)] ? kept : dropped).push_back(r);
+  if (dropped.empty() || kept.empty()) return lambda;
+  // Each dropped row as a combination of the kept ones, J_d = sum_i c_i J_ki (least squares
+  // on the kept rows' transpose, which has full column rank): n_d = e_d - sum_i c_i e_ki is
+  // a left null vector of Phi_q. lambda_mn = lambda - N (N^T N)^-1 N^T lambda.
+  const Eigen::SparseMatrix<double> J = sparseConstraintJacobian(model, ws, false);
+  const Eigen::SparseMatrix<double> Jt = J.transpose();
+  std::vector<Eigen::Triplet<double>> tk;
+  for (int i = 0; i < static_cast<int>(kept.size()); ++i) tk.emplace_back(kept[static_cast<std::size_t>(i)], i, 1.0);
+  Eigen::SparseMatrix<double> Sk(m, static_cast<int>(kept.size()));
+  Sk.setFromTriplets(tk.begin(), tk.end());
+  Eigen::SparseMatrix<double> JtK = Jt * Sk;  // nv x kept
+  JtK.makeCompressed();
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr(JtK);
+  if (qr.info() != Eigen::Success) return lambda;
+  Mat N = Mat::Zero(m, static_cast<int>(dropped.size()));
+  for (int k = 0; k < static_cast<int>(dropped.size()); ++k) {
+    const int d = dropped[static_cast<std::size_t>(k)];
+    const Vec c = qr.solve(Vec(Jt.col(d)));
+    N(d, k) = 1.0;
+    for (int i = 0; i < static_cast<int>(kept.size()); ++i) N(kept[static_cast<std::size_t>(i)], k) = -c[i];
+  }
+  const Mat NtN = N.transpose() * N;
+  const Vec y = NtN.ldlt().solve(N.transpose() * lambda);
+  Vec out = lambda - N * y;
+  return out.allFinite() ? out : lambda;
 }
 
 }  // namespace odyn

@@ -4,6 +4,7 @@
 // the inputs' breakpoints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/models/ReferenceModels.h"
+#include "odyn/system/KinematicAnalysis.h"
 
 using namespace odyn;
 
@@ -375,6 +377,88 @@ TEST(RedundantRows, AnInconsistentDroppedRowStopsTheRunNamingIt) {
       // Checked at every output (IDA) or step (PECE): stopped within an output interval or two
       // (without the check: 1 m and 7.95 m).
       EXPECT_LT(r.stats.maxPositionViolation, 0.05) << file << " " << which << ": stopped early";
+    }
+  }
+}
+
+namespace {
+
+// Records the state and the largest joint reaction force at every output.
+struct ReactionRecorder final : OutputSink {
+  std::vector<State> states;
+  std::vector<double> maxReaction;
+  void output(const State& s, DynamicSystem& sys) override {
+    states.push_back(s);
+    Vec vdot, lambdaActive;
+    sys.accelerations(s.t, s.q, s.v, vdot, lambdaActive);
+    const Workspace& ws = sys.workspace();
+    Vec lambda = Vec::Zero(sys.model().numEquations());
+    for (int r = 0; r < lambda.size(); ++r)
+      if (ws.reducedRow[static_cast<std::size_t>(r)] >= 0) lambda[r] = lambdaActive[ws.reducedRow[static_cast<std::size_t>(r)]];
+    lambda = minimumNormMultipliers(sys.model(), ws, lambda);
+    double worst = 0;
+    for (const JointReaction& j : computeReactions(sys.model(), ws, lambda)) worst = std::max(worst, j.forceGlobal.norm());
+    maxReaction.push_back(worst);
+  }
+};
+
+}  // namespace
+
+// Issue 10, reproducer 4: an overconstrained loop that moves (the Bennett linkage, Gruebler
+// -2, mobility 1). The redundant rows chosen at the start stop being redundant during the
+// motion; a run must conserve energy and keep its reactions continuous, or stop loudly.
+TEST(Overconstrained, BennettLinkageSwingsConservingEnergy) {
+  for (double theta1 : {0.4, 1.2})
+  for (const char* which : {"pece", "ida"}) {
+    auto model = models::bennettLinkage(theta1);
+    DynamicSystem sys(*model, LinearAlgebra::Sparse);
+    State s = model->initialState();
+    const DofReport rep = sys.selectIndependentRows(0.0, s.q);
+    ASSERT_EQ(rep.dof, 1);
+    ASSERT_EQ(rep.gruebler, -2);
+    ReactionRecorder rec;
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-8;
+    std::unique_ptr<Integrator> integ;
+    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
+    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
+    const RunResult r = integ->run(sys, s, 10.0, 0.01, &rec, {});
+    std::printf("bennett theta1 %.1f %s: %s, %ld steps, %ld repartitions, max |Phi| %.2e\n", theta1, which,
+                r.completed ? "completed" : r.message.c_str(), r.stats.steps, r.stats.repartitions, r.stats.maxPositionViolation);
+    ASSERT_TRUE(r.completed) << which << ": " << r.message;
+    // Energy with gravity along -z (mechanicalEnergy() of the chain takes -y).
+    auto energy = [&](const State& st) {
+      double E = 0;
+      for (const auto& body : model->bodies()) {
+        if (body->isGround()) continue;
+        const Vec3 rd = st.v.segment<3>(body->velocityOffset()), w = st.v.segment<3>(body->velocityOffset() + 3);
+        E += 0.5 * body->mass() * rd.squaredNorm() + 0.5 * w.dot(body->inertia() * w) +
+             body->mass() * 9.81 * st.q[body->coordinateOffset() + 2];
+      }
+      return E;
+    };
+    const double E0 = energy(rec.states.front());
+    const int z2 = model->findBody("link2")->coordinateOffset() + 2;
+    double drift = 0, range = 0;
+    for (const State& st : rec.states) {
+      drift = std::max(drift, std::abs(energy(st) - E0));
+      range = std::max(range, std::abs(st.q[z2] - rec.states.front().q[z2]));
+    }
+    std::printf("  range of link2 z %.3f m, energy drift %.2e J, max reaction %.1f N, %ld row switches%s%s\n", range, drift,
+                *std::max_element(rec.maxReaction.begin(), rec.maxReaction.end()), r.rowSwitchCount,
+                r.rowSwitches.empty() ? "" : ", first ", r.rowSwitches.empty() ? "" : r.rowSwitches.front().c_str());
+    // From 0.4 rad the rows dropped at the start stop being redundant. Before: PECE's
+    // reactions jumped to 9114 N (now the minimum-norm reactions, continuous), IDA stopped
+    // at 5.82 s (now it chooses the rows anew there and goes on; the switch is listed).
+    if (theta1 < 1 && std::string(which) == "ida") {
+      EXPECT_GT(r.rowSwitchCount, 0) << which;
+    }
+    EXPECT_GT(range, 0.05) << which << ": it moved";
+    EXPECT_LT(drift, 1e-6 * 9.81 * 3) << which;
+    for (std::size_t k = 1; k < rec.maxReaction.size(); ++k) {
+      double before = 0;
+      for (std::size_t i = 0; i < k; ++i) before = std::max(before, rec.maxReaction[i]);
+      EXPECT_LT(rec.maxReaction[k], 10 * before + 1.0) << which << " at t = " << rec.states[k].t;
     }
   }
 }

@@ -116,11 +116,19 @@ struct RunResult {
   /// What the integrator could not guarantee although it went on (each "at t = ... s: ...");
   /// the first kMaxWarnings are kept, warningCount counts them all.
   std::vector<std::string> warnings;
+  /// Each time the redundant rows were chosen anew during the run ("at t = ... s: dropped
+  /// <equations>"); the first kMaxWarnings are kept.
+  std::vector<std::string> rowSwitches;
+  long rowSwitchCount = 0;
   long warningCount = 0;
   static constexpr std::size_t kMaxWarnings = 20;
   void warn(const std::string& w) {
     ++warningCount;
     if (warnings.size() < kMaxWarnings) warnings.push_back(w);
+  }
+  void switchedRows(const std::string& what) {
+    ++rowSwitchCount;
+    if (rowSwitches.size() < kMaxWarnings) rowSwitches.push_back(what);
   }
   double wallSeconds = 0.0;
 };

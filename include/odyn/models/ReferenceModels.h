@@ -55,6 +55,17 @@ std::unique_ptr<Model> simplePendulum(double x0 = 1.0);
 /// ((n+1)/3 + n) theta'' = -g cos(theta) ((n+1)/2 + n).
 std::unique_ptr<Model> parallelCrankChain(int n, double omega0 = -1.0);
 
+/// The Bennett linkage: the only movable closed loop of four revolutes with skew axes
+/// (Bennett 1903). Denavit-Hartenberg links of lengths a, b, a, b and twists alpha, beta,
+/// alpha, beta with a / sin(alpha) = b / sin(beta), offsets 0; the fourth link is the ground.
+/// Closure: theta3 = -theta1, theta4 = -theta2, tan(theta1/2) tan(theta2/2) =
+/// sin((beta+alpha)/2) / sin((beta-alpha)/2) (checked numerically on the transforms).
+/// Bodies "link1".."link3" (1 kg slender rods), joints "r1".."r4", gravity 9.81 along -z,
+/// at rest at theta1. Gruebler count -2, mobility 1: three redundant equations whose
+/// identity changes with the pose (an overconstrained loop that moves).
+std::unique_ptr<Model> bennettLinkage(double theta1 = 1.2, double a = 1.0, double alpha = 1.0471975511965976,
+                                      double beta = 0.5235987755982988);
+
 /// A chain of n bodies hanging from ground by spherical joints (n >= 1), under gravity.
 std::unique_ptr<Model> sphericalChain(int n);
 

@@ -66,6 +66,11 @@ class DynamicSystem {
 
   /// Chooses the independent constraint rows at (t, q) and re-prepares the linear solver.
   DofReport selectIndependentRows(double t, const Vec& q);
+  /// Chooses the rows anew at (t, q); true when the kept set changed (an overconstrained
+  /// loop whose redundant rows moved with the pose). `dropped` gets the dropped equations.
+  bool reselectRows(double t, const Vec& q, std::string* dropped = nullptr);
+  /// Reciprocal condition estimate of eq. 7's matrix at its last factorization.
+  double eq7Rcond() const;
 
   /// The applied loads Q in the workspace at time t for the kinematics evaluated last: the
   /// force elements' and, with powertrain states z, the powertrain's loads on the bodies.

@@ -50,4 +50,11 @@ struct JointReaction {
 std::vector<JointReaction> computeReactions(const Model& model, const Workspace& ws,
                                             const Vec& lambda);
 
+/// The minimum-norm multipliers of all rows with the same generalized constraint forces
+/// Phi_q^T lambda as `lambda` (0 on the rows dropped as redundant). An overconstrained
+/// mechanism's reactions are statically indeterminate; the minimum-norm ones do not depend
+/// on which rows were kept, so they stay continuous when the redundant rows are chosen
+/// anew during a run. Uses the kinematics in ws (rows of ws.activeRow kept).
+Vec minimumNormMultipliers(const Model& model, const Workspace& ws, const Vec& lambda);
+
 }  // namespace odyn

@@ -670,6 +670,27 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   if (!(outputInterval > 0) || !(tEnd >= state.t))
     return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
   OutputSchedule schedule(state.t, tEnd, outputInterval);
+  // Outputs due at tret (an event or a feature boundary) get the state reached there;
+  // false when a violation stopped the run.
+  auto outputsDueAt = [&](double tret) {
+    while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
+      track(state);
+      if (sink) sink->output(state, sys);
+      if (!violated.empty()) return false;
+      schedule.advance();
+    }
+    return true;
+  };
+  // Rebuilds IDA at the current state: "" or why it failed.
+  auto restart = [&]() -> std::string {
+    try {
+      collect();
+      setup();
+    } catch (const Error& e) {
+      return atTime(state.t) + e.what();
+    }
+    return "";
+  };
   while (!schedule.done()) {
     const double tout = schedule.next();
     double tret = state.t;
@@ -698,12 +719,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
         lastSwitchTime = tret;
         result.switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
         state = last;
-        try {
-          collect();
-          setup();
-        } catch (const Error& e) {
-          return finish(atTime(state.t) + e.what());
-        }
+        if (const std::string failed = restart(); !failed.empty()) return finish(failed);
         continue;
       }
     }
@@ -732,29 +748,14 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     if (flag == IDA_TSTOP_RETURN && tret < tEnd) {
       // An input's feature begins or ends: outputs due now, then a fresh start there.
-      while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
-        track(state);
-        if (sink) sink->output(state, sys);
-        if (!violated.empty()) return finish(violated);
-        schedule.advance();
-      }
-      try {
-        collect();
-        setup();
-      } catch (const Error& e) {
-        return finish(atTime(state.t) + e.what());
-      }
+      if (!outputsDueAt(tret)) return finish(violated);
+      if (const std::string failed = restart(); !failed.empty()) return finish(failed);
       continue;
     }
     if (flag == IDA_ROOT_RETURN) {
       // Outputs due at the event instant get the state before the handler (as PECE does);
       // IDA could not be asked for them after re-initialising there.
-      while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
-        track(state);
-        if (sink) sink->output(state, sys);
-        if (!violated.empty()) return finish(violated);
-        schedule.advance();
-      }
+      if (!outputsDueAt(tret)) return finish(violated);
       std::vector<int> which(allEvents.size(), 0);
       IDAGetRootInfo(s.mem, which.data());
       for (std::size_t e = 0; e < allEvents.size(); ++e) {
@@ -764,13 +765,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
         allEvents[e]->handle(state);
       }
       sys.setModes(state.modes);
-      try {
-        // The handler may change modes, velocities or the active rows: re-initialise.
-        collect();
-        setup();
-      } catch (const Error& e) {
-        return finish(atTime(state.t) + e.what());
-      }
+      // The handler may change modes, velocities or the active rows: re-initialise.
+      if (const std::string failed = restart(); !failed.empty()) return finish(failed);
       continue;
     }
     track(state);

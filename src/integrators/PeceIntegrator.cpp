@@ -300,6 +300,16 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
   for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
   long rejectedBefore = 0, overridesSeen = 0;
   double lastSwitchTime = -INFINITY;
+  // A restart at the current state (new rows, an input's feature): "" or why it failed.
+  auto restart = [&]() -> std::string {
+    try {
+      start();
+    } catch (const AnalysisError& e) {
+      return e.what();
+    }
+    for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+    return "";
+  };
 
   while (state.t < tEnd) {
     if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
@@ -324,12 +334,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
       if (state.t > lastSwitchTime && sys.reselectRows(state.t, state.q, &dropped)) {
         lastSwitchTime = state.t;
         result.switchedRows(atTime(state.t) + "redundant rows chosen anew after a failed step, dropped: " + dropped);
-        try {
-          start();
-        } catch (const AnalysisError& e) {
-          return finish(e.what());
-        }
-        for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+        if (const std::string failed = restart(); !failed.empty()) return finish(failed);
         continue;
       }
       st.rejectedSteps = rejectedBefore + stepper.rejections();
@@ -430,12 +435,7 @@ RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
     if (tn == tStop && tStop < tEnd) {
       // An input's feature begins or ends: restart there (low order, a fresh step) so the
       // history of the smooth part before it does not carry over.
-      try {
-        start();
-      } catch (const AnalysisError& e) {
-        return finish(e.what());
-      }
-      for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+      if (const std::string failed = restart(); !failed.empty()) return finish(failed);
       continue;
     }
     for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);

@@ -28,6 +28,29 @@ struct Recorder final : OutputSink {
   void output(const State& s, DynamicSystem&) override { states.push_back(s); }
 };
 
+// "pece" or "ida" (sparse) at rtol = atol = tol.
+std::unique_ptr<Integrator> integratorNamed(const std::string& which, double tol) {
+  IntegratorOptions o;
+  o.rtol = o.atol = tol;
+  if (which == "pece") return std::make_unique<PeceIntegrator>(o);
+  return std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
+}
+
+// A model file of the repository run with one integrator, every output recorded.
+struct FileRun {
+  LoadedModel lm;
+  RunResult result;
+  Recorder rec;
+};
+std::unique_ptr<FileRun> runFile(const std::string& relativePath, const std::string& which, double tEnd, double dt) {
+  auto run = std::make_unique<FileRun>();
+  run->lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/" + relativePath);
+  DynamicSystem sys(*run->lm.model, LinearAlgebra::Sparse);
+  State s = run->lm.model->initialState();
+  run->result = integratorNamed(which, 1e-8)->run(sys, s, tEnd, dt, &run->rec, {});
+  return run;
+}
+
 // The chain's minimal-coordinate ODE (ReferenceModels.h), integrated by classical RK4 at a
 // step of 1e-4 s: independent of everything in odyn. Returns theta at the requested times.
 struct CrankReference {
@@ -263,17 +286,11 @@ TEST(ShortInputs, QuarterCarBumpIsSeenByBothIntegrators) {
   const double reference = quarterCarBodyDisplacement(1.1);
   ASSERT_GT(std::abs(reference), 1e-3);  // the bump moves the body by millimetres
   for (const char* which : {"pece", "ida"}) {
-    LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/models/quarter_car_bump.yaml");
+    const auto run = runFile("models/quarter_car_bump.yaml", which, 3.0, 0.1);
+    const LoadedModel& lm = run->lm;
+    const RunResult& r = run->result;
+    const Recorder& rec = run->rec;
     ASSERT_EQ(lm.model->inputFeatures().size(), 1u);
-    DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
-    State s = lm.model->initialState();
-    Recorder rec;
-    IntegratorOptions o;
-    o.rtol = o.atol = 1e-8;
-    std::unique_ptr<Integrator> integ;
-    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
-    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
-    const RunResult r = integ->run(sys, s, 3.0, 0.1, &rec, {});
     ASSERT_TRUE(r.completed) << which << ": " << r.message;
     const Body& body = *lm.model->findBody("body");
     const State* at = nullptr;
@@ -290,18 +307,12 @@ TEST(ShortInputs, QuarterCarBumpIsSeenByBothIntegrators) {
 // watchdog's first window with a message that says why, keeping the rows written.
 TEST(Watchdog, StopsAStallingModelWithinItsWindow) {
   for (const char* which : {"pece", "ida"}) {
-    LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/stalling_stiff_oscillator.yaml");
-    DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
-    State s = lm.model->initialState();
-    Recorder rec;
-    IntegratorOptions o;
-    o.rtol = o.atol = 1e-8;
-    std::unique_ptr<Integrator> integ;
-    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
-    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
-    const RunResult r = integ->run(sys, s, 10.0, 1e-6, &rec, {});
+    const auto run = runFile("tests/data/stalling_stiff_oscillator.yaml", which, 10.0, 1e-6);
+    const RunResult& r = run->result;
+    const Recorder& rec = run->rec;
+    const double maxSteps = IntegratorOptions{}.maxSteps;
     if (r.completed) {  // an implicit integrator may legitimately get through: then it must be right
-      EXPECT_LT(r.stats.steps, o.maxSteps) << which;
+      EXPECT_LT(r.stats.steps, maxSteps) << which;
       continue;
     }
     EXPECT_NE(r.message.find("no progress"), std::string::npos) << which << ": " << r.message;
@@ -361,16 +372,8 @@ TEST(ParallelCrankChain, IdaRightOrLoudlyWrong) {
 TEST(RedundantRows, AnInconsistentDroppedRowStopsTheRunNamingIt) {
   for (const char* file : {"locked_by_redundant_rows.yaml", "driver_along_revolute_axis.yaml"}) {
     for (const char* which : {"pece", "ida"}) {
-      LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/" + file);
-      DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
-      State s = lm.model->initialState();
-      Recorder rec;
-      IntegratorOptions o;
-      o.rtol = o.atol = 1e-8;
-      std::unique_ptr<Integrator> integ;
-      if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
-      else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
-      const RunResult r = integ->run(sys, s, 1.0, 0.01, &rec, {});
+      const auto run = runFile(std::string("tests/data/") + file, which, 1.0, 0.01);
+      const RunResult& r = run->result;
       EXPECT_FALSE(r.completed) << file << " " << which;
       EXPECT_NE(r.message.find("the constraints are violated"), std::string::npos) << file << " " << which << ": " << r.message;
       EXPECT_NE(r.message.find("dropped as redundant"), std::string::npos) << file << " " << which << ": " << r.message;
@@ -417,12 +420,7 @@ TEST(Overconstrained, BennettLinkageSwingsConservingEnergy) {
     ASSERT_EQ(rep.dof, 1);
     ASSERT_EQ(rep.gruebler, -2);
     ReactionRecorder rec;
-    IntegratorOptions o;
-    o.rtol = o.atol = 1e-8;
-    std::unique_ptr<Integrator> integ;
-    if (std::string(which) == "pece") integ = std::make_unique<PeceIntegrator>(o);
-    else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
-    const RunResult r = integ->run(sys, s, 10.0, 0.01, &rec, {});
+    const RunResult r = integratorNamed(which, 1e-8)->run(sys, s, 10.0, 0.01, &rec, {});
     std::printf("bennett theta1 %.1f %s: %s, %ld steps, %ld repartitions, max |Phi| %.2e\n", theta1, which,
                 r.completed ? "completed" : r.message.c_str(), r.stats.steps, r.stats.repartitions, r.stats.maxPositionViolation);
     ASSERT_TRUE(r.completed) << which << ": " << r.message;

@@ -116,7 +116,7 @@ void usage(std::ostream& os) {
         "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
         "                              DIR/MODEL_summary.json\n"
         "      --integrator pece|ida|ida-dense   (pece)\n"
-        "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R  --atol A (the model file's, else 1e-10)\n"
+        "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R  --atol A (the file's, else 1e-9 pece, 1e-10 ida)\n"
         "      --max-step H  --initial-step H0 (s)  --max-wall-time S (stop after S s of wall time)\n"
         "      --quiet        no progress display\n"
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
@@ -216,7 +216,9 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
   ResultWriter writer("/dev/null", m);
   for (const auto& c : writer.channels()) std::cout << "  " << c.name << " [" << c.unit << "]\n";
   std::cout << "simulation: " << lm.simulation.integrator << ", t_end " << lm.simulation.tEnd << " s, output every "
-            << lm.simulation.outputInterval << " s, rtol " << lm.simulation.rtol << ", atol " << lm.simulation.atol << "\n";
+            << lm.simulation.outputInterval << " s, rtol "
+            << (lm.simulation.rtol > 0 ? lm.simulation.rtol : defaultTolerance(lm.simulation.integrator)) << ", atol "
+            << (lm.simulation.atol > 0 ? lm.simulation.atol : defaultTolerance(lm.simulation.integrator)) << "\n";
   return kExitOk;
 }
 
@@ -330,6 +332,9 @@ int main(int argc, char** argv) {
           return kExitUsage;
         }
       }
+      // Tolerances the file and the command line leave open: the integrator's default.
+      if (opt.rtol == 0) opt.rtol = defaultTolerance(integrator);
+      if (opt.atol == 0) opt.atol = defaultTolerance(integrator);
       if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) ||
           !(opt.initialStep >= 0) || !(opt.maxWallSeconds >= 0)) {
         std::cerr << "odyn: --dt, --rtol, --atol and --max-step must be > 0, --t-end, --initial-step and "

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   std::printf("A01 pendulum, %.0f s, output every 1 s; error = max |bob - reference| (m)\n", tEnd);
   std::printf("%-10s %8s %12s %12s %10s %s\n", "integrator", "rtol", "max error", "final error", "steps", "wall s");
   for (const char* which : {"pece", "ida"}) {
-    for (double rtol : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    for (double rtol : {1e-6, 1e-8, 1e-9, 1e-10, 1e-12}) {
       auto model = models::simplePendulum(1.0);
       DynamicSystem sys(*model, LinearAlgebra::Sparse);
       State s = model->initialState();

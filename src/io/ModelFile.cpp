@@ -1008,7 +1008,7 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
       if (!(ss.initialStep >= 0)) r.fail(s["initial_step"], "simulation: initial_step must be >= 0");
       ss.maxWallTime = r.number(s, "max_wall_time", "simulation", ss.maxWallTime);
       if (!(ss.maxWallTime >= 0)) r.fail(s["max_wall_time"], "simulation: max_wall_time must be >= 0 (0: no limit)");
-      if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || !(ss.rtol > 0) || !(ss.atol > 0))
+      if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || (s["rtol"] && !(ss.rtol > 0)) || (s["atol"] && !(ss.atol > 0)))
         r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
     }
   } catch (const ModelError& e) {

@@ -140,9 +140,9 @@ TEST(ParallelCrankChain, ReferenceAndModelAgreeAtStart) {
 // Issue 10, reproducer 1: PECE ran through a turning point of the independent coordinate and
 // finished "completed" with an 8.6 J energy jump (rtol 1e-8) because the re-partition gate
 // compared |det G_u| with a tiny baseline taken near a singular pose.
-// At the model files' and the command line's default tolerance (rtol = atol = 1e-8).
+// At PECE's default tolerance (defaultTolerance("pece"), 1e-9) and at the shipped car's 1e-8.
 TEST(ParallelCrankChain, PeceThroughSingularPositionsN2) {
-  for (double rtol : {1e-8}) {
+  for (double rtol : {1e-8, defaultTolerance("pece")}) {
     IntegratorOptions o;
     o.rtol = rtol;
     o.atol = rtol;
@@ -185,7 +185,7 @@ TEST(ParallelCrankChain, PeceErrorFallsWithToleranceAndNeverSilentlyOff) {
 
 TEST(ParallelCrankChain, PeceThroughSingularPositionsN10) {
   IntegratorOptions o;
-  o.rtol = o.atol = 1e-8;
+  o.rtol = o.atol = defaultTolerance("pece");
   PeceIntegrator pece(o);
   const ChainRun run = runChain(10, pece, 20.0, 0.01);
   ASSERT_TRUE(run.result.completed) << run.result.message;

@@ -15,10 +15,8 @@ struct SimulationSettings {
   std::string integrator = "pece";  ///< pece, ida, ida-dense
   double tEnd = 1.0;                ///< s
   double outputInterval = 0.01;     ///< s
-  /// Default 1e-10: the tolerance at which a long conservative run stays within 1e-2 with
-  /// both integrators (the A01 pendulum over 2000 s: PECE 6.8e-5 m, IDA 2.6e-3 m of a 1 m
-  /// link; at 1e-8 PECE was 3.6e-2 m and IDA 0.17 m off; docs/integrators.md).
-  double rtol = 1e-10, atol = 1e-10;
+  /// 0 when the file does not say: each integrator's default then (defaultTolerance()).
+  double rtol = 0, atol = 0;
   /// Static equilibrium before the dynamic run (a vehicle settles on its tires, it does
   /// not drop); directions without restoring force are left as they are.
   bool settle = false;
@@ -28,6 +26,12 @@ struct SimulationSettings {
   double initialStep = 0.0;    ///< s, 0: the integrator chooses
   double maxWallTime = 0.0;    ///< s of wall-clock time before the run is stopped (0: no limit)
 };
+
+/// The default rtol = atol of an integrator ("pece", "ida", "ida-dense"): the tolerance at
+/// which a long conservative run stays within 1e-2 (the A01 pendulum over 2000 s: PECE at
+/// 1e-9 is 1.1e-3 m off on a 1 m link, IDA at 1e-10 2.6e-3 m; at the former common default
+/// 1e-8 they were 3.6e-2 and 0.17 m off; docs/integrators.md).
+inline double defaultTolerance(const std::string& integrator) { return integrator == "pece" ? 1e-9 : 1e-10; }
 
 struct LoadedModel {
   std::string name;

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs every build, test and plot dependency of odyn from Debian 12 packages.
+# Installs every build, test and plot dependency of odyn from Debian 12 packages (clang and
+# its runtime for the libFuzzer targets, libomp because SUNDIALS' CMake package asks for OpenMP).
 # Idempotent: when everything is present it only checks and returns.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsundials-dev libsuitesparse-dev liburdfdom-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev python3-matplotlib
+  clang libclang-rt-14-dev libomp-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds odyn (release and ASan+UBSan) and runs the whole test
-# suite through CTest in both. Exits non-zero on any failure.
+# suite through CTest in both, then the libFuzzer targets for a bounded, seeded run. Exits
+# non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -11,3 +12,5 @@ for preset in release asan; do
   echo "=== $preset: ctest"
   ctest --preset "$preset" -j2
 done
+echo "=== fuzz: libFuzzer targets, fixed seed and run count (docs/reliability.md)"
+bash tools/run-fuzz.sh 20000

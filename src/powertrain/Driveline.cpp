@@ -58,6 +58,7 @@ void GearTie::resolveReferences(const Model& model) {
 }
 void GearTie::initialize() {
   if (!(ratio_ > 0) || !std::isfinite(ratio_)) fail("ratio must be positive, got " + std::to_string(ratio_));
+  if (in_ == out_) fail("input and output are the same shaft ('" + inName_ + "')");
   checkEfficiency();
 }
 void GearTie::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {

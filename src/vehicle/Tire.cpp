@@ -22,6 +22,12 @@ void Tire::initialize() {
   if (p_.verticalDamping < 0) fail("vertical damping must be >= 0");
   if (!(p_.lowSpeed > 0)) fail("low-speed threshold must be positive");
   if (!(p_.mf.FNOMIN > 0)) fail("FNOMIN must be positive");
+  // A negative friction or rolling resistance would feed energy in (issue 18: accepted).
+  if (!(p_.rollingResistance >= 0)) fail("rolling resistance must be >= 0, got " + std::to_string(p_.rollingResistance));
+  if (!(p_.mf.LMUX >= 0) || !(p_.mf.LMUY >= 0))
+    fail("friction scaling LMUX, LMUY (and road_mu) must be >= 0, got " + std::to_string(p_.mf.LMUX) + ", " +
+         std::to_string(p_.mf.LMUY));
+  if (!std::isfinite(p_.roadHeight)) fail("road height must be finite");
 }
 
 Tire::Contact Tire::contact(const KinematicsView& kin) const {

@@ -563,7 +563,30 @@ std::vector<ModelParameter> listParameters(const std::string& path) {
   return out;
 }
 
+namespace {
+LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides);
+}  // namespace
+
+// The one translation layer between the libraries the reader uses and the user: whatever
+// escapes the reader (yaml-cpp's "bad conversion" or "invalid node", an allocation that
+// fails) becomes an InputError naming the file, so no raw library text reaches a user.
 LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  try {
+    return readModelFile(path, overrides);
+  } catch (const Error&) {
+    throw;  // odyn's own, already placed
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1,
+                     "malformed model file: " + e.msg);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, 0, 0, "the model is too large to build in memory");
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, 0, std::string("the model file could not be read: ") + e.what());
+  }
+}
+
+namespace {
+LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
   YAML::Node root = loadYaml(path);
   Reader r(path);
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
@@ -1028,5 +1051,6 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
   }
   return out;
 }
+}  // namespace
 
 }  // namespace odyn

@@ -232,3 +232,11 @@ foreach(sig TERM KILL)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_test.sh $<TARGET_FILE:odyn_cli>
                    ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/killed_${sig} ${sig})
 endforeach()
+# The model's name is an absolute path with non-ASCII characters.
+add_test(NAME cli_output_absolute_name_stays_inside
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:odyn_cli>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/cli/absolute_name.yaml;-o;out;--quiet"
+                 -DEXPECT_RC=0 "-DEXPECT_RE=completed: completed"
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/expect/absolute
+                 -DCHECK_FILE=${CMAKE_CURRENT_BINARY_DIR}/expect/absolute/out/_tmp_odyn_absolute_escape____.csv
+                 "-DCHECK_ABSENT=/tmp/odyn_absolute_escape*"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)

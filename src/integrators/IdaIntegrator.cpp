@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "odyn/core/Error.h"
+#include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -27,6 +28,13 @@ namespace {
 
 // Steps per IDASolve call before control returns to the watchdog.
 constexpr long kStepChunk = 500;
+
+// After a pass through a singular configuration IDA resumes once a fresh choice of rows has
+// no row less independent of the others than this (diagnoseSingularity reports below 1e-2).
+constexpr double kResumeIndependence = 3e-2;
+// Passes that IDA may need in a row (it failed again right where the last one ended) before
+// the run stops: beyond that the model is not passing one pose but stuck at it.
+constexpr int kMaxBridgesInARow = 20;
 
 // RAII owners of the SUNDIALS objects; every return code is checked by name.
 struct Sundials {
@@ -518,21 +526,23 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   std::string idaMessage;
   long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
 
+  IntegratorStats bridged;  // the steps of the passes through singular configurations (PECE)
   auto collect = [&]() {
     if (!s.mem) return;
     long v = 0, w = 0;
     IDAGetNumSteps(s.mem, &v);
-    st.steps = accSteps + v;
+    st.steps = accSteps + v + bridged.steps;
     IDAGetNumResEvals(s.mem, &v);
     IDAGetNumLinResEvals(s.mem, &w);
-    st.functionEvaluations = accRes + v + w;
+    st.functionEvaluations = accRes + v + w + bridged.functionEvaluations;
     IDAGetNumJacEvals(s.mem, &v);
-    st.jacobianEvaluations = accJac + v;
+    st.jacobianEvaluations = accJac + v + bridged.jacobianEvaluations;
     IDAGetNumLinSolvSetups(s.mem, &v);
-    st.factorizations = accSetups + v;
+    st.factorizations = accSetups + v + bridged.factorizations;
     IDAGetNumErrTestFails(s.mem, &v);
     IDAGetNumNonlinSolvConvFails(s.mem, &w);
-    st.rejectedSteps = accFails + v + w;
+    st.rejectedSteps = accFails + v + w + bridged.rejectedSteps;
+    st.repartitions = bridged.repartitions;
   };
   const long singularBefore = sys.singularSolves();
   auto finish = [&](const std::string& message) {
@@ -581,7 +591,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   };
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
-  double restartStep = 0.0, tStop = tEnd, lastSwitchTime = -INFINITY;
+  double restartStep = 0.0, tStop = tEnd, lastSwitchTime = -INFINITY, stepAfterBridge = 0.0;
   const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
   ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
   auto setup = [&]() {
@@ -590,9 +600,14 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       // iteration matrix is ill conditioned (cj ~ 1/h).
       sunrealtype h = 0;
       if (IDAGetLastStep(s.mem, &h) == IDA_SUCCESS && h > 0) restartStep = 0.1 * h;
+      // After a pass through a singular configuration IDA's last step is the tiny one it
+      // failed with: start from the steps the pass took instead.
+      if (stepAfterBridge > 0) restartStep = stepAfterBridge;
+      stepAfterBridge = 0;
       collect();
-      accSteps = st.steps; accRes = st.functionEvaluations; accJac = st.jacobianEvaluations;
-      accSetups = st.factorizations; accFails = st.rejectedSteps;
+      accSteps = st.steps - bridged.steps; accRes = st.functionEvaluations - bridged.functionEvaluations;
+      accJac = st.jacobianEvaluations - bridged.jacobianEvaluations;
+      accSetups = st.factorizations - bridged.factorizations; accFails = st.rejectedSteps - bridged.rejectedSteps;
       IDAFree(&s.mem);
       SUNLinSolFree(s.LS);
       SUNMatDestroy(s.A);
@@ -672,10 +687,12 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   OutputSchedule schedule(state.t, tEnd, outputInterval);
   // Outputs due at tret (an event or a feature boundary) get the state reached there;
   // false when a violation stopped the run.
+  State lastWritten = state;  // where a pass through a singular configuration starts
   auto outputsDueAt = [&](double tret) {
     while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
       track(state);
       if (sink) sink->output(state, sys);
+      lastWritten = state;
       if (!violated.empty()) return false;
       schedule.advance();
     }
@@ -691,6 +708,50 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     return "";
   };
+  // A dead-centre position, where the full constraint Jacobian loses rank for an instant,
+  // defeats IDA's Newton iteration (the multipliers are not determined there) but not
+  // coordinate partitioning, whose independent coordinates stay defined and whose eq. 7 then
+  // takes the minimum-norm multipliers. So PECE, at the same tolerances, carries the state
+  // from the last point IDA reached to the next output times until the rows are well
+  // conditioned again; IDA restarts there. "" or why the pass failed.
+  double lastBridgeEnd = -INFINITY;
+  int bridgesInARow = 0;
+  auto bridge = [&](const std::string& why) -> std::string {
+    // From the last state written, well before the singular pose: PECE tells the branches
+    // apart by its history, which a start at the pose itself would lack.
+    state = lastWritten;
+    const double from = state.t;
+    const long stepsBefore = bridged.steps;
+    PeceIntegrator pece(opt_);
+    while (!schedule.done()) {
+      const double to = schedule.next();
+      RunResult r = pece.run(sys, state, to, std::max(to - state.t, 1e-300), nullptr, events);
+      sys.setModes(state.modes);
+      for (const auto& e : r.events) result.events.push_back(e);
+      for (const auto& w : r.warnings) result.warn(w);
+      for (const auto& w : r.rowSwitches) result.switchedRows(w);
+      bridged.steps += r.stats.steps;
+      bridged.functionEvaluations += r.stats.functionEvaluations;
+      bridged.jacobianEvaluations += r.stats.jacobianEvaluations;
+      bridged.factorizations += r.stats.factorizations;
+      bridged.rejectedSteps += r.stats.rejectedSteps;
+      bridged.repartitions += r.stats.repartitions;
+      st.events += r.stats.events;
+      st.maxPositionViolation = std::max(st.maxPositionViolation, r.stats.maxPositionViolation);
+      st.maxVelocityViolation = std::max(st.maxVelocityViolation, r.stats.maxVelocityViolation);
+      if (!r.completed) return "passing a singular configuration from t = " + std::to_string(from) + " s: " + r.message;
+      if (!outputsDueAt(state.t)) return violated;
+      if (schedule.done() || sys.freshChoiceIndependence(state.t, state.q) > kResumeIndependence) break;
+    }
+    std::ostringstream os;
+    os.precision(10);
+    os << "at t = " << from << " s: singular configuration (" << why << "), passed by coordinate partitioning (PECE) to t = "
+       << state.t << " s";
+    result.switchedRows(os.str());
+    lastBridgeEnd = state.t;
+    if (bridged.steps > stepsBefore) stepAfterBridge = 0.1 * (state.t - from) / static_cast<double>(bridged.steps - stepsBefore);
+    return schedule.done() ? "" : restart();
+  };
   while (!schedule.done()) {
     const double tout = schedule.next();
     double tret = state.t;
@@ -703,6 +764,10 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       const long steps = accSteps + nst;
       if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty()) {
         const std::string sing = sys.diagnoseSingularity(state.t, state.q);
+        if (!sing.empty() && tret > lastBridgeEnd) {
+          if (const std::string failed = bridge("IDA made no progress"); !failed.empty()) return finish(failed);
+          continue;
+        }
         return finish(atTime(tret) + stalled + (sing.empty() ? "" : "; " + sing));
       }
       if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
@@ -720,6 +785,15 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
         result.switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
         state = last;
         if (const std::string failed = restart(); !failed.empty()) return finish(failed);
+        continue;
+      }
+      // IDA fails near the pose (or could not start again right after a pass): pass it.
+      long stepsSinceStart = 0;
+      IDAGetNumSteps(s.mem, &stepsSinceStart);
+      const bool atResume = lastBridgeEnd == lastWritten.t && stepsSinceStart == 0;
+      if ((atResume || !sys.diagnoseSingularity(last.t, last.q).empty()) && bridgesInARow < kMaxBridgesInARow) {
+        bridgesInARow = atResume ? bridgesInARow + 1 : 0;
+        if (const std::string failed = bridge(flagName(flag)); !failed.empty()) return finish(failed);
         continue;
       }
     }
@@ -771,6 +845,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     track(state);
     if (sink) sink->output(state, sys);
+    lastWritten = state;
     if (!violated.empty()) return finish(violated);
     schedule.advance();
   }

@@ -214,11 +214,7 @@ bool DynamicSystem::reselectRows(double t, const Vec& q, std::string* dropped) {
   if (ws_.activeRow == before) return false;
   const double rcAfter = conditioning();
   if (!(rcAfter > 10 * rcBefore)) {
-    ws_.setActiveRows(before);
-    solver_->analyzePattern(model_, ws_);
-    rhs_.resize(nv() + nc());
-    Jv_.resize(nc());
-    eventCache_.valid = false;
+    useRows(before);
     return false;
   }
   if (dropped) {
@@ -226,6 +222,22 @@ bool DynamicSystem::reselectRows(double t, const Vec& q, std::string* dropped) {
     for (const auto& e : r.redundant) *dropped += (dropped->empty() ? "" : ", ") + e.equation + " of " + e.element;
   }
   return true;
+}
+
+void DynamicSystem::useRows(const std::vector<char>& mask) {
+  ws_.setActiveRows(mask);
+  if (nv() > 0) solver_->analyzePattern(model_, ws_);
+  rhs_.resize(nv() + nc());
+  Jv_.resize(nc());
+  eventCache_.valid = false;
+}
+
+double DynamicSystem::freshChoiceIndependence(double t, const Vec& q) {
+  const std::vector<char> before = ws_.activeRow;
+  selectIndependentRows(t, q);
+  const double independence = weakestActiveEquation(model_, ws_).independence;
+  useRows(before);
+  return independence;
 }
 
 double DynamicSystem::eq7Rcond() const { return solver_->rcond(); }

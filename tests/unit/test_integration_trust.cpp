@@ -349,20 +349,29 @@ TEST(Watchdog, ProjectsTheStepsToTheEnd) {
 // IDA does not pass the chain's singular positions yet (its Newton iteration matrix is itself
 // singular there); it must stop loudly with the equation named, never complete off the
 // reference.
-TEST(ParallelCrankChain, IdaRightOrLoudlyWrong) {
+// IDA's Newton iteration cannot converge at a dead-centre position (the multipliers are not
+// determined there); the pass is handed to coordinate partitioning and IDA resumes after it.
+// Both linear algebras, output intervals of 0.01 and 1 s (the pass starts at the last output
+// written; 0.001 s and 0.1 s measured too: docs/integrators.md): every singular position passed, right, and each pass in the summary.
+TEST(ParallelCrankChain, IdaThroughSingularPositionsN2) {
   for (LinearAlgebra la : {LinearAlgebra::Sparse, LinearAlgebra::Dense}) {
-    IntegratorOptions o;
-    o.rtol = o.atol = 1e-8;
-    IdaIntegrator ida(o, la);
-    const ChainRun run = runChain(2, ida, 20.0, 0.01);
-    std::printf("ida %s: %s, tip error %.3e m up to t = %.4f s\n", la == LinearAlgebra::Sparse ? "sparse" : "dense",
-                run.result.completed ? "completed" : run.result.message.c_str(), run.maxTipError, run.result.t);
-    if (run.result.completed) {
-      EXPECT_LT(run.maxTipError, 1e-3);
-      EXPECT_LT(run.maxEnergyDrift, 1e-4);
-    } else {
-      EXPECT_NE(run.result.message.find("singular configuration"), std::string::npos) << run.result.message;
-      EXPECT_LT(run.maxTipError, 1e-3) << "wrong before it stopped";
+    for (double dt : {0.01, 1.0}) {
+      if (la == LinearAlgebra::Dense && dt > 0.01) continue;  // the same passes, slower
+      IntegratorOptions o;
+      o.rtol = o.atol = 1e-8;
+      IdaIntegrator ida(o, la);
+      const ChainRun run = runChain(2, ida, 20.0, dt);
+      const char* name = la == LinearAlgebra::Sparse ? "sparse" : "dense";
+      std::printf("ida %s, dt %g: %s, tip error %.3e m, energy drift %.2e, %ld passes\n", name, dt,
+                  run.result.message.c_str(), run.maxTipError, run.maxEnergyDrift, run.result.rowSwitchCount);
+      ASSERT_TRUE(run.result.completed) << name << " dt " << dt << ": " << run.result.message;
+      EXPECT_LT(run.maxTipError, 1e-3) << name << " dt " << dt;
+      EXPECT_LT(run.maxEnergyDrift, 1e-4) << name << " dt " << dt;
+      // Twelve horizontal crossings in 20 s; IDA passes some of them by itself.
+      int passes = 0;
+      for (const auto& w : run.result.rowSwitches)
+        if (w.find("singular configuration") != std::string::npos && w.find("passed by coordinate partitioning") != std::string::npos) ++passes;
+      EXPECT_GE(passes, 3) << name << " dt " << dt;
     }
   }
 }

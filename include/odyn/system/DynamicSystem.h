@@ -69,6 +69,12 @@ class DynamicSystem {
   /// Chooses the rows anew at (t, q); true when the kept set changed (an overconstrained
   /// loop whose redundant rows moved with the pose). `dropped` gets the dropped equations.
   bool reselectRows(double t, const Vec& q, std::string* dropped = nullptr);
+  /// The independence of the weakest row of a fresh choice of rows at (t, q) (1: none is
+  /// weak); the active rows are left as they were.
+  double freshChoiceIndependence(double t, const Vec& q);
+  /// The active rows (a mask over every row), and a mask to make active.
+  const std::vector<char>& activeRows() const { return ws_.activeRow; }
+  void useRows(const std::vector<char>& mask);
   /// Reciprocal condition estimate of eq. 7's matrix at its last factorization.
   double eq7Rcond() const;
 

@@ -18,6 +18,7 @@ add_library(odyn
   system/KinematicAnalysis.cpp
   system/StaticEquilibrium.cpp
   system/DynamicSystem.cpp
+  system/DaeSystem.cpp
   system/SingularAccelerations.cpp
   system/PowertrainAssembly.cpp
   integrators/Integrator.cpp

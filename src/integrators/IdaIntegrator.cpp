@@ -13,13 +13,11 @@
 #include <exception>
 #include <cmath>
 #include <cstdlib>
-#include <set>
 #include <sstream>
-#include <stdexcept>
 
 #include "odyn/core/Error.h"
 #include "odyn/integrators/PeceIntegrator.h"
-#include "odyn/system/Evaluation.h"
+#include "odyn/system/DaeSystem.h"
 #include "odyn/system/KinematicAnalysis.h"
 
 namespace odyn {
@@ -76,407 +74,53 @@ T* checkPtr(T* p, const char* fn) {
   return p;
 }
 
-// The DAE and everything its callbacks need.
-class Dae {
- public:
-  Dae(DynamicSystem& sys, DaeFormulation form, const std::vector<EventFunction*>& events)
-      : sys_(sys), form_(form), events_(events) {}
-
-  // Sizes and offsets; the powertrain rows active in the current modes.
-  void layout() {
-    nq_ = sys_.nq();
-    nv_ = sys_.nv();
-    nc_ = sys_.nc();
-    nz_ = sys_.nz();
-    oz_ = nq_ + nv_ + nc_ + (form_ == DaeFormulation::StabilizedIndex2 ? nc_ : 0);
-    ptRows_.clear();
-    if (nz_ > 0) {
-      const Vec z0 = Vec::Zero(nz_);
-      sys_.powertrain().linearize(0.0, z0, sys_.modes(), nullptr, lin_);
-      for (int r = 0; r < static_cast<int>(lin_.active.size()); ++r)
-        if (lin_.active[static_cast<std::size_t>(r)]) ptRows_.push_back(r);
-    }
-    n_ = oz_ + nz_ + static_cast<int>(ptRows_.size());
-    qdot_.resize(nq_);
-    tmp_.resize(nq_);
-    Jv_.resize(nc_);
-  }
-  int size() const { return n_; }
-  int nq() const { return nq_; }
-  int nv() const { return nv_; }
-  int nc() const { return nc_; }
-  int nz() const { return nz_; }
-  int zOffset() const { return oz_; }
-  const std::vector<int>& ptRows() const { return ptRows_; }
-  bool ggl() const { return form_ == DaeFormulation::StabilizedIndex2; }
-
-  // F(t, y, yp).
-  void residual(double t, const double* y, const double* yp, double* F) {
-    if (nq_ > 0) {
-      // Body kinematics first: coupling rows of the powertrain read them.
-      qv_ = Eigen::Map<const Vec>(y, nq_);
-      vv_ = Eigen::Map<const Vec>(y + nq_, nv_);
-      updateKinematics(sys_.model(), qv_, vv_, sys_.workspace());
-    }
-    if (nz_ > 0) powertrainResidual(t, y, yp, F);
-    if (nq_ == 0) return;
-    const Eigen::Map<const Vec> q(y, nq_), v(y + nq_, nv_), lam(y + nq_ + nv_, nc_);
-    const Eigen::Map<const Vec> qp(yp, nq_), vp(yp + nq_, nv_);
-    Eigen::Map<Vec> Fq(F, nq_), Fv(F + nq_, nv_), Fc(F + nq_ + nv_, nc_);
-    Workspace& ws = sys_.workspace();
-    const Model& m = sys_.model();
-    qv_ = q;
-    vv_ = v;
-    updateKinematics(m, qv_, vv_, ws);
-    evaluateConstraints(m, t, ws);
-    sys_.evaluateAppliedLoads(t, nz_ > 0 ? &zv_ : nullptr);
-    sys_.qdotFromV(qv_, vv_, qdot_);
-    Fq = qp - qdot_;
-    // M vdot + Phi_q^T lambda - Q.
-    for (const auto& b : m.bodies()) {
-      if (b->isGround()) continue;
-      const int o = b->velocityOffset();
-      Fv.segment<3>(o) = b->mass() * vp.segment<3>(o);
-      Fv.segment<3>(o + 3) = b->inertia() * vp.segment<3>(o + 3);
-    }
-    Fv -= ws.Q;
-    tmpv_ = Fv;
-    addJacobianTransposeTimes(m, ws, Vec(lam), tmpv_);
-    if (nz_ > 0 && sys_.coupled()) {
-      // Coupling rows' reactions R_q^T lambda_pt on the bodies (eq. 9).
-      for (std::size_t a = 0; a < ptRows_.size(); ++a)
-        if (lin_.coupled[static_cast<std::size_t>(ptRows_[a])])
-          tmpv_ += lin_.RQ.row(ptRows_[a]).transpose() * y[oz_ + nz_ + static_cast<int>(a)];
-    }
-    Fv = tmpv_;
-    if (ggl()) {
-      const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
-      Eigen::Map<Vec> Fp(F + nq_ + nv_ + nc_, nc_);
-      tmp_.setZero();
-      sys_.addPositionJacobianTransposeTimes(qv_, Vec(mu), tmp_);
-      Fq -= tmp_;
-      jacobianTimes(m, ws, vv_, Jv_);
-      for (int r = 0; r < ws.nu.size(); ++r) {
-        const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
-        if (ra >= 0) {
-          Fc[ra] = Jv_[ra] - ws.nu[r];
-          Fp[ra] = ws.phi[r];
-        }
-      }
-    } else {
-      for (int r = 0; r < ws.phi.size(); ++r) {
-        const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
-        if (ra >= 0) Fc[ra] = ws.phi[r];
-      }
-    }
-  }
-
-  // Powertrain rows: M zdot + R^T lambda_pt - f (speeds), zdot - f (first-order states),
-  // and the active rows' values (index 2 in lambda_pt).
-  void powertrainResidual(double t, const double* y, const double* yp, double* F) {
-    zv_ = Eigen::Map<const Vec>(y + oz_, nz_);
-    sys_.powertrain().linearize(t, zv_, sys_.modes(), nullptr, lin_);
-    const Vec& J = sys_.powertrain().inertia();
-    const double* lam = y + oz_ + nz_;
-    for (int k = 0; k < nz_; ++k) {
-      double r = (J[k] > 0 ? J[k] : 1.0) * yp[oz_ + k] - lin_.f[k];
-      for (std::size_t a = 0; a < ptRows_.size(); ++a) r += lin_.R(ptRows_[a], k) * lam[a];
-      F[oz_ + k] = r;
-    }
-    for (std::size_t a = 0; a < ptRows_.size(); ++a) F[oz_ + nz_ + static_cast<int>(a)] = lin_.g[ptRows_[a]];
-    // Quadrature states: zdot - P(z, lambda_pt, zdot).
-    lamFull_.setZero(static_cast<int>(lin_.active.size()));
-    for (std::size_t a = 0; a < ptRows_.size(); ++a) lamFull_[ptRows_[a]] = lam[a];
-    zpv_ = Eigen::Map<const Vec>(yp + oz_, nz_);
-    const PowertrainContext solved = sys_.powertrain().context(t, zv_, sys_.modes(), &lamFull_, &zpv_, nullptr);
-    for (const auto& e : sys_.model().powertrain())
-      for (int k = 0; k < e->numStates(); ++k)
-        if (e->isQuadrature(k)) F[oz_ + e->stateIndex(k)] = yp[oz_ + e->stateIndex(k)] - e->quadratureRate(solved, k);
-  }
-
-  // State from y (q, v, z) at t, with the current modes.
-  void stateOf(double t, const double* y, State& s) const {
-    s.t = t;
-    s.q = Eigen::Map<const Vec>(y, nq_);
-    s.v = Eigen::Map<const Vec>(y + nq_, nv_);
-    s.z = Eigen::Map<const Vec>(y + oz_, nz_);
-    s.modes = sys_.modes();
-  }
-
-  void roots(double t, const double* y, double* g) {
-    stateOf(t, y, probe_);
-    sys_.violations(t, probe_.q, probe_.v);  // kinematics of the probe into the workspace
-    for (std::size_t e = 0; e < events_.size(); ++e) g[e] = events_[e]->value(probe_, sys_);
-  }
-
-  // ---- Sparse Jacobian -------------------------------------------------------------------
-  // Builds the CSC pattern and the finite-difference column groups from the topology.
-  void buildPattern() {
-    const Model& m = sys_.model();
-    const Workspace& ws = sys_.workspace();
-    const int nb = m.numBodies();
-    // Closed neighbourhoods: bodies that share a constraint or a coupling force.
-    std::vector<std::set<int>> nbr(static_cast<std::size_t>(nb));
-    for (int b = 0; b < nb; ++b) nbr[static_cast<std::size_t>(b)].insert(b);
-    auto link = [&](int a, int b) {
-      if (a < 0 || b < 0) return;
-      nbr[static_cast<std::size_t>(a)].insert(b);
-      nbr[static_cast<std::size_t>(b)].insert(a);
-    };
-    std::vector<std::vector<int>> rowsOfBody(static_cast<std::size_t>(nb));  // active rows touching b
-    rowBodies_.assign(static_cast<std::size_t>(nc_), {});
-    const auto& cs = m.constraints();
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-      const int bi = cs[c]->bodyI().index() - 1, bj = cs[c]->bodyJ().index() - 1;
-      link(bi, bj);
-      for (int k = 0; k < cs[c]->numEquations(); ++k) {
-        const int ra = ws.reducedRow[static_cast<std::size_t>(m.rowOffset(c) + k)];
-        if (ra < 0) continue;
-        for (int b : {bi, bj})
-          if (b >= 0) {
-            rowsOfBody[static_cast<std::size_t>(b)].push_back(ra);
-            rowBodies_[static_cast<std::size_t>(ra)].push_back(b);
-          }
-      }
-    }
-    // Bodies the powertrain reads or loads: each touches every powertrain row, and the
-    // powertrain's loads couple them with each other.
-    std::vector<char> ptBody(static_cast<std::size_t>(nb), 0);
-    if (nz_ > 0) {
-      std::vector<int> read;
-      for (const auto& e : m.powertrain())
-        for (const Body* b : e->bodiesRead())
-          if (b && !b->isGround()) read.push_back(b->index() - 1);
-      for (int a : read) {
-        ptBody[static_cast<std::size_t>(a)] = 1;
-        for (int b : read) link(a, b);
-      }
-    }
-    for (const auto& f : m.forces()) {
-      if (f->couplesAllBodies()) {
-        for (int a = 0; a < nb; ++a)
-          for (int b = 0; b < nb; ++b) link(a, b);
-        continue;
-      }
-      const auto bs = f->coupledBodies();
-      for (const Body* a : bs)
-        for (const Body* b : bs) link(a->index() - 1, b->index() - 1);
-    }
-    // Powertrain rows that may depend on the bodies: all but the quadratures (energy
-    // bookkeeping), on which no other equation depends, so that leaving their dependence on
-    // the bodies out of the iteration matrix only delays their own Newton correction.
-    std::vector<int> ptDependentRows;
-    if (nz_ > 0) {
-      std::vector<char> quadrature(static_cast<std::size_t>(nz_), 0);
-      for (const auto& e : m.powertrain())
-        for (int k = 0; k < e->numStates(); ++k)
-          if (e->isQuadrature(k)) quadrature[static_cast<std::size_t>(e->stateIndex(k))] = 1;
-      for (int k = 0; k < nz_; ++k)
-        if (!quadrature[static_cast<std::size_t>(k)]) ptDependentRows.push_back(oz_ + k);
-      for (int r = oz_ + nz_; r < n_; ++r) ptDependentRows.push_back(r);
-    }
-    // Column entries.
-    std::vector<std::vector<int>> colRows(static_cast<std::size_t>(n_));
-    const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
-    for (int b = 0; b < nb; ++b) {
-      std::vector<int> rows;
-      for (int nbb : nbr[static_cast<std::size_t>(b)]) {
-        for (int k = 0; k < 7; ++k) rows.push_back(7 * nbb + k);
-        for (int k = 0; k < 6; ++k) rows.push_back(nq_ + 6 * nbb + k);
-      }
-      for (int ra : rowsOfBody[static_cast<std::size_t>(b)]) {
-        rows.push_back(oc + ra);
-        if (ggl()) rows.push_back(om + ra);
-      }
-      if (ptBody[static_cast<std::size_t>(b)])
-        for (int r : ptDependentRows) rows.push_back(r);
-      std::sort(rows.begin(), rows.end());
-      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-      for (int k = 0; k < 7; ++k) colRows[static_cast<std::size_t>(7 * b + k)] = rows;
-      for (int k = 0; k < 6; ++k) colRows[static_cast<std::size_t>(nq_ + 6 * b + k)] = rows;
-      // The diagonal of the qdot block and the M block of vdot are inside these sets.
-    }
-    for (int ra = 0; ra < nc_; ++ra) {
-      std::vector<int> rows;
-      for (int b : rowBodies_[static_cast<std::size_t>(ra)])
-        for (int k = 0; k < 6; ++k) rows.push_back(nq_ + 6 * b + k);
-      std::sort(rows.begin(), rows.end());
-      colRows[static_cast<std::size_t>(oc + ra)] = rows;
-      if (ggl()) {
-        std::vector<int> rq;
-        for (int b : rowBodies_[static_cast<std::size_t>(ra)])
-          for (int k = 0; k < 7; ++k) rq.push_back(7 * b + k);
-        std::sort(rq.begin(), rq.end());
-        colRows[static_cast<std::size_t>(om + ra)] = rq;
-      }
-    }
-    // Powertrain columns (z and its multipliers) touch the powertrain rows and the velocity
-    // rows of the bodies the powertrain loads; they are few and differenced one by one.
-    std::vector<int> ptColumnRows;
-    for (int b = 0; b < nb; ++b)
-      if (ptBody[static_cast<std::size_t>(b)])
-        for (int k = 0; k < 6; ++k) ptColumnRows.push_back(nq_ + 6 * b + k);
-    for (int r = oz_; r < n_; ++r) ptColumnRows.push_back(r);
-    std::sort(ptColumnRows.begin(), ptColumnRows.end());
-    for (int c = oz_; c < n_; ++c) colRows[static_cast<std::size_t>(c)] = ptColumnRows;
-    colPtr_.assign(static_cast<std::size_t>(n_) + 1, 0);
-    rowIdx_.clear();
-    for (int c = 0; c < n_; ++c) {
-      for (int r : colRows[static_cast<std::size_t>(c)]) rowIdx_.push_back(r);
-      colPtr_[static_cast<std::size_t>(c) + 1] = static_cast<sunindextype>(rowIdx_.size());
-    }
-    // Greedy colouring of bodies whose closed neighbourhoods are disjoint.
-    color_.assign(static_cast<std::size_t>(nb), -1);
-    ncolors_ = 0;
-    for (int b = 0; b < nb; ++b) {
-      std::set<int> banned;
-      for (int a = 0; a < b; ++a) {
-        bool overlap = false;
-        for (int x : nbr[static_cast<std::size_t>(a)])
-          if (nbr[static_cast<std::size_t>(b)].count(x)) { overlap = true; break; }
-        if (overlap) banned.insert(color_[static_cast<std::size_t>(a)]);
-      }
-      int c = 0;
-      while (banned.count(c)) ++c;
-      color_[static_cast<std::size_t>(b)] = c;
-      ncolors_ = std::max(ncolors_, c + 1);
-    }
-    Fp_.resize(n_);
-    Fb_.resize(n_);
-    yw_.resize(n_);
-  }
-  sunindextype nnz() const { return static_cast<sunindextype>(rowIdx_.size()); }
-
-  // J = dF/dy + cj dF/dyp into the CSC matrix A.
-  void jacobian(double t, double cj, const double* y, const double* yp, const double* F, SUNMatrix A) {
-    sunindextype* cp = SUNSparseMatrix_IndexPointers(A);
-    sunindextype* ri = SUNSparseMatrix_IndexValues(A);
-    double* val = SUNSparseMatrix_Data(A);
-    std::copy(colPtr_.begin(), colPtr_.end(), cp);
-    std::copy(rowIdx_.begin(), rowIdx_.end(), ri);
-    std::fill(val, val + nnz(), 0.0);
-    const Model& m = sys_.model();
-    const int nb = m.numBodies();
-    auto entry = [&](int col, int row) -> double& {
-      const auto* b = rowIdx_.data() + colPtr_[static_cast<std::size_t>(col)];
-      const auto* e = rowIdx_.data() + colPtr_[static_cast<std::size_t>(col) + 1];
-      const auto* it = std::lower_bound(b, e, static_cast<sunindextype>(row));
-      if (it == e || *it != row) throw std::logic_error("IDA Jacobian entry outside its pattern");
-      return val[it - rowIdx_.data()];
-    };
-    // q and v columns: forward differences, one body component per colour at a time.
-    std::copy(y, y + n_, yw_.data());
-    for (int c = 0; c < ncolors_; ++c) {
-      for (int comp = 0; comp < 13; ++comp) {
-        std::vector<std::pair<int, double>> cols;
-        for (int b = 0; b < nb; ++b) {
-          if (color_[static_cast<std::size_t>(b)] != c) continue;
-          const int col = comp < 7 ? 7 * b + comp : nq_ + 6 * b + (comp - 7);
-          const double h = 1e-8 * std::max(1.0, std::abs(y[col]));
-          yw_[col] = y[col] + h;
-          cols.push_back({col, h});
-        }
-        if (cols.empty()) continue;
-        residual(t, yw_.data(), yp, Fp_.data());
-        for (auto [col, h] : cols) {
-          yw_[col] = y[col];
-          const auto b0 = colPtr_[static_cast<std::size_t>(col)], b1 = colPtr_[static_cast<std::size_t>(col) + 1];
-          for (auto p = b0; p < b1; ++p) val[p] = (Fp_[rowIdx_[static_cast<std::size_t>(p)]] - F[rowIdx_[static_cast<std::size_t>(p)]]) / h;
-        }
-      }
-    }
-    // Powertrain columns, one at a time.
-    for (int col = oz_; col < n_; ++col) {
-      const double h = 1e-8 * std::max(1.0, std::abs(y[col]));
-      yw_[col] = y[col] + h;
-      residual(t, yw_.data(), yp, Fp_.data());
-      yw_[col] = y[col];
-      const auto b0 = colPtr_[static_cast<std::size_t>(col)], b1 = colPtr_[static_cast<std::size_t>(col) + 1];
-      for (auto p = b0; p < b1; ++p) val[p] = (Fp_[rowIdx_[static_cast<std::size_t>(p)]] - F[rowIdx_[static_cast<std::size_t>(p)]]) / h;
-    }
-    {
-      const Vec& J = sys_.powertrain().inertia();
-      for (int k = 0; k < nz_; ++k) entry(oz_ + k, oz_ + k) += cj * (J[k] > 0 ? J[k] : 1.0);
-    }
-    // Restore the workspace to the base point, then the blocks linear in yp, lambda, mu.
-    residual(t, y, yp, Fb_.data());
-    const Workspace& ws = sys_.workspace();
-    for (int k = 0; k < nq_; ++k) entry(k, k) += cj;  // dFq/dqdot = I
-    for (const auto& b : m.bodies()) {
-      if (b->isGround()) continue;
-      const int o = b->velocityOffset();
-      for (int k = 0; k < 3; ++k) entry(nq_ + o + k, nq_ + o + k) += cj * b->mass();
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) entry(nq_ + o + 3 + j, nq_ + o + 3 + i) += cj * b->inertia()(i, j);
-    }
-    const auto& cs = m.constraints();
-    const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-      const Constraint& con = *cs[c];
-      const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
-      for (int k = 0; k < con.numEquations(); ++k) {
-        const int ra = ws.reducedRow[static_cast<std::size_t>(m.rowOffset(c) + k)];
-        if (ra < 0) continue;
-        for (int s = 0; s < 2; ++s) {
-          if (bodies[s]->isGround()) continue;
-          const Row6 J = s == 0 ? Row6(ws.eqs[c].jacI.row(k)) : Row6(ws.eqs[c].jacJ.row(k));
-          const int o = bodies[s]->velocityOffset();
-          for (int j = 0; j < 6; ++j) entry(oc + ra, nq_ + o + j) += J[j];  // dFv/dlambda
-          if (ggl()) {
-            const int oq = bodies[s]->coordinateOffset();
-            const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(Vec(Eigen::Map<const Vec>(y, nq_)), oq, J);
-            for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
-          }
-        }
-      }
-    }
-  }
-
-  int ncolors() const { return ncolors_; }
+// What the SUNDIALS callbacks need: the DAE, the events, and an exception caught in one.
+struct Callbacks {
+  DaeSystem& dae;
+  DynamicSystem& sys;
+  const std::vector<EventFunction*>& events;
+  State probe;
   std::exception_ptr error;  ///< an unexpected exception caught in a callback
 
- private:
-  DynamicSystem& sys_;
-  DaeFormulation form_;
-  const std::vector<EventFunction*>& events_;
-  int nq_ = 0, nv_ = 0, nc_ = 0, nz_ = 0, oz_ = 0, n_ = 0;
-  std::vector<int> ptRows_;
-  PowertrainAssembly::Linearization lin_;
-  Vec zv_, zpv_, lamFull_;
-  Vec qv_, vv_, qdot_, tmp_, tmpv_, Jv_;
-  State probe_;
-  std::vector<std::vector<int>> rowBodies_;
-  std::vector<sunindextype> colPtr_, rowIdx_;
-  std::vector<int> color_;
-  int ncolors_ = 0;
-  Vec Fp_, Fb_, yw_;
+  void roots(double t, const double* y, double* g) {
+    dae.stateOf(t, y, probe);
+    sys.violations(t, probe.q, probe.v);  // kinematics of the probe into the workspace
+    for (std::size_t e = 0; e < events.size(); ++e) g[e] = events[e]->value(probe, sys);
+  }
+  // The DAE's CSC Jacobian into IDA's sparse matrix.
+  void sparseJacobian(double t, double cj, const double* y, const double* yp, const double* F, SUNMatrix A) {
+    const CscPattern& p = dae.pattern();
+    std::copy(p.colPtr.begin(), p.colPtr.end(), SUNSparseMatrix_IndexPointers(A));
+    std::copy(p.rowIdx.begin(), p.rowIdx.end(), SUNSparseMatrix_IndexValues(A));
+    dae.jacobian(t, cj, y, yp, F, SUNSparseMatrix_Data(A));
+  }
 };
 
 // No exception crosses a SUNDIALS callback: analysis failures ask IDA to retry with a
 // smaller step (> 0); anything else aborts (< 0) and is kept to be reported after IDASolve.
 int resFn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
-  Dae* dae = static_cast<Dae*>(user);
+  Callbacks* cb = static_cast<Callbacks*>(user);
   try {
-    dae->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
+    cb->dae.residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr));
     return 0;
   } catch (const NonFiniteError&) {
-    dae->error = std::current_exception();  // bad data, not a step too large: stop
+    cb->error = std::current_exception();  // bad data, not a step too large: stop
     return -1;
   } catch (const AnalysisError&) {
     return 1;
   } catch (...) {
-    dae->error = std::current_exception();
+    cb->error = std::current_exception();
     return -1;
   }
 }
 
 int rootFn(sunrealtype t, N_Vector yy, N_Vector, sunrealtype* g, void* user) {
-  Dae* dae = static_cast<Dae*>(user);
+  Callbacks* cb = static_cast<Callbacks*>(user);
   try {
-    dae->roots(t, N_VGetArrayPointer(yy), g);
+    cb->roots(t, N_VGetArrayPointer(yy), g);
     return 0;
   } catch (...) {
-    dae->error = std::current_exception();
+    cb->error = std::current_exception();
     return -1;
   }
 }
@@ -484,12 +128,12 @@ int rootFn(sunrealtype t, N_Vector yy, N_Vector, sunrealtype* g, void* user) {
 int jacFn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J, void* user,
           N_Vector, N_Vector, N_Vector) {
   try {
-    static_cast<Dae*>(user)->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr), J);
+    static_cast<Callbacks*>(user)->sparseJacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr), J);
     return 0;
   } catch (const AnalysisError&) {
     return 1;
   } catch (...) {
-    static_cast<Dae*>(user)->error = std::current_exception();
+    static_cast<Callbacks*>(user)->error = std::current_exception();
     return -1;
   }
 }
@@ -521,7 +165,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return result;
   }
-  Dae dae(sys, form_, allEvents);
+  DaeSystem dae(sys, form_);
+  Callbacks callbacks{dae, sys, allEvents, {}, nullptr};
   Sundials s;
   std::string idaMessage;
   long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
@@ -569,26 +214,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   };
 
   // Consistent y, yp at the current state (assembled, rows selected): eq. 7 gives vdot, lambda.
-  auto consistent = [&]() {
-    Vec vdot, lambda, qdot, zdot0, lamPt0;
-    if (dae.nz() > 0) sys.projectPowertrain(state.t, state.q, state.v, state.z);
-    sys.rates(state.t, state.q, state.v, state.z, vdot, lambda, zdot0, lamPt0);
-    sys.qdotFromV(state.q, state.v, qdot);
-    double* y = N_VGetArrayPointer(s.yy);
-    double* yp = N_VGetArrayPointer(s.yp);
-    std::fill(y, y + dae.size(), 0.0);
-    std::fill(yp, yp + dae.size(), 0.0);
-    Eigen::Map<Vec>(y, dae.nq()) = state.q;
-    Eigen::Map<Vec>(y + dae.nq(), dae.nv()) = state.v;
-    Eigen::Map<Vec>(y + dae.nq() + dae.nv(), dae.nc()) = lambda;
-    Eigen::Map<Vec>(yp, dae.nq()) = qdot;
-    Eigen::Map<Vec>(yp + dae.nq(), dae.nv()) = vdot;
-    if (dae.nz() > 0) {
-      Eigen::Map<Vec>(y + dae.zOffset(), dae.nz()) = state.z;
-      Eigen::Map<Vec>(yp + dae.zOffset(), dae.nz()) = zdot0;
-      for (std::size_t a = 0; a < dae.ptRows().size(); ++a) y[dae.zOffset() + dae.nz() + static_cast<int>(a)] = lamPt0[dae.ptRows()[a]];
-    }
-  };
+  auto consistent = [&]() { dae.consistentValues(state, N_VGetArrayPointer(s.yy), N_VGetArrayPointer(s.yp)); };
+
 
   // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
   double restartStep = 0.0, tStop = tEnd, lastSwitchTime = -INFINITY, stepAfterBridge = 0.0;
@@ -628,13 +255,11 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     s.id = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
     consistent();
     double* id = N_VGetArrayPointer(s.id);
-    auto differential = [&](int k) {
-      return k < dae.nq() + dae.nv() || (k >= dae.zOffset() && k < dae.zOffset() + dae.nz());
-    };
+    auto differential = [&](int k) { return dae.isDifferential(k); };
     for (int k = 0; k < n; ++k) id[k] = differential(k) ? 1.0 : 0.0;
     s.mem = checkPtr(IDACreate(s.ctx), "IDACreate");
     check(IDAInit(s.mem, resFn, state.t, s.yy, s.yp), "IDAInit");
-    check(IDASetUserData(s.mem, &dae), "IDASetUserData");
+    check(IDASetUserData(s.mem, &callbacks), "IDASetUserData");
     check(IDASetErrHandlerFn(s.mem, errorHandler, &idaMessage), "IDASetErrHandlerFn");
     // Algebraic variables are out of the error test; in the Newton convergence test they
     // get loose weights too, since index-2/3 multipliers carry errors of order 1/h that
@@ -666,7 +291,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
     } else {
       dae.buildPattern();
-      s.A = checkPtr(SUNSparseMatrix(n, n, dae.nnz(), CSC_MAT, s.ctx), "SUNSparseMatrix");
+      s.A = checkPtr(SUNSparseMatrix(n, n, dae.pattern().nnz(), CSC_MAT, s.ctx), "SUNSparseMatrix");
       s.LS = checkPtr(SUNLinSol_KLU(s.yy, s.A, s.ctx), "SUNLinSol_KLU");
       check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
       check(IDASetJacFn(s.mem, jacFn), "IDASetJacFn");
@@ -773,7 +398,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
       continue;
     }
-    if (flag < 0 && !dae.error) {
+    if (flag < 0 && !callbacks.error) {
       // The kept rows may have become dependent while the full Jacobian kept its rank (an
       // overconstrained loop that moves): choose them anew at the last point reached and go
       // on, unless that changes nothing or keeps failing at the same time.
@@ -800,9 +425,9 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     if (flag < 0) {
       std::string why = flagName(flag);
       if (!idaMessage.empty()) why += " (" + idaMessage + ")";
-      if (dae.error) {
+      if (callbacks.error) {
         try {
-          std::rethrow_exception(dae.error);
+          std::rethrow_exception(callbacks.error);
         } catch (const std::exception& e) {
           why += std::string(" (") + e.what() + ")";
         }

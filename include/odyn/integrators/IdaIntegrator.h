@@ -1,19 +1,13 @@
 #pragma once
-// SUNDIALS IDA (variable-order BDF, Hindmarsh et al. 2005) on the multibody DAE in r-p
-// coordinates, y = [q; v; lambda (; mu)]:
-//   stabilized index 2 (Gear, Gupta & Leimkuhler 1985):
-//     qdot - T(q) v - G(q)^T mu = 0,  M vdot + Phi_q^T lambda - Q = 0,
-//     Phi_q v - nu = 0,               Phi(q, t) = 0;
-//   index 3: qdot - T(q) v = 0, M vdot + Phi_q^T lambda - Q = 0, Phi(q, t) = 0.
-// lambda and mu are algebraic and left out of the error test. Linear algebra: dense (IDA's
-// difference-quotient Jacobian) or sparse CSC with KLU (the blocks that are linear in
-// qdot, vdot, lambda, mu written analytically; the q and v columns by finite differences
-// over structurally independent column groups, computed once from the model's topology).
+// SUNDIALS IDA (variable-order BDF, Hindmarsh et al. 2005) driving the system's DAE
+// (DaeSystem.h: residual, Jacobian pattern and colouring). The multipliers are algebraic
+// and left out of the error test. Linear algebra: dense (IDA's difference-quotient
+// Jacobian) or sparse CSC with KLU (the DAE's own Jacobian). A dead-centre position, where
+// IDA's Newton iteration cannot converge, is passed by coordinate partitioning (PECE).
 #include "odyn/integrators/Integrator.h"
+#include "odyn/system/DaeSystem.h"
 
 namespace odyn {
-
-enum class DaeFormulation { StabilizedIndex2, Index3 };
 
 class IdaIntegrator final : public Integrator {
  public:

@@ -72,8 +72,7 @@ class DynamicSystem {
   /// The independence of the weakest row of a fresh choice of rows at (t, q) (1: none is
   /// weak); the active rows are left as they were.
   double freshChoiceIndependence(double t, const Vec& q);
-  /// The active rows (a mask over every row), and a mask to make active.
-  const std::vector<char>& activeRows() const { return ws_.activeRow; }
+  /// Makes the rows of `mask` (one entry per row) the active ones.
   void useRows(const std::vector<char>& mask);
   /// Reciprocal condition estimate of eq. 7's matrix at its last factorization.
   double eq7Rcond() const;

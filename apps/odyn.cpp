@@ -22,6 +22,7 @@
 #include "odyn/math/Rotation.h"
 #include "odyn/models/CvtPowertrain.h"
 #include "odyn/models/ReferenceModels.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 #include "odyn/system/StaticEquilibrium.h"
@@ -113,6 +114,8 @@ void usage(std::ostream& os) {
         "commands:\n"
         "  check MODEL                 assemble MODEL and report its degrees of freedom\n"
         "  info MODEL                  the elements, their states and the output channels\n"
+        "  info --schema [KIND]        the model-file element kinds, or one kind's keys with\n"
+        "                              units and defaults\n"
         "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
         "                              DIR/MODEL_summary.json\n"
         "      --integrator pece|ida|ida-dense   (pece)\n"
@@ -191,6 +194,25 @@ int kinematics(const std::string& name, const std::string& outDir, double tEnd, 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "wrote " << csv.rows() << " rows to " << path << " in " << wall << " s\n";
   return kExitOk;
+}
+
+// The registered element kinds, or one kind's schema (a kind may exist in several sections).
+int schema(const std::string& kind, bool extra) {
+  if (extra) throw UsageError("info --schema takes at most one kind");
+  const ElementRegistry& registry = ElementRegistry::builtin();
+  if (kind.empty()) {
+    for (const char* section : {"joints", "drivers", "forces", "powertrain"})
+      std::cout << section << ": " << registry.kindList(section) << "\n";
+    return 0;
+  }
+  bool found = false;
+  for (const ElementKind* k : registry.all())
+    if (k->kind == kind) {
+      std::cout << ElementRegistry::describe(*k);
+      found = true;
+    }
+  if (!found) throw UsageError("no element kind '" + kind + "' (odyn info --schema lists them)");
+  return 0;
 }
 
 int info(const std::string& name, const std::vector<ParameterOverride>& overrides) {
@@ -301,6 +323,7 @@ int main(int argc, char** argv) {
       }
     }
     if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
+    if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
     if (cmd == "info" && args.size() == 2) return info(args[1], overrides);
     if (cmd == "run" && args.size() >= 2) {
       LoadedModel lm = loadAny(args[1], overrides);

@@ -19,6 +19,7 @@ add_library(odyn
   system/StaticEquilibrium.cpp
   system/DynamicSystem.cpp
   system/DaeSystem.cpp
+  system/ElementRegistry.cpp
   system/SingularAccelerations.cpp
   system/PowertrainAssembly.cpp
   integrators/Integrator.cpp

@@ -19,6 +19,7 @@ add_executable(odyn_unit_tests
   unit/test_integration_trust.cpp
   unit/test_hardening.cpp
   unit/test_override_sweep.cpp
+  unit/test_element_registry.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -42,6 +43,12 @@ set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 
 # The command line: exit codes and output.
 add_test(NAME cli_version COMMAND odyn_cli --version)
+add_test(NAME cli_schema_lists_kinds COMMAND odyn_cli info --schema)
+set_tests_properties(cli_schema_lists_kinds PROPERTIES PASS_REGULAR_EXPRESSION "powertrain: shaft, torque_source")
+add_test(NAME cli_schema_of_a_kind COMMAND odyn_cli info --schema tire)
+set_tests_properties(cli_schema_of_a_kind PROPERTIES PASS_REGULAR_EXPRESSION "free_radius \\(number, m\\): default 0.3414")
+add_test(NAME cli_schema_unknown_kind COMMAND odyn_cli info --schema fluid_coupling)
+set_tests_properties(cli_schema_unknown_kind PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "odyn [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME cli_check_andrews COMMAND odyn_cli check andrews)
 set_tests_properties(cli_check_andrews PROPERTIES PASS_REGULAR_EXPRESSION "degrees of freedom:   1")

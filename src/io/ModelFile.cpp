@@ -19,25 +19,9 @@
 #include "odyn/core/InputFile.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/math/Tables.h"
-#include "odyn/multibody/constraints/Drivers.h"
-#include "odyn/multibody/constraints/Joints.h"
-#include "odyn/multibody/forces/Bushing.h"
 #include "odyn/multibody/forces/Gravity.h"
-#include "odyn/multibody/forces/PointLoads.h"
-#include "odyn/multibody/forces/RotationalSpringDamper.h"
-#include "odyn/multibody/forces/SpringDamper.h"
-#include "odyn/powertrain/Clutch.h"
-#include "odyn/powertrain/Cvt.h"
-#include "odyn/powertrain/Driver.h"
-#include "odyn/powertrain/Engine.h"
-#include "odyn/powertrain/LumpedVehicle.h"
-#include "odyn/powertrain/WheelDrive.h"
-#include "odyn/powertrain/WorkMeter.h"
-#include "odyn/vehicle/AeroDrag.h"
-#include "odyn/vehicle/Brake.h"
-#include "odyn/vehicle/TirFile.h"
-#include "odyn/vehicle/VehicleSensor.h"
-#include "odyn/vehicle/Tire.h"
+#include "odyn/system/ElementRegistry.h"
+#include "odyn/system/Model.h"
 
 namespace odyn {
 
@@ -49,6 +33,15 @@ ParameterOverride ParameterOverride::parse(const std::string& text) {
 }
 
 namespace {
+
+// The model-file sections whose entries are registered element kinds, in build order.
+constexpr const char* kElementSections[] = {"joints", "drivers", "forces", "powertrain"};
+std::string singularOf(const std::string& section) {
+  if (section == "joints") return "joint";
+  if (section == "drivers") return "driver";
+  if (section == "forces") return "force";
+  return "powertrain element";
+}
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> d(b.size() + 1);
@@ -287,6 +280,98 @@ Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
   return J;
 }
 
+// An element's map read through its kind's schema: a key the file leaves out takes the
+// schema's default (written as YAML, read by the same code as the file's values).
+class YamlElementInput final : public ElementInput {
+ public:
+  YamlElementInput(const Reader& r, YAML::Node node, std::string name, std::string who, std::string file,
+                   const ElementKind& kind)
+      : r_(r), node_(std::move(node)), name_(std::move(name)), who_(std::move(who)), file_(std::move(file)), kind_(kind) {}
+
+  const std::string& name() const override { return name_; }
+  const std::string& who() const override { return who_; }
+  bool has(const std::string& key) const override { return static_cast<bool>(node_[key]); }
+  double number(const std::string& key) const override { return r_.number(source(key), key, who_); }
+  double number(const std::string& key, const std::string& field) const override {
+    const YAML::Node map = node_[key];
+    r_.checkKeys(map, who_ + " " + key, spec(key).fields);
+    return r_.number(map, field, who_ + " " + key);
+  }
+  bool isMap(const std::string& key) const override { return node_[key] && node_[key].IsMap(); }
+  int integer(const std::string& key) const override { return r_.integer(source(key), key, who_, 0); }
+  bool boolean(const std::string& key) const override { return r_.boolean(source(key), key, who_, false); }
+  std::string text(const std::string& key) const override {
+    if (!has(key) && spec(key).defaultValue == "none") return "";
+    return r_.text(source(key), key, who_);
+  }
+  Vec3 vec3(const std::string& key) const override { return r_.vec3(source(key), key, who_); }
+  MarkerRef marker(const std::string& key) const override { return r_.marker(node_, key, who_); }
+  TimeFunctionPtr function(const std::string& key) const override { return r_.function(source(key), key, who_); }
+  TimeFunctionPtr profile(const std::string& key) const override { return r_.profile(node_, key, who_); }
+  TimeFunctionPtr spline(const std::string& key, const std::string& x, const std::string& y) const override {
+    const YAML::Node t = node_[key];
+    const std::string what = who_ + " " + key;
+    r_.checkKeys(t, what, spec(key).fields);
+    try {
+      return std::make_shared<CubicSpline>(r_.numbers(t[x], what), r_.numbers(t[y], what));
+    } catch (const std::invalid_argument& e) {
+      r_.fail(t, who_ + ": " + key + ": " + e.what());
+    }
+  }
+  Table2D table2D(const std::string& key, const std::string& x, const std::string& y, const std::string& z) const override {
+    const YAML::Node t = node_[key];
+    const std::string what = who_ + ": " + key;
+    r_.checkKeys(t, who_ + " " + key, spec(key).fields);
+    if (!t[z] || !t[z].IsSequence()) r_.fail(t, what + " needs a '" + z + "' list of rows");
+    std::vector<std::vector<double>> rows;
+    for (const auto& row : t[z]) rows.push_back(r_.numbers(row, what + " row"));
+    try {
+      return Table2D(r_.numbers(t[x], what + " " + x), r_.numbers(t[y], what + " " + y), rows);
+    } catch (const std::invalid_argument& e) {
+      r_.fail(t, what + ": " + e.what());
+    }
+  }
+  std::vector<std::string> names(const std::string& key) const override {
+    const YAML::Node list = node_[key];
+    if (!list || !list.IsSequence()) r_.fail(list ? list : node_, who_ + ": '" + key + "' must be a list of force element names");
+    std::vector<std::string> out;
+    for (const auto& n : list) {
+      if (!n.IsScalar()) r_.fail(n, who_ + ": '" + key + "' must be a list of force element names");
+      out.push_back(n.Scalar());
+    }
+    return out;
+  }
+  std::string path(const std::string& key) const override {
+    std::filesystem::path f = r_.text(node_, key, who_);
+    if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
+    return f.string();
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const override {
+    if (!key.empty() && node_[key]) r_.fail(node_[key], what);
+    r_.fail(node_, what);
+  }
+
+ private:
+  const KeySpec& spec(const std::string& key) const {
+    const KeySpec* k = kind_.key(key);
+    if (!k) throw std::logic_error("element kind '" + kind_.kind + "' reads key '" + key + "' its schema does not list");
+    return *k;
+  }
+  // The map to read `key` from: the element's own, or one holding the schema's default.
+  YAML::Node source(const std::string& key) const {
+    const KeySpec& k = spec(key);
+    if (node_[key] || k.required() || k.defaultValue == "none") return node_;
+    YAML::Node d(YAML::NodeType::Map);
+    d[key] = YAML::Load(k.defaultValue);
+    return d;
+  }
+
+  const Reader& r_;
+  const YAML::Node node_;
+  std::string name_, who_, file_;
+  const ElementKind& kind_;
+};
+
 YAML::Node loadYaml(const std::string& path) {
   checkInputFile(path, "model file");
   try {
@@ -376,14 +461,11 @@ class Composer {
         for (const auto& e : part[section]) {
           YAML::Node copy(e);
           // Files the part refers to are relative to the part, not to the including model.
-          for (const char* key : {"file", "tir"}) {
-            const bool applies = (std::string(section) == "urdf" && std::string(key) == "file") ||
-                                 (std::string(section) == "forces" && std::string(key) == "tir");
-            if (applies && copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
+          for (const std::string& key : fileKeys(section, copy))
+            if (copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
               copy[key] = std::filesystem::absolute(std::filesystem::path(f).parent_path() / copy[key].Scalar())
                               .lexically_normal()
                               .string();
-          }
           root[section].push_back(copy);
         }
       }
@@ -477,44 +559,65 @@ class Composer {
     if (part["forces"])
       for (const auto& f : part["forces"])
         if (f["name"]) ownForces.insert(f["name"].Scalar());
-    for (const char* section : {"joints", "drivers", "forces"})
+    for (const char* section : kElementSections)
       if (part[section])
         for (YAML::Node e : part[section]) {
-          if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
-          for (const char* k : {"i", "j", "marker", "hub"})
-            if (e[k] && e[k].IsScalar()) e[k] = markerRef(pl, e[k].Scalar());
-          if (e["direction"] && (!e["frame"] || e["frame"].Scalar() == "global"))
-            e["direction"] = seq3(direction(pl, r_.vec3(e, "direction", "force")));
-          // A mirrored tire is the other side's tire, and its hub axis now points the other way.
-          if (pl.mirror && e["type"] && e["type"].Scalar() == "tire") {
-            e["side"] = (e["side"] && e["side"].Scalar() == "right") ? "left" : "right";
-            e["spin_axis"] = (e["spin_axis"] && e["spin_axis"].Scalar() == "right") ? "left" : "right";
-          }
+          e["name"] = pl.prefix + e["name"].Scalar();
+          const ElementKind* kind = e["type"] && e["type"].IsScalar()
+                                        ? ElementRegistry::builtin().find(section, e["type"].Scalar())
+                                        : nullptr;
+          if (kind) transformReferences(e, *kind, pl, ownForces);  // an unknown kind: the reader reports it
         }
-    if (part["powertrain"])
-      for (YAML::Node e : part["powertrain"]) {
-        if (e["name"]) e["name"] = pl.prefix + e["name"].Scalar();
-        for (const char* k : {"driver", "engine", "throttle", "clutch", "variator", "controller", "actuator", "input",
-                              "output", "shaft", "wheels"})
-          if (e[k] && e[k].IsScalar() && pl.ownElements.count(e[k].Scalar())) e[k] = pl.prefix + e[k].Scalar();
-        // The driver's vehicle is an element, or a marker on a body.
-        if (e["vehicle"] && e["vehicle"].IsScalar()) {
-          const std::string v = e["vehicle"].Scalar();
-          if (v.find('.') != std::string::npos) e["vehicle"] = markerRef(pl, v);
-          else if (pl.ownElements.count(v)) e["vehicle"] = pl.prefix + v;
-        }
-        for (const char* side : {"left", "right"}) {
-          for (const char* k : {"_hub", "_carrier"}) {
-            const std::string key = std::string(side) + k;
-            if (e[key] && e[key].IsScalar()) e[key] = markerRef(pl, e[key].Scalar());
-          }
-          const std::string reaction = std::string(side) + "_reaction";
-          if (e[reaction] && e[reaction].IsScalar()) e[reaction] = body(pl, e[reaction].Scalar());
-        }
-        if (e["forces"] && e["forces"].IsSequence())
-          for (std::size_t k = 0; k < e["forces"].size(); ++k)
-            if (ownForces.count(e["forces"][k].Scalar())) e["forces"][k] = pl.prefix + e["forces"][k].Scalar();
+  }
+
+  // An element's references and geometry, by the types of its kind's keys.
+  void transformReferences(YAML::Node e, const ElementKind& kind, const Placement& pl,
+                           const std::set<std::string>& ownForces) const {
+    auto own = [&](const std::string& name) { return pl.ownElements.count(name) ? pl.prefix + name : name; };
+    for (const KeySpec& k : kind.keys) {
+      YAML::Node v = e[k.name];
+      if (k.type == KeyType::Side) {
+        // A mirrored part is the other side's: its tires' side and hub axes swap.
+        if (pl.mirror) e[k.name] = (v && v.IsScalar() ? v.Scalar() : k.defaultValue) == "right" ? "left" : "right";
+        continue;
       }
+      if (!v) continue;
+      switch (k.type) {
+        case KeyType::Marker:
+          if (v.IsScalar()) e[k.name] = markerRef(pl, v.Scalar());
+          break;
+        case KeyType::Body:
+          if (v.IsScalar()) e[k.name] = body(pl, v.Scalar());
+          break;
+        case KeyType::Element:
+          if (v.IsScalar()) e[k.name] = own(v.Scalar());
+          break;
+        case KeyType::ElementOrMarker:  // the driver's vehicle: an element, or a marker on a body
+          if (v.IsScalar()) e[k.name] = v.Scalar().find('.') != std::string::npos ? markerRef(pl, v.Scalar()) : own(v.Scalar());
+          break;
+        case KeyType::ForceList:
+          if (v.IsSequence())
+            for (std::size_t i = 0; i < v.size(); ++i)
+              if (v[i].IsScalar() && ownForces.count(v[i].Scalar())) v[i] = pl.prefix + v[i].Scalar();
+          break;
+        case KeyType::Direction:
+          if (!e["frame"] || e["frame"].Scalar() == "global") e[k.name] = seq3(direction(pl, r_.vec3(e, k.name, "force")));
+          break;
+        default:
+          break;
+      }
+    }
+  }
+
+  // The keys of an entry that name files (relative to the file that holds the entry).
+  static std::vector<std::string> fileKeys(const std::string& section, const YAML::Node& e) {
+    if (section == "urdf") return {"file"};
+    std::vector<std::string> keys;
+    if (!e.IsMap() || !e["type"] || !e["type"].IsScalar()) return keys;
+    if (const ElementKind* kind = ElementRegistry::builtin().find(section, e["type"].Scalar()))
+      for (const KeySpec& k : kind->keys)
+        if (k.type == KeyType::File) keys.push_back(k.name);
+    return keys;
   }
 
   const Reader& r_;
@@ -718,298 +821,26 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
       m.add<Gravity>("gravity", Vec3(g[0], g[1], g[2]));
       where["gravity"] = root["gravity"].Mark();
     }
-    if (const YAML::Node joints = sequence("joints"))
-      for (const auto& j : joints) {
-        const std::string n = named(j, "joints");
-        const std::string type = r.text(j, "type", "joint '" + n + "'");
-        const std::string who = type + " '" + n + "'";
-        r.checkKeys(j, who, type == "distance" ? std::vector<std::string>{"name", "type", "i", "j", "length"}
-                                               : std::vector<std::string>{"name", "type", "i", "j"});
-        const MarkerRef I = r.marker(j, "i", who), J = r.marker(j, "j", who);
-        if (type == "spherical") m.add<SphericalJoint>(n, I, J);
-        else if (type == "revolute") m.add<RevoluteJoint>(n, I, J);
-        else if (type == "cylindrical") m.add<CylindricalJoint>(n, I, J);
-        else if (type == "translational") m.add<TranslationalJoint>(n, I, J);
-        else if (type == "universal") m.add<UniversalJoint>(n, I, J);
-        else if (type == "fixed") m.add<FixedJoint>(n, I, J);
-        else if (type == "point_on_line") m.add<PointOnLineJoint>(n, I, J);
-        else if (type == "distance") m.add<DistanceConstraint>(n, I, J, r.number(j, "length", who));
-        else r.fail(j["type"], "joint '" + n + "': unknown type '" + type +
-                                   "' (spherical, revolute, cylindrical, translational, universal, fixed, point_on_line, distance)");
+    // Every element section through the registry: the schema checks the keys, the kind's
+    // factory builds the element.
+    const ElementRegistry& registry = ElementRegistry::builtin();
+    for (const char* section : kElementSections) {
+      const YAML::Node list = sequence(section);
+      if (!list) continue;
+      const std::string singular = singularOf(section);
+      for (const auto& e : list) {
+        const std::string n = named(e, section);
+        const std::string type = r.text(e, "type", singular + " '" + n + "'");
+        const ElementKind* kind = registry.find(section, type);
+        if (!kind)
+          r.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "' (" + registry.kindList(section) + ")");
+        const std::string who = type + (std::string(section) == "drivers" ? " driver" : "") + " '" + n + "'";
+        std::vector<std::string> keys{"name", "type"};
+        for (const KeySpec& k : kind->keys) keys.push_back(k.name);
+        r.checkKeys(e, who, keys);
+        kind->make(YamlElementInput(r, e, n, who, path, *kind), m);
       }
-    if (const YAML::Node drivers = sequence("drivers"))
-      for (const auto& d : drivers) {
-        const std::string n = named(d, "drivers");
-        const std::string type = r.text(d, "type", "driver '" + n + "'");
-        const std::string who = type + " driver '" + n + "'";
-        r.checkKeys(d, who, {"name", "type", "i", "j", "function"});
-        const MarkerRef I = r.marker(d, "i", who), J = r.marker(d, "j", who);
-        if (type == "rotation") m.add<RotationDriver>(n, I, J, r.function(d, "function", who));
-        else if (type == "translation") m.add<TranslationDriver>(n, I, J, r.function(d, "function", who));
-        else r.fail(d["type"], "driver '" + n + "': unknown type '" + type + "' (rotation, translation)");
-      }
-    if (const YAML::Node forces = sequence("forces"))
-      for (const auto& f : forces) {
-        const std::string n = named(f, "forces");
-        const std::string type = r.text(f, "type", "force '" + n + "'");
-        const std::string who = type + " '" + n + "'";
-        if (type == "spring_damper") {
-          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "free_length", "spring_table", "damper_table", "actuator"});
-          SpringDamperParameters p;
-          p.stiffness = r.number(f, "stiffness", who, 0.0);
-          if (f["damping"] && f["damping"].IsMap()) {  // bilinear: {rebound: c, compression: c}
-            r.checkKeys(f["damping"], who + " damping", {"rebound", "compression"});
-            p.damping = r.number(f["damping"], "rebound", who + " damping");
-            p.compressionDamping = r.number(f["damping"], "compression", who + " damping");
-            if (!(p.compressionDamping >= 0)) r.fail(f["damping"], who + ": compression damping must be >= 0 N s/m");
-          } else {
-            p.damping = r.number(f, "damping", who, 0.0);
-          }
-          p.freeLength = r.number(f, "free_length", who, 0.0);
-          auto table = [&](const char* key, const char* x) -> TimeFunctionPtr {
-            const YAML::Node t = f[key];
-            if (!t) return nullptr;
-            r.checkKeys(t, who + " " + key, {x, "force"});
-            try {
-              return std::make_shared<CubicSpline>(r.numbers(t[x], who + " " + key), r.numbers(t["force"], who + " " + key));
-            } catch (const std::invalid_argument& e) {
-              r.fail(t, who + ": " + key + ": " + e.what());
-            }
-          };
-          p.springTable = table("spring_table", "length");
-          p.damperTable = table("damper_table", "velocity");
-          if (f["actuator"]) p.actuator = r.function(f, "actuator", who);
-          m.add<SpringDamper>(n, r.marker(f, "i", who), r.marker(f, "j", who), p);
-        } else if (type == "rotational_spring_damper") {
-          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "free_angle"});
-          m.add<RotationalSpringDamper>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.number(f, "stiffness", who, 0.0),
-                                        r.number(f, "damping", who, 0.0), r.number(f, "free_angle", who, 0.0));
-        } else if (type == "bushing") {
-          r.checkKeys(f, who, {"name", "type", "i", "j", "stiffness", "damping", "rotational_stiffness", "rotational_damping"});
-          BushingParameters p;
-          p.translationalStiffness = r.vec3(f, "stiffness", who, Vec3::Zero());
-          p.translationalDamping = r.vec3(f, "damping", who, Vec3::Zero());
-          p.rotationalStiffness = r.vec3(f, "rotational_stiffness", who, Vec3::Zero());
-          p.rotationalDamping = r.vec3(f, "rotational_damping", who, Vec3::Zero());
-          m.add<Bushing>(n, r.marker(f, "i", who), r.marker(f, "j", who), p);
-        } else if (type == "point_force" || type == "point_torque") {
-          r.checkKeys(f, who, {"name", "type", "marker", "direction", "magnitude", "frame"});
-          const std::string frame = r.text(f, "frame", who, std::string("global"));
-          if (frame != "global" && frame != "marker") r.fail(f["frame"], who + ": 'frame' must be global or marker");
-          const LoadFrame lf = frame == "global" ? LoadFrame::Global : LoadFrame::Marker;
-          if (type == "point_force")
-            m.add<PointForce>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
-          else
-            m.add<PointTorque>(n, r.marker(f, "marker", who), r.vec3(f, "direction", who), r.function(f, "magnitude", who), lf);
-        } else if (type == "tire") {
-          r.checkKeys(f, who, {"name", "type", "hub", "tir", "free_radius", "vertical_stiffness", "vertical_damping",
-                               "rolling_resistance", "road_mu", "low_speed", "road_height", "road_profile", "side",
-                               "spin_axis"});
-          TireParameters p;
-          bool tirRightSide = false;
-          if (f["tir"]) {
-            // Coefficients from a TIR file; the keys below override what it gives. road_mu,
-            // when given, rescales LMUX and LMUY to that peak friction at FNOMIN.
-            std::filesystem::path tir = r.text(f, "tir", who);
-            if (tir.is_relative()) tir = std::filesystem::path(path).parent_path() / tir;
-            TirData data;
-            try {
-              data = readTirFile(tir.string());
-            } catch (const InputError& e) {
-              r.fail(f["tir"], who + ": " + e.what());
-            }
-            p.mf = data.mf;
-            if (data.unloadedRadius) p.freeRadius = *data.unloadedRadius;
-            tirRightSide = data.rightSide;
-            if (f["road_mu"]) {
-              const double mu = r.number(f, "road_mu", who);
-              p.mf.LMUX = mu / std::abs(p.mf.PDX1);
-              p.mf.LMUY = mu / std::abs(p.mf.PDY1);
-            }
-            if (data.verticalStiffness) p.verticalStiffness = *data.verticalStiffness;
-            if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
-            if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
-          } else {
-            p.mf = pacejka2006_205_60R15(r.number(f, "road_mu", who, 0.85));
-          }
-          p.freeRadius = r.number(f, "free_radius", who, p.freeRadius);
-          p.verticalStiffness = r.number(f, "vertical_stiffness", who, p.verticalStiffness);
-          p.verticalDamping = r.number(f, "vertical_damping", who, p.verticalDamping);
-          p.rollingResistance = r.number(f, "rolling_resistance", who, p.rollingResistance);
-          p.lowSpeed = r.number(f, "low_speed", who, p.lowSpeed);
-          p.roadHeight = r.number(f, "road_height", who, 0.0);
-          if (f["road_profile"]) p.roadProfile = r.profile(f, "road_profile", who);
-          const std::string side = r.text(f, "side", who, std::string("left"));
-          if (side != "left" && side != "right") r.fail(f["side"], who + ": side must be left or right, got '" + side + "'");
-          p.mirrored = (side == "right") != tirRightSide;  // the data are mirrored when they are for the other side
-          const std::string axis = r.text(f, "spin_axis", who, std::string("left"));
-          if (axis != "left" && axis != "right")
-            r.fail(f["spin_axis"], who + ": spin_axis must be left or right, got '" + axis + "'");
-          p.spinAxisRight = axis == "right";
-          m.add<Tire>(n, r.marker(f, "hub", who), p);
-        } else if (type == "brake") {
-          r.checkKeys(f, who, {"name", "type", "i", "j", "torque", "smoothing_speed"});
-          m.add<Brake>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who),
-                       r.number(f, "smoothing_speed", who, 0.5));
-        } else if (type == "aero_drag") {
-          r.checkKeys(f, who, {"name", "type", "marker", "drag_coefficient", "frontal_area", "air_density"});
-          AeroDragParameters p;
-          p.dragCoefficient = r.number(f, "drag_coefficient", who, p.dragCoefficient);
-          p.frontalArea = r.number(f, "frontal_area", who, p.frontalArea);
-          p.airDensity = r.number(f, "air_density", who, p.airDensity);
-          m.add<AeroDrag>(n, r.marker(f, "marker", who), p);
-        } else if (type == "vehicle_sensor") {
-          r.checkKeys(f, who, {"name", "type", "marker"});
-          m.add<VehicleSensor>(n, r.marker(f, "marker", who));
-        } else if (type == "joint_torque") {
-          r.checkKeys(f, who, {"name", "type", "i", "j", "torque"});
-          m.add<JointTorque>(n, r.marker(f, "i", who), r.marker(f, "j", who), r.function(f, "torque", who));
-        } else {
-          r.fail(f["type"], "force '" + n + "': unknown type '" + type +
-                                "' (spring_damper, rotational_spring_damper, bushing, point_force, point_torque, joint_torque, tire, brake, aero_drag, vehicle_sensor)");
-        }
-      }
-    if (const YAML::Node pt = sequence("powertrain"))
-      for (const auto& e : pt) {
-        const std::string n = named(e, "powertrain");
-        const std::string type = r.text(e, "type", "powertrain element '" + n + "'");
-        const std::string who = type + " '" + n + "'";
-        auto keys = [&](std::vector<std::string> k) {
-          k.push_back("name");
-          k.push_back("type");
-          r.checkKeys(e, who, k);
-        };
-        // A driven wheel of the final drive or the half-shafts: "<side>_hub", "_carrier", "_reaction".
-        auto wheel = [&](const char* side) {
-          const std::string s = side;
-          return DrivenWheel{r.marker(e, s + "_hub", who), r.marker(e, s + "_carrier", who),
-                             r.text(e, s + "_reaction", who, std::string(""))};
-        };
-        if (type == "shaft") {
-          keys({"inertia", "viscous_loss", "initial_speed"});
-          m.add<Shaft>(n, r.number(e, "inertia", who), r.number(e, "viscous_loss", who, 0.0), r.number(e, "initial_speed", who, 0.0));
-        } else if (type == "torque_source") {
-          keys({"shaft", "torque"});
-          m.add<TorqueSource>(n, r.text(e, "shaft", who), r.function(e, "torque", who));
-        } else if (type == "gear") {
-          keys({"input", "output", "ratio", "efficiency"});
-          m.add<GearTie>(n, r.text(e, "input", who), r.text(e, "output", who), r.number(e, "ratio", who), r.number(e, "efficiency", who, 1.0));
-        } else if (type == "driver") {
-          keys({"pedal", "brake", "speed_target", "kp", "ki", "vehicle"});
-          DriverParameters p;
-          if (e["pedal"]) p.pedal = r.function(e, "pedal", who);
-          if (e["brake"]) p.brake = r.function(e, "brake", who);
-          if (e["speed_target"]) p.speedTarget = r.function(e, "speed_target", who);
-          p.kp = r.number(e, "kp", who, p.kp);
-          p.ki = r.number(e, "ki", who, p.ki);
-          p.vehicle = r.text(e, "vehicle", who, std::string(""));
-          m.add<Driver>(n, p);
-        } else if (type == "throttle") {
-          keys({"driver", "engine", "time_constant", "idle_speed_rpm"});
-          ThrottleParameters p;
-          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
-          p.idleSpeedRpm = r.number(e, "idle_speed_rpm", who, p.idleSpeedRpm);
-          m.add<ThrottleActuator>(n, p, r.text(e, "driver", who), r.text(e, "engine", who));
-        } else if (type == "engine") {
-          keys({"throttle", "inertia", "torque_time_constant", "displacement", "initial_speed_rpm", "torque_map"});
-          EngineParameters p;
-          p.inertia = r.number(e, "inertia", who, p.inertia);
-          p.torqueTimeConstant = r.number(e, "torque_time_constant", who, p.torqueTimeConstant);
-          p.displacement = r.number(e, "displacement", who, p.displacement);
-          p.initialSpeedRpm = r.number(e, "initial_speed_rpm", who, p.initialSpeedRpm);
-          if (const YAML::Node tm = e["torque_map"]) {
-            r.checkKeys(tm, who + " torque_map", {"throttle", "speed_rpm", "torque"});
-            std::vector<std::vector<double>> z;
-            if (!tm["torque"] || !tm["torque"].IsSequence()) r.fail(tm, who + ": torque_map needs a 'torque' list of rows");
-            for (const auto& row : tm["torque"]) z.push_back(r.numbers(row, who + ": torque_map row"));
-            try {
-              p.torqueMap = Table2D(r.numbers(tm["throttle"], who + ": torque_map throttle"),
-                                    r.numbers(tm["speed_rpm"], who + ": torque_map speed_rpm"), z);
-            } catch (const std::invalid_argument& ex) {
-              r.fail(tm, who + ": torque_map: " + ex.what());
-            }
-          }
-          m.add<Engine>(n, p, r.text(e, "throttle", who));
-        } else if (type == "clutch_actuator") {
-          keys({"engine", "clutch", "time_constant", "max_pressure"});
-          ClutchActuatorParameters p;
-          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
-          p.maxPressure = r.number(e, "max_pressure", who, p.maxPressure);
-          m.add<ClutchActuator>(n, p, r.text(e, "engine", who), r.text(e, "clutch", who));
-        } else if (type == "wet_clutch") {
-          keys({"input", "output", "input_port", "output_port", "mu", "faces", "outer_radius", "inner_radius", "actuator", "pressure"});
-          WetClutchParameters p;
-          p.friction = r.number(e, "mu", who, p.friction);
-          p.faces = r.integer(e, "faces", who, p.faces);
-          p.outerRadius = r.number(e, "outer_radius", who, p.outerRadius);
-          p.innerRadius = r.number(e, "inner_radius", who, p.innerRadius);
-          p.actuator = r.text(e, "actuator", who, std::string(""));
-          p.fixedPressure = r.number(e, "pressure", who, 0.0);
-          m.add<WetClutch>(n, p, r.text(e, "input", who), r.text(e, "output", who), r.text(e, "input_port", who, std::string("")),
-                           r.text(e, "output_port", who, std::string("")));
-        } else if (type == "ratio_controller") {
-          keys({"driver", "clutch", "variator", "min_ratio", "max_ratio"});
-          RatioControllerParameters p = defaultRatioController();
-          p.minRatio = r.number(e, "min_ratio", who, p.minRatio);
-          p.maxRatio = r.number(e, "max_ratio", who, p.maxRatio);
-          m.add<RatioController>(n, p, r.text(e, "driver", who), r.text(e, "clutch", who), r.text(e, "variator", who));
-        } else if (type == "cvt_variator") {
-          keys({"controller", "primary_inertia", "secondary_inertia", "time_constant", "efficiency", "min_ratio", "max_ratio",
-                "initial_ratio", "target_ratio"});
-          VariatorParameters p;
-          p.controller = r.text(e, "controller", who, std::string(""));
-          p.primaryInertia = r.number(e, "primary_inertia", who, p.primaryInertia);
-          p.secondaryInertia = r.number(e, "secondary_inertia", who, p.secondaryInertia);
-          p.timeConstant = r.number(e, "time_constant", who, p.timeConstant);
-          p.efficiency = r.number(e, "efficiency", who, p.efficiency);
-          p.minRatio = r.number(e, "min_ratio", who, p.minRatio);
-          p.maxRatio = r.number(e, "max_ratio", who, p.maxRatio);
-          p.initialRatio = r.number(e, "initial_ratio", who, p.initialRatio);
-          p.fixedTarget = r.number(e, "target_ratio", who, p.fixedTarget);
-          m.add<Variator>(n, p);
-        } else if (type == "final_drive") {
-          keys({"input", "input_port", "wheels", "ratio", "efficiency"});
-          m.add<FinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), r.text(e, "wheels", who),
-                            r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
-        } else if (type == "wheel_final_drive") {
-          keys({"input", "input_port", "ratio", "efficiency", "left_hub", "left_carrier", "left_reaction", "right_hub",
-                "right_carrier", "right_reaction"});
-          m.add<WheelFinalDrive>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
-                                 wheel("right"), r.number(e, "ratio", who, 3.611), r.number(e, "efficiency", who, 0.97));
-        } else if (type == "work_meter") {
-          keys({"forces"});
-          std::vector<std::string> names;
-          if (e["forces"] && !e["forces"].IsSequence()) r.fail(e["forces"], who + ": 'forces' must be a list of force element names");
-          if (e["forces"]) {
-            for (const auto& f : e["forces"]) names.push_back(f.as<std::string>());
-          } else {
-            for (const auto& f : m.forces()) names.push_back(f->name());
-          }
-          m.add<WorkMeter>(n, std::move(names));
-        } else if (type == "half_shafts") {
-          keys({"input", "input_port", "stiffness", "damping", "left_hub", "left_carrier", "left_reaction", "right_hub",
-                "right_carrier", "right_reaction"});
-          m.add<HalfShafts>(n, r.text(e, "input", who), r.text(e, "input_port", who, std::string("")), wheel("left"),
-                            wheel("right"), r.number(e, "stiffness", who, 8000.0), r.number(e, "damping", who, 20.0));
-        } else if (type == "lumped_vehicle") {
-          keys({"driver", "mass", "drag_coefficient", "frontal_area", "rolling_resistance", "grade", "tire_radius",
-                "wheel_inertia", "road_mu", "rigid_tire", "initial_speed"});
-          LumpedVehicleParameters p;
-          p.mass = r.number(e, "mass", who, p.mass);
-          p.dragCoefficient = r.number(e, "drag_coefficient", who, p.dragCoefficient);
-          p.frontalArea = r.number(e, "frontal_area", who, p.frontalArea);
-          p.rollingResistance = r.number(e, "rolling_resistance", who, p.rollingResistance);
-          p.grade = r.number(e, "grade", who, p.grade);
-          p.tireRadius = r.number(e, "tire_radius", who, p.tireRadius);
-          p.wheelInertia = r.number(e, "wheel_inertia", who, p.wheelInertia);
-          p.D = r.number(e, "road_mu", who, p.D);
-          p.rigidTire = r.boolean(e, "rigid_tire", who, false);
-          p.initialSpeed = r.number(e, "initial_speed", who, 0.0);
-          m.add<LumpedVehicle>(n, p, r.text(e, "driver", who, std::string("")));
-        } else {
-          r.fail(e["type"], "powertrain element '" + n + "': unknown type '" + type + "'");
-        }
-      }
+    }
     if (const YAML::Node s = root["simulation"]) {
       r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed",
                                     "max_step", "initial_step", "max_wall_time"});

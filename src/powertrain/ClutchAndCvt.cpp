@@ -7,6 +7,7 @@
 #include "odyn/powertrain/Cvt.h"
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -256,6 +257,95 @@ void FinalDrive::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w)
 double FinalDrive::channelValue(const PowertrainContext& ctx, int k) const {
   const double lam = ctx.multiplier(rowIndex(0));
   return k == 0 ? lam : efficiencyFactor(ctx) * ratio_ * lam;
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerClutchAndCvtKinds(ElementRegistry& r) {
+  const ClutchActuatorParameters ap;
+  r.add({"powertrain", "clutch_actuator", "clutch pressure: engagement with engine speed, first-order lag",
+         {{"engine", KeyType::Element, "", "", ""},
+          {"clutch", KeyType::Element, "", "", ""},
+          {"time_constant", KeyType::Number, "s", defaultText(ap.timeConstant), ""},
+          {"max_pressure", KeyType::Number, "Pa", defaultText(ap.maxPressure), ""}},
+         [](const ElementInput& in, Model& m) {
+           ClutchActuatorParameters p;
+           p.timeConstant = in.number("time_constant");
+           p.maxPressure = in.number("max_pressure");
+           m.add<ClutchActuator>(in.name(), p, in.text("engine"), in.text("clutch"));
+         }});
+  const WetClutchParameters cp;
+  r.add({"powertrain", "wet_clutch", "wet multi-plate clutch: slipping or locked (an event switches)",
+         {{"input", KeyType::Element, "", "", "input shaft or speed source"},
+          {"output", KeyType::Element, "", "", "output shaft or speed source"},
+          {"input_port", KeyType::Text, "", "none", "which speed of a multi-speed input (e.g. a variator's primary)"},
+          {"output_port", KeyType::Text, "", "none", ""},
+          {"mu", KeyType::Number, "", defaultText(cp.friction), "friction coefficient"},
+          {"faces", KeyType::Integer, "", std::to_string(cp.faces), "friction interfaces"},
+          {"outer_radius", KeyType::Number, "m", defaultText(cp.outerRadius), ""},
+          {"inner_radius", KeyType::Number, "m", defaultText(cp.innerRadius), ""},
+          {"actuator", KeyType::Element, "", "none", "the clutch actuator giving the pressure"},
+          {"pressure", KeyType::Number, "Pa", "0", "a fixed pressure, without an actuator"}},
+         [](const ElementInput& in, Model& m) {
+           WetClutchParameters p;
+           p.friction = in.number("mu");
+           p.faces = in.integer("faces");
+           p.outerRadius = in.number("outer_radius");
+           p.innerRadius = in.number("inner_radius");
+           p.actuator = in.text("actuator");
+           p.fixedPressure = in.number("pressure");
+           m.add<WetClutch>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"), in.text("output_port"));
+         }});
+  const RatioControllerParameters rp = defaultRatioController();
+  r.add({"powertrain", "ratio_controller", "CVT ratio schedule from pedal and secondary speed",
+         {{"driver", KeyType::Element, "", "", ""},
+          {"clutch", KeyType::Element, "", "", ""},
+          {"variator", KeyType::Element, "", "", ""},
+          {"min_ratio", KeyType::Number, "", defaultText(rp.minRatio), ""},
+          {"max_ratio", KeyType::Number, "", defaultText(rp.maxRatio), ""}},
+         [](const ElementInput& in, Model& m) {
+           RatioControllerParameters p = defaultRatioController();
+           p.minRatio = in.number("min_ratio");
+           p.maxRatio = in.number("max_ratio");
+           m.add<RatioController>(in.name(), p, in.text("driver"), in.text("clutch"), in.text("variator"));
+         }});
+  const VariatorParameters vp;
+  r.add({"powertrain", "cvt_variator", "CVT variator: primary and secondary inertias, ratio state with a lag",
+         {{"controller", KeyType::Element, "", "none", "the ratio controller (none: target_ratio)"},
+          {"primary_inertia", KeyType::Number, "kg m^2", defaultText(vp.primaryInertia), ""},
+          {"secondary_inertia", KeyType::Number, "kg m^2", defaultText(vp.secondaryInertia), ""},
+          {"time_constant", KeyType::Number, "s", defaultText(vp.timeConstant), ""},
+          {"efficiency", KeyType::Number, "", defaultText(vp.efficiency), ""},
+          {"min_ratio", KeyType::Number, "", defaultText(vp.minRatio), ""},
+          {"max_ratio", KeyType::Number, "", defaultText(vp.maxRatio), ""},
+          {"initial_ratio", KeyType::Number, "", defaultText(vp.initialRatio), ""},
+          {"target_ratio", KeyType::Number, "", defaultText(vp.fixedTarget), "without a controller"}},
+         [](const ElementInput& in, Model& m) {
+           VariatorParameters p;
+           p.controller = in.text("controller");
+           p.primaryInertia = in.number("primary_inertia");
+           p.secondaryInertia = in.number("secondary_inertia");
+           p.timeConstant = in.number("time_constant");
+           p.efficiency = in.number("efficiency");
+           p.minRatio = in.number("min_ratio");
+           p.maxRatio = in.number("max_ratio");
+           p.initialRatio = in.number("initial_ratio");
+           p.fixedTarget = in.number("target_ratio");
+           m.add<Variator>(in.name(), p);
+         }});
+  r.add({"powertrain", "final_drive", "fixed final-drive ratio to a lumped vehicle's wheels",
+         {{"input", KeyType::Element, "", "", ""},
+          {"input_port", KeyType::Text, "", "none", ""},
+          {"wheels", KeyType::Element, "", "", "the lumped vehicle"},
+          {"ratio", KeyType::Number, "", defaultText(FinalDrive::kDefaultRatio), ""},
+          {"efficiency", KeyType::Number, "", defaultText(FinalDrive::kDefaultEfficiency), ""}},
+         [](const ElementInput& in, Model& m) {
+           m.add<FinalDrive>(in.name(), in.text("input"), in.text("input_port"), in.text("wheels"), in.number("ratio"),
+                             in.number("efficiency"));
+         }});
 }
 
 }  // namespace odyn

@@ -4,6 +4,7 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -67,6 +68,33 @@ void GearTie::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) co
   w.coefficient(0, out_, -ratio_, -eta * ratio_);
   w.gamma(0, 0.0);
   w.value(0, ctx.state(in_) - ratio_ * ctx.state(out_));
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerDrivelineKinds(ElementRegistry& r) {
+  r.add({"powertrain", "shaft", "a rotating inertia with viscous loss (one speed state)",
+         {{"inertia", KeyType::Number, "kg m^2", "", ""},
+          {"viscous_loss", KeyType::Number, "N m s/rad", "0", ""},
+          {"initial_speed", KeyType::Number, "rad/s", "0", ""}},
+         [](const ElementInput& in, Model& m) {
+           m.add<Shaft>(in.name(), in.number("inertia"), in.number("viscous_loss"), in.number("initial_speed"));
+         }});
+  r.add({"powertrain", "torque_source", "a prescribed torque on a shaft",
+         {{"shaft", KeyType::Element, "", "", "the shaft it drives"},
+          {"torque", KeyType::Function, "N m", "", "against time"}},
+         [](const ElementInput& in, Model& m) { m.add<TorqueSource>(in.name(), in.text("shaft"), in.function("torque")); }});
+  r.add({"powertrain", "gear", "a fixed ratio between two shafts, input speed = ratio x output speed",
+         {{"input", KeyType::Element, "", "", "input shaft"},
+          {"output", KeyType::Element, "", "", "output shaft"},
+          {"ratio", KeyType::Number, "", "", ""},
+          {"efficiency", KeyType::Number, "", "1", "in the direction of power flow"}},
+         [](const ElementInput& in, Model& m) {
+           m.add<GearTie>(in.name(), in.text("input"), in.text("output"), in.number("ratio"), in.number("efficiency"));
+         }});
 }
 
 }  // namespace odyn

@@ -6,6 +6,7 @@
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -186,6 +187,62 @@ double Engine::channelValue(const PowertrainContext& ctx, int k) const {
     case 1: return ctx.state(stateIndex(2)) / p_.fuelDensity;
     default: return fuelRate(ctx);
   }
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerDriverAndEngineKinds(ElementRegistry& r) {
+  const DriverParameters dp;
+  r.add({"powertrain", "driver", "scripted pedals, or a PI speed-following driver",
+         {{"pedal", KeyType::Function, "", "none", "accelerator 0..1 against time (none: follow speed_target)"},
+          {"brake", KeyType::Function, "", "none", "brake 0..1 against time"},
+          {"speed_target", KeyType::Function, "m/s", "none", "speed to follow against time"},
+          {"kp", KeyType::Number, "s/m", defaultText(dp.kp), "proportional gain"},
+          {"ki", KeyType::Number, "1/m", defaultText(dp.ki), "integral gain"},
+          {"vehicle", KeyType::ElementOrMarker, "", "none", "the lumped vehicle, or a chassis marker, whose speed is followed"}},
+         [](const ElementInput& in, Model& m) {
+           DriverParameters p;
+           if (in.has("pedal")) p.pedal = in.function("pedal");
+           if (in.has("brake")) p.brake = in.function("brake");
+           if (in.has("speed_target")) p.speedTarget = in.function("speed_target");
+           p.kp = in.number("kp");
+           p.ki = in.number("ki");
+           p.vehicle = in.text("vehicle");
+           m.add<Driver>(in.name(), p);
+         }});
+  const ThrottleParameters tp;
+  r.add({"powertrain", "throttle", "throttle actuator: first-order lag of the pedal, idle control",
+         {{"driver", KeyType::Element, "", "", ""},
+          {"engine", KeyType::Element, "", "", ""},
+          {"time_constant", KeyType::Number, "s", defaultText(tp.timeConstant), ""},
+          {"idle_speed_rpm", KeyType::Number, "rpm", defaultText(tp.idleSpeedRpm), ""}},
+         [](const ElementInput& in, Model& m) {
+           ThrottleParameters p;
+           p.timeConstant = in.number("time_constant");
+           p.idleSpeedRpm = in.number("idle_speed_rpm");
+           m.add<ThrottleActuator>(in.name(), p, in.text("driver"), in.text("engine"));
+         }});
+  const EngineParameters ep;
+  r.add({"powertrain", "engine", "engine: torque map of throttle and speed with a first-order torque lag",
+         {{"throttle", KeyType::Element, "", "", ""},
+          {"inertia", KeyType::Number, "kg m^2", defaultText(ep.inertia), ""},
+          {"torque_time_constant", KeyType::Number, "s", defaultText(ep.torqueTimeConstant), ""},
+          {"displacement", KeyType::Number, "m^3", defaultText(ep.displacement), ""},
+          {"initial_speed_rpm", KeyType::Number, "rpm", defaultText(ep.initialSpeedRpm), ""},
+          {"torque_map", KeyType::Table, "-, rpm, N m", "none", "torque rows (one per throttle) against speed",
+           {"throttle", "speed_rpm", "torque"}}},
+         [](const ElementInput& in, Model& m) {
+           EngineParameters p;
+           p.inertia = in.number("inertia");
+           p.torqueTimeConstant = in.number("torque_time_constant");
+           p.displacement = in.number("displacement");
+           p.initialSpeedRpm = in.number("initial_speed_rpm");
+           if (in.has("torque_map")) p.torqueMap = in.table2D("torque_map", "throttle", "speed_rpm", "torque");
+           m.add<Engine>(in.name(), p, in.text("throttle"));
+         }});
 }
 
 }  // namespace odyn

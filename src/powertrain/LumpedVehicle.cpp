@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "odyn/powertrain/Driver.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -118,6 +119,41 @@ double LumpedVehicle::channelValue(const PowertrainContext& ctx, int k) const {
     case 4: return F.Fz;
     default: return F.drag;
   }
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerLumpedVehicleKinds(ElementRegistry& r) {
+  const LumpedVehicleParameters d;
+  r.add({"powertrain", "lumped_vehicle", "longitudinal vehicle of the paper: mass, drag, rolling resistance, wheel slip",
+         {{"driver", KeyType::Element, "", "none", ""},
+          {"mass", KeyType::Number, "kg", defaultText(d.mass), ""},
+          {"drag_coefficient", KeyType::Number, "", defaultText(d.dragCoefficient), ""},
+          {"frontal_area", KeyType::Number, "m^2", defaultText(d.frontalArea), ""},
+          {"rolling_resistance", KeyType::Number, "", defaultText(d.rollingResistance), ""},
+          {"grade", KeyType::Number, "rad", defaultText(d.grade), "positive uphill"},
+          {"tire_radius", KeyType::Number, "m", defaultText(d.tireRadius), ""},
+          {"wheel_inertia", KeyType::Number, "kg m^2", defaultText(d.wheelInertia), "per wheel"},
+          {"road_mu", KeyType::Number, "", defaultText(d.D), "peak friction D of the slip curve"},
+          {"rigid_tire", KeyType::Boolean, "", "false", "no slip: the wheels roll"},
+          {"initial_speed", KeyType::Number, "m/s", "0", ""}},
+         [](const ElementInput& in, Model& m) {
+           LumpedVehicleParameters p;
+           p.mass = in.number("mass");
+           p.dragCoefficient = in.number("drag_coefficient");
+           p.frontalArea = in.number("frontal_area");
+           p.rollingResistance = in.number("rolling_resistance");
+           p.grade = in.number("grade");
+           p.tireRadius = in.number("tire_radius");
+           p.wheelInertia = in.number("wheel_inertia");
+           p.D = in.number("road_mu");
+           p.rigidTire = in.boolean("rigid_tire");
+           p.initialSpeed = in.number("initial_speed");
+           m.add<LumpedVehicle>(in.name(), p, in.text("driver"));
+         }});
 }
 
 }  // namespace odyn

@@ -2,6 +2,7 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -148,6 +149,52 @@ double HalfShafts::channelValue(const PowertrainContext& ctx, int k) const {
   if (!ctx.bodies) return 0.0;
   if (k == 0) return wheelTorque(ctx);
   return 0.5 * (relativeSpin(ctx, *hub_[0], *carrier_[0]) + relativeSpin(ctx, *hub_[1], *carrier_[1]));
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+namespace {
+// The keys of a driven wheel on each side: "<side>_hub", "_carrier", "_reaction".
+std::vector<KeySpec> wheelKeys() {
+  std::vector<KeySpec> k;
+  for (const std::string side : {"left", "right"}) {
+    k.push_back({side + "_hub", KeyType::Marker, "", "", "on the " + side + " wheel, its z axis the spin axis"});
+    k.push_back({side + "_carrier", KeyType::Marker, "", "", "on the body the " + side + " wheel spins relative to"});
+    k.push_back({side + "_reaction", KeyType::Body, "", "none", "the body taking the drive reaction (default: the carrier's)"});
+  }
+  return k;
+}
+DrivenWheel wheel(const ElementInput& in, const std::string& side) {
+  return DrivenWheel{in.marker(side + "_hub"), in.marker(side + "_carrier"), in.text(side + "_reaction")};
+}
+}  // namespace
+
+void registerWheelDriveKinds(ElementRegistry& r) {
+  std::vector<KeySpec> fd{{"input", KeyType::Element, "", "", ""},
+                          {"input_port", KeyType::Text, "", "none", ""},
+                          {"ratio", KeyType::Number, "", defaultText(WheelFinalDrive::kDefaultRatio), ""},
+                          {"efficiency", KeyType::Number, "", defaultText(WheelFinalDrive::kDefaultEfficiency), ""}};
+  for (auto& k : wheelKeys()) fd.push_back(k);
+  r.add({"powertrain", "wheel_final_drive", "final drive and open differential to two wheel joints of the multibody model", fd,
+         [](const ElementInput& in, Model& m) {
+           const DrivenWheel left = wheel(in, "left"), right = wheel(in, "right");
+           m.add<WheelFinalDrive>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("ratio"),
+                                  in.number("efficiency"));
+         }});
+  std::vector<KeySpec> hs{{"input", KeyType::Element, "", "", ""},
+                          {"input_port", KeyType::Text, "", "none", ""},
+                          {"stiffness", KeyType::Number, "N m/rad", defaultText(HalfShafts::kDefaultStiffness), "per shaft"},
+                          {"damping", KeyType::Number, "N m s/rad", defaultText(HalfShafts::kDefaultDamping), "per shaft"}};
+  for (auto& k : wheelKeys()) hs.push_back(k);
+  r.add({"powertrain", "half_shafts", "compliant half-shafts from a differential to two wheel joints", hs,
+         [](const ElementInput& in, Model& m) {
+           const DrivenWheel left = wheel(in, "left"), right = wheel(in, "right");
+           m.add<HalfShafts>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("stiffness"),
+                             in.number("damping"));
+         }});
 }
 
 }  // namespace odyn

@@ -1,6 +1,7 @@
 #include "odyn/powertrain/WorkMeter.h"
 
 #include "odyn/multibody/Body.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -36,5 +37,22 @@ double WorkMeter::power(const PowertrainContext& ctx, int k) const {
 }
 
 double WorkMeter::quadratureRate(const PowertrainContext& ctx, int k) const { return power(ctx, k); }
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerWorkMeterKinds(ElementRegistry& r) {
+  r.add({"powertrain", "work_meter", "integrates the work (energy) each listed force element does",
+         {{"forces", KeyType::ForceList, "", "none", "force element names (default: every force listed before it)"}},
+         [](const ElementInput& in, Model& m) {
+           std::vector<std::string> names;
+           if (in.has("forces")) names = in.names("forces");
+           else
+             for (const auto& f : m.forces()) names.push_back(f->name());
+           m.add<WorkMeter>(in.name(), std::move(names));
+         }});
+}
 
 }  // namespace odyn

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -36,6 +37,27 @@ void AeroDrag::addForces(const KinematicsView& kin, double, ForceAccumulator& ac
 double AeroDrag::channelValue(const KinematicsView& kin, double, int k) const {
   const auto [F, v] = dragAndVelocity(kin);
   return k == 0 ? F.norm() : -F.dot(v);
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerAeroDragKinds(ElementRegistry& r) {
+  const AeroDragParameters d;
+  r.add({"forces", "aero_drag", "aerodynamic drag -1/2 rho Cd A vx |vx| along the heading, at a marker",
+         {{"marker", KeyType::Marker, "", "", "the centre of pressure, its x axis the heading"},
+          {"drag_coefficient", KeyType::Number, "", defaultText(d.dragCoefficient), "Cd"},
+          {"frontal_area", KeyType::Number, "m^2", defaultText(d.frontalArea), "A"},
+          {"air_density", KeyType::Number, "kg/m^3", defaultText(d.airDensity), "rho"}},
+         [](const ElementInput& in, Model& m) {
+           AeroDragParameters p;
+           p.dragCoefficient = in.number("drag_coefficient");
+           p.frontalArea = in.number("frontal_area");
+           p.airDensity = in.number("air_density");
+           m.add<AeroDrag>(in.name(), in.marker("marker"), p);
+         }});
 }
 
 }  // namespace odyn

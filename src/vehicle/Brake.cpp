@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "odyn/system/ElementRegistry.h"
+#include "odyn/system/Model.h"
+
 namespace odyn {
 
 Brake::Brake(std::string name, MarkerRef carrier, MarkerRef hub, TimeFunctionPtr capacity, double smoothingSpeed)
@@ -33,6 +36,23 @@ double Brake::channelValue(const KinematicsView& kin, double t, int k) const {
   double spin;
   const double T = torque(kin, t, axis, spin);
   return k == 0 ? T : spin;
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerBrakeKinds(ElementRegistry& r) {
+  r.add({"forces", "brake", "smooth Coulomb friction torque on a wheel joint",
+         {{"i", KeyType::Marker, "", "", "marker on the carrier (knuckle)"},
+          {"j", KeyType::Marker, "", "", "marker on the wheel, its z axis the spin axis"},
+          {"torque", KeyType::Function, "N m", "", "torque capacity against time (the brake input)"},
+          {"smoothing_speed", KeyType::Number, "rad/s", "0.5", "w0 of T = -T_b tanh(w_rel / w0)"}},
+         [](const ElementInput& in, Model& m) {
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<Brake>(in.name(), I, J, in.function("torque"), in.number("smoothing_speed"));
+         }});
 }
 
 }  // namespace odyn

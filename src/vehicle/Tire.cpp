@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "odyn/multibody/Body.h"
+#include "odyn/core/Error.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
+#include "odyn/vehicle/TirFile.h"
 
 namespace odyn {
 
@@ -100,6 +103,70 @@ std::optional<std::pair<const Body*, Vec3>> Tire::rollingSpin(const KinematicsVi
 double Tire::potentialEnergy(const KinematicsView& kin, double) const {
   const Contact c = contact(kin);
   return c.deflection > 0 ? 0.5 * p_.verticalStiffness * c.deflection * c.deflection : 0.0;
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerTireKinds(ElementRegistry& r) {
+  const TireParameters d;
+  const char* fromTir = "; from the TIR file when one is given";
+  r.add({"forces", "tire", "Magic Formula tire on a flat or profiled road (docs/vehicle.md)",
+         {{"hub", KeyType::Marker, "", "", "wheel-centre marker, its z axis the spin axis"},
+          {"tir", KeyType::File, "", "none", "a TIR file (MF-Tyre 5.2/6.x coefficients); the keys below override it"},
+          {"free_radius", KeyType::Number, "m", defaultText(d.freeRadius), std::string("unloaded radius") + fromTir},
+          {"vertical_stiffness", KeyType::Number, "N/m", defaultText(d.verticalStiffness), fromTir + 2},
+          {"vertical_damping", KeyType::Number, "N s/m", defaultText(d.verticalDamping), fromTir + 2},
+          {"rolling_resistance", KeyType::Number, "", defaultText(d.rollingResistance), std::string("coefficient") + fromTir},
+          {"road_mu", KeyType::Number, "", "0.85", "peak friction at FNOMIN (rescales LMUX, LMUY of a TIR file)"},
+          {"low_speed", KeyType::Number, "m/s", defaultText(d.lowSpeed), "the slip reference speed floor; forces fade in below it"},
+          {"road_height", KeyType::Number, "m", defaultText(d.roadHeight), "a flat road's height"},
+          {"road_profile", KeyType::Profile, "m", "none", "road height above road_height against global x"},
+          {"side", KeyType::Side, "", "left", "the vehicle side (mirrors the data when they are for the other)"},
+          {"spin_axis", KeyType::Side, "", "left", "where the hub's z axis points: left (ISO) or right (a mirrored part)"}},
+         [](const ElementInput& in, Model& m) {
+           TireParameters p;
+           bool tirRightSide = false;
+           if (in.has("tir")) {
+             TirData data;
+             try {
+               data = readTirFile(in.path("tir"));
+             } catch (const InputError& e) {
+               in.fail("tir", in.who() + ": " + e.what());
+             }
+             p.mf = data.mf;
+             if (data.unloadedRadius) p.freeRadius = *data.unloadedRadius;
+             tirRightSide = data.rightSide;
+             if (in.has("road_mu")) {
+               const double mu = in.number("road_mu");
+               p.mf.LMUX = mu / std::abs(p.mf.PDX1);
+               p.mf.LMUY = mu / std::abs(p.mf.PDY1);
+             }
+             if (data.verticalStiffness) p.verticalStiffness = *data.verticalStiffness;
+             if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
+             if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
+           } else {
+             p.mf = pacejka2006_205_60R15(in.number("road_mu"));
+           }
+           // Given keys override the TIR file; absent ones keep its values.
+           if (in.has("free_radius")) p.freeRadius = in.number("free_radius");
+           if (in.has("vertical_stiffness")) p.verticalStiffness = in.number("vertical_stiffness");
+           if (in.has("vertical_damping")) p.verticalDamping = in.number("vertical_damping");
+           if (in.has("rolling_resistance")) p.rollingResistance = in.number("rolling_resistance");
+           p.lowSpeed = in.number("low_speed");
+           p.roadHeight = in.number("road_height");
+           if (in.has("road_profile")) p.roadProfile = in.profile("road_profile");
+           const std::string side = in.text("side");
+           if (side != "left" && side != "right") in.fail("side", in.who() + ": side must be left or right, got '" + side + "'");
+           p.mirrored = (side == "right") != tirRightSide;  // the data are mirrored when they are for the other side
+           const std::string axis = in.text("spin_axis");
+           if (axis != "left" && axis != "right")
+             in.fail("spin_axis", in.who() + ": spin_axis must be left or right, got '" + axis + "'");
+           p.spinAxisRight = axis == "right";
+           m.add<Tire>(in.name(), in.marker("hub"), p);
+         }});
 }
 
 }  // namespace odyn

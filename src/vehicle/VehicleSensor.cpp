@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -67,6 +68,17 @@ double VehicleSensor::channelValue(const KinematicsView& kin, double, int k) con
     }
     default: return b.pointPosition(m_->point)[k - 10];
   }
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerVehicleSensorKinds(ElementRegistry& r) {
+  r.add({"forces", "vehicle_sensor", "vehicle-level output channels (ISO 8855) of a chassis marker; no load",
+         {{"marker", KeyType::Marker, "", "", "on the chassis, x forward, z up"}},
+         [](const ElementInput& in, Model& m) { m.add<VehicleSensor>(in.name(), in.marker("marker")); }});
 }
 
 }  // namespace odyn

@@ -96,8 +96,9 @@ class Variator final : public LossyTie, public SpeedSource {
 /// (the lumped vehicle's driven wheels).
 class FinalDrive final : public LossyTie {
  public:
-  FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels, double ratio = 3.611,
-             double efficiency = 0.97);
+  static constexpr double kDefaultRatio = 3.611, kDefaultEfficiency = 0.97;  ///< Table 2
+  FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels,
+             double ratio = kDefaultRatio, double efficiency = kDefaultEfficiency);
   std::string_view kind() const override { return "final_drive"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;

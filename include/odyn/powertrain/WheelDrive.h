@@ -25,8 +25,9 @@ struct DrivenWheel {
 
 class WheelFinalDrive final : public LossyTie {
  public:
+  static constexpr double kDefaultRatio = 3.611, kDefaultEfficiency = 0.97;  ///< the final drive's (Table 2)
   WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
-                  double ratio = 3.611, double efficiency = 0.97);
+                  double ratio = kDefaultRatio, double efficiency = kDefaultEfficiency);
   std::string_view kind() const override { return "wheel_final_drive"; }
   void resolveReferences(const Model& model) override;
   void initialize() override;
@@ -64,6 +65,7 @@ double relativeSpin(const PowertrainContext& ctx, const Marker& hub, const Marke
 /// T acts on each wheel about its spin axis, -T on its reaction body.
 class HalfShafts final : public PowertrainElement {
  public:
+  static constexpr double kDefaultStiffness = 8000.0, kDefaultDamping = 20.0;  ///< N m/rad, N m s/rad
   HalfShafts(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
              double stiffness, double damping);
   std::string_view kind() const override { return "half_shafts"; }

@@ -1,6 +1,8 @@
 #include "odyn/multibody/constraints/Drivers.h"
 
 #include "Primitives.h"
+#include "odyn/system/ElementRegistry.h"
+#include "odyn/system/Model.h"
 
 namespace odyn {
 
@@ -46,5 +48,28 @@ void TranslationDriver::evaluate(const BodyKinematics& ki, const BodyKinematics&
   out.jacJ.row(0) = s.dJ;
 }
 std::string TranslationDriver::equationName(int) const { return "translation"; }
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerDriverKinds(ElementRegistry& r) {
+  const std::vector<KeySpec> keys{{"i", KeyType::Marker, "", "", "marker on the driven body"},
+                                  {"j", KeyType::Marker, "", "", "marker on the reference body"}};
+  std::vector<KeySpec> rk = keys, tk = keys;
+  rk.push_back({"function", KeyType::Function, "rad", "", "angle of i about j's z axis against time"});
+  tk.push_back({"function", KeyType::Function, "m", "", "displacement of i along j's z axis against time"});
+  r.add({"drivers", "rotation", "prescribed rotation about a revolute or cylindrical axis", rk,
+         [](const ElementInput& in, Model& m) {
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<RotationDriver>(in.name(), I, J, in.function("function"));
+         }});
+  r.add({"drivers", "translation", "prescribed displacement along a translational or cylindrical axis", tk,
+         [](const ElementInput& in, Model& m) {
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<TranslationDriver>(in.name(), I, J, in.function("function"));
+         }});
+}
 
 }  // namespace odyn

@@ -9,6 +9,8 @@
 #include "odyn/multibody/forces/PointLoads.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
+#include "odyn/system/ElementRegistry.h"
+#include "odyn/system/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -219,6 +221,86 @@ void JointTorque::addForces(const KinematicsView& kin, double t, ForceAccumulato
   const Vec3 T = torque_->value(t) * (ki.A * markerI().axisH());
   acc.addTorqueGlobal(kj, T);
   acc.addTorqueGlobal(ki, -T);
+}
+
+}  // namespace odyn
+
+// ---- Model-file kinds ------------------------------------------------------------------
+namespace odyn {
+
+void registerForceKinds(ElementRegistry& r) {
+  const KeySpec i{"i", KeyType::Marker, "", "", "marker on the first body"};
+  const KeySpec j{"j", KeyType::Marker, "", "", "marker on the second body"};
+  const SpringDamperParameters sd;
+  r.add({"forces", "spring_damper", "translational spring, damper and actuator between two points",
+         {i, j, {"stiffness", KeyType::Number, "N/m", defaultText(sd.stiffness), "linear spring rate"},
+          {"damping", KeyType::NumberOrMap, "N s/m", defaultText(sd.damping),
+           "linear damping, or {rebound, compression} for a bilinear damper", {"rebound", "compression"}},
+          {"free_length", KeyType::Number, "m", defaultText(sd.freeLength), "length at zero spring force"},
+          {"spring_table", KeyType::Table, "m, N", "none", "spring force against length (cubic spline)", {"length", "force"}},
+          {"damper_table", KeyType::Table, "m/s, N", "none", "damper force against velocity (cubic spline)", {"velocity", "force"}},
+          {"actuator", KeyType::Function, "N", "none", "actuator tension against time (positive pulls together)"}},
+         [](const ElementInput& in, Model& m) {
+           SpringDamperParameters p;
+           p.stiffness = in.number("stiffness");
+           if (in.isMap("damping")) {  // bilinear
+             p.damping = in.number("damping", "rebound");
+             p.compressionDamping = in.number("damping", "compression");
+             if (!(p.compressionDamping >= 0)) in.fail("damping", in.who() + ": compression damping must be >= 0 N s/m");
+           } else {
+             p.damping = in.number("damping");
+           }
+           p.freeLength = in.number("free_length");
+           if (in.has("spring_table")) p.springTable = in.spline("spring_table", "length", "force");
+           if (in.has("damper_table")) p.damperTable = in.spline("damper_table", "velocity", "force");
+           if (in.has("actuator")) p.actuator = in.function("actuator");
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<SpringDamper>(in.name(), I, J, p);
+         }});
+  r.add({"forces", "rotational_spring_damper", "torsional spring and damper about the common z axis of two markers",
+         {i, j, {"stiffness", KeyType::Number, "N m/rad", "0", ""}, {"damping", KeyType::Number, "N m s/rad", "0", ""},
+          {"free_angle", KeyType::Number, "rad", "0", "angle at zero spring torque"}},
+         [](const ElementInput& in, Model& m) {
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<RotationalSpringDamper>(in.name(), I, J, in.number("stiffness"), in.number("damping"), in.number("free_angle"));
+         }});
+  r.add({"forces", "bushing", "linear six-component bushing in marker i's frame",
+         {i, j, {"stiffness", KeyType::Vector, "N/m", "[0, 0, 0]", "translational, along i's axes"},
+          {"damping", KeyType::Vector, "N s/m", "[0, 0, 0]", ""},
+          {"rotational_stiffness", KeyType::Vector, "N m/rad", "[0, 0, 0]", ""},
+          {"rotational_damping", KeyType::Vector, "N m s/rad", "[0, 0, 0]", ""}},
+         [](const ElementInput& in, Model& m) {
+           BushingParameters p;
+           p.translationalStiffness = in.vec3("stiffness");
+           p.translationalDamping = in.vec3("damping");
+           p.rotationalStiffness = in.vec3("rotational_stiffness");
+           p.rotationalDamping = in.vec3("rotational_damping");
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<Bushing>(in.name(), I, J, p);
+         }});
+  auto pointLoad = [&](const char* kind, const char* summary, const char* unit, bool force) {
+    r.add({"forces", kind, summary,
+           {{"marker", KeyType::Marker, "", "", "where it acts"},
+            {"direction", KeyType::Direction, "", "", "its direction (normalised)"},
+            {"magnitude", KeyType::Function, unit, "", "against time"},
+            {"frame", KeyType::Text, "", "global", "global or marker: the frame of direction"}},
+           [force](const ElementInput& in, Model& m) {
+             const std::string frame = in.text("frame");
+             if (frame != "global" && frame != "marker") in.fail("frame", in.who() + ": 'frame' must be global or marker");
+             const LoadFrame lf = frame == "global" ? LoadFrame::Global : LoadFrame::Marker;
+             const MarkerRef at = in.marker("marker");
+             const Vec3 d = in.vec3("direction");
+             if (force) m.add<PointForce>(in.name(), at, d, in.function("magnitude"), lf);
+             else m.add<PointTorque>(in.name(), at, d, in.function("magnitude"), lf);
+           }});
+  };
+  pointLoad("point_force", "a force of prescribed magnitude at a marker", "N", true);
+  pointLoad("point_torque", "a torque of prescribed magnitude on a marker's body", "N m", false);
+  r.add({"forces", "joint_torque", "torque about marker i's z axis: +T on body j, -T on body i",
+         {i, j, {"torque", KeyType::Function, "N m", "", "T against time"}}, [](const ElementInput& in, Model& m) {
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           m.add<JointTorque>(in.name(), I, J, in.function("torque"));
+         }});
 }
 
 }  // namespace odyn

@@ -39,6 +39,7 @@ add_library(odyn
   powertrain/LossyTie.cpp
   powertrain/Driveline.cpp
   powertrain/LumpedVehicle.cpp
+  powertrain/TorqueConverter.cpp
   powertrain/DriverAndEngine.cpp
   powertrain/ClutchAndCvt.cpp
   powertrain/WorkMeter.cpp

@@ -308,6 +308,11 @@ class YamlElementInput final : public ElementInput {
   MarkerRef marker(const std::string& key) const override { return r_.marker(node_, key, who_); }
   TimeFunctionPtr function(const std::string& key) const override { return r_.function(source(key), key, who_); }
   TimeFunctionPtr profile(const std::string& key) const override { return r_.profile(node_, key, who_); }
+  std::vector<double> numberList(const std::string& key, const std::string& field) const override {
+    const YAML::Node t = node_[key];
+    r_.checkKeys(t, who_ + " " + key, spec(key).fields);
+    return r_.numbers(t[field], who_ + ": " + key + " " + field);
+  }
   TimeFunctionPtr spline(const std::string& key, const std::string& x, const std::string& y) const override {
     const YAML::Node t = node_[key];
     const std::string what = who_ + " " + key;

@@ -158,7 +158,7 @@ RatioController::RatioController(std::string name, RatioControllerParameters p, 
 
 void RatioController::resolveReferences(const Model& model) {
   driver_ = &require<Driver>(model, driverName_, "driver");
-  clutch_ = &require<WetClutch>(model, clutchName_, "clutch");
+  clutch_ = &require<LockableCoupling>(model, clutchName_, "clutch");
   variator_ = &require<Variator>(model, variatorName_, "variator");
 }
 void RatioController::initialize() {

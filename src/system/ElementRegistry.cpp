@@ -38,6 +38,7 @@ const ElementRegistry& ElementRegistry::builtin() {
     registerWheelDriveKinds(r);
     registerWorkMeterKinds(r);
     registerLumpedVehicleKinds(r);
+    registerTorqueConverterKinds(r);
     return r;
   }();
   return registry;

@@ -2,6 +2,7 @@
 // The clutch actuator (powertrain.md B4) and the wet multi-plate start clutch (B5), whose
 // lock is a state-rate constraint row switched on and off by events.
 #include "odyn/powertrain/Driveline.h"
+#include "odyn/powertrain/LockableCoupling.h"
 
 namespace odyn {
 
@@ -54,7 +55,7 @@ struct WetClutchParameters {
 /// transmitted torque. Events: the slip speed crossing zero locks it (if the torque needed
 /// stays within capacity; otherwise the slip reverses); |lambda| exceeding capacity breaks
 /// it away.
-class WetClutch final : public PowertrainElement {
+class WetClutch final : public PowertrainElement, public LockableCoupling {
  public:
   WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
             std::string inputPort = "", std::string outputPort = "");
@@ -79,7 +80,7 @@ class WetClutch final : public PowertrainElement {
   std::string channelUnit(int k) const override;
   double channelValue(const PowertrainContext& ctx, int k) const override;
 
-  bool locked(const PowertrainContext& ctx) const { return ctx.mode(modeOffset()) == 1; }
+  bool locked(const PowertrainContext& ctx) const override { return ctx.mode(modeOffset()) == 1; }
   double capacity(const PowertrainContext& ctx) const;
   double slip(const PowertrainContext& ctx) const { return ctx.state(in_) - ctx.state(out_); }
   /// Torque transmitted from input to output (the multiplier when locked).

@@ -3,6 +3,7 @@
 // open differential (B8).
 #include "odyn/math/Tables.h"
 #include "odyn/powertrain/Driveline.h"
+#include "odyn/powertrain/LockableCoupling.h"
 
 namespace odyn {
 
@@ -37,7 +38,7 @@ class RatioController final : public PowertrainElement {
   RatioControllerParameters p_;
   std::string driverName_, clutchName_, variatorName_;
   const Driver* driver_ = nullptr;
-  const WetClutch* clutch_ = nullptr;
+  const LockableCoupling* clutch_ = nullptr;  ///< a wet clutch or a torque converter's lock-up
   const Variator* variator_ = nullptr;
 };
 

@@ -79,6 +79,8 @@ class ElementInput {
   virtual MarkerRef marker(const std::string& key) const = 0;
   virtual TimeFunctionPtr function(const std::string& key) const = 0;
   virtual TimeFunctionPtr profile(const std::string& key) const = 0;
+  /// One field of a Table key, a list of numbers (the table's keys are checked).
+  virtual std::vector<double> numberList(const std::string& key, const std::string& field) const = 0;
   /// A Table key's two fields as a smooth cubic spline y(x).
   virtual TimeFunctionPtr spline(const std::string& key, const std::string& x, const std::string& y) const = 0;
   /// A Table key's fields as a 2-D table z(x, y), z given as a list of rows.
@@ -134,5 +136,6 @@ void registerClutchAndCvtKinds(ElementRegistry& registry);     // powertrain/Clu
 void registerWheelDriveKinds(ElementRegistry& registry);       // powertrain/WheelDrive.cpp
 void registerWorkMeterKinds(ElementRegistry& registry);        // powertrain/WorkMeter.cpp
 void registerLumpedVehicleKinds(ElementRegistry& registry);    // powertrain/LumpedVehicle.cpp
+void registerTorqueConverterKinds(ElementRegistry& registry);  // powertrain/TorqueConverter.cpp
 
 }  // namespace odyn

@@ -694,58 +694,75 @@ LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOv
 }
 
 namespace {
-LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
-  YAML::Node root = loadYaml(path);
-  Reader r(path);
-  if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
-  {
-    std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
-    Composer(r).expand(root, path, stack);
-  }
-  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
-                              "drivers", "forces", "powertrain", "simulation"});
+// Builds a Model from a composed model tree, one section at a time; every ModelError the
+// model raises while an element is added is placed at that element in the file.
+class ModelBuilder {
+ public:
+  ModelBuilder(const Reader& r, YAML::Node root, std::string path, Model& m)
+      : r(r), root(std::move(root)), path(std::move(path)), m(m) {}
 
-  // Overrides: element.key=value applied to the tree (simulation.key for the settings).
-  for (const auto& o : overrides) {
-    bool applied = false;
-    if (o.element == "simulation") {
-      root["simulation"][o.key] = YAML::Load(o.value);
-      applied = true;
+  // element.key=value applied to the tree (simulation.key for the settings).
+  void applyOverrides(const std::vector<ParameterOverride>& overrides) {
+    for (const auto& o : overrides) {
+      bool applied = false;
+      if (o.element == "simulation") {
+        root["simulation"][o.key] = YAML::Load(o.value);
+        applied = true;
+      }
+      for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
+        YAML::Node seq = root[section];
+        if (!seq || !seq.IsSequence()) continue;
+        for (YAML::Node e : seq)
+          if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
+            if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
+                                            "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
+            e[o.key] = YAML::Load(o.value);
+            applied = true;
+          }
+      }
+      if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
     }
-    for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
-      YAML::Node seq = root[section];
-      if (!seq || !seq.IsSequence()) continue;
-      for (YAML::Node e : seq)
-        if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
-          if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
-                                          "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
-          e[o.key] = YAML::Load(o.value);
-          applied = true;
-        }
-    }
-    if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
   }
 
-  LoadedModel out;
-  out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
-  out.model = std::make_unique<Model>();
-  Model& m = *out.model;
-  std::map<std::string, YAML::Mark> where;  // element name -> its place in the file
-  std::set<std::string> names;
-  auto named = [&](const YAML::Node& e, const char* section) {
+  void build(SimulationSettings& settings) {
+    try {
+      readBodies();
+      readExternalMarkers();
+      readUrdf();
+      readGravity();
+      readElements();
+      readSimulation(settings);
+    } catch (const ModelError& e) {
+      place(e);  // element data the model rejects while it is being built (a duplicate marker, ...)
+    }
+    for (const TimeFeature& f : r.features()) m.addInputFeature(f);
+    // The model's own validation pass (references, parameters), placed at the element.
+    try {
+      m.finalize();
+    } catch (const ModelError& e) {
+      place(e);
+    }
+  }
+
+ private:
+  [[noreturn]] void place(const ModelError& e) const {
+    const auto it = where.find(e.element());
+    if (it != where.end()) r.fail(it->second, e.what());
+    throw InputError(path, 0, 0, e.what());
+  }
+  std::string named(const YAML::Node& e, const char* section) {
     if (!e.IsMap()) r.fail(e, std::string(section) + ": each entry must be a map");
     const std::string n = r.text(e, "name", std::string(section) + " entry");
     if (!names.insert(n).second) r.fail(e["name"], std::string(section) + ": duplicate element name '" + n + "'");
     where[n] = e.Mark();
     return n;
-  };
-  auto sequence = [&](const char* key) {
+  }
+  YAML::Node sequence(const char* key) const {
     const YAML::Node s = root[key];
     if (s && !s.IsSequence()) r.fail(s, std::string("'") + key + "' must be a list");
     return s;
-  };
-
-  auto addMarkers = [&](Body& b, const YAML::Node& list, const std::string& who) {
+  }
+  void addMarkers(Body& b, const YAML::Node& list, const std::string& who) const {
     if (!list) return;
     if (!list.IsSequence()) r.fail(list, who + ": 'markers' must be a list");
     for (const auto& mk : list) {
@@ -764,9 +781,8 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
         r.fail(mk, e.what());
       }
     }
-  };
-
-  try {
+  }
+  void readBodies() {
     if (root["ground"]) {
       r.checkKeys(root["ground"], "ground", {"markers"});
       addMarkers(m.ground(), root["ground"]["markers"], "ground");
@@ -787,7 +803,9 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
         Body& body = m.addBody(n, p);
         addMarkers(body, b["markers"], who);
       }
-    // Markers a part puts on bodies it does not own (hardpoints on the chassis, ground points).
+  }
+  // Markers a part puts on bodies it does not own (hardpoints on the chassis, ground points).
+  void readExternalMarkers() {
     if (const YAML::Node ext = sequence("external_markers"))
       for (const auto& em : ext) {
         r.checkKeys(em, "external marker", {"body", "marker"});
@@ -798,7 +816,9 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
         list.push_back(em["marker"]);
         addMarkers(*b, list, "body '" + bn + "'");
       }
-    // URDF mechanisms, placed on a body of this file (ground by default).
+  }
+  // URDF mechanisms, placed on a body of this file (ground by default).
+  void readUrdf() {
     if (const YAML::Node urdfs = sequence("urdf"))
       for (const auto& u : urdfs) {
         r.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits"});
@@ -820,14 +840,18 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
           r.fail(u, std::string("urdf entry '") + f.string() + "': " + e.what());
         }
       }
+  }
+  void readGravity() {
     if (root["gravity"]) {
       const auto g = r.numbers(root["gravity"], "gravity");
       if (g.size() != 3) r.fail(root["gravity"], "gravity must have 3 components");
       m.add<Gravity>("gravity", Vec3(g[0], g[1], g[2]));
       where["gravity"] = root["gravity"].Mark();
     }
-    // Every element section through the registry: the schema checks the keys, the kind's
-    // factory builds the element.
+  }
+  // Every element section through the registry: the schema checks the keys, the kind's
+  // factory builds the element.
+  void readElements() {
     const ElementRegistry& registry = ElementRegistry::builtin();
     for (const char* section : kElementSections) {
       const YAML::Node list = sequence(section);
@@ -846,10 +870,11 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
         kind->make(YamlElementInput(r, e, n, who, path, *kind), m);
       }
     }
+  }
+  void readSimulation(SimulationSettings& ss) {
     if (const YAML::Node s = root["simulation"]) {
       r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed",
                                     "max_step", "initial_step", "max_wall_time"});
-      SimulationSettings& ss = out.simulation;
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
       if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
         r.fail(s["integrator"], "simulation: integrator must be pece, ida or ida-dense, got '" + ss.integrator + "'");
@@ -870,21 +895,32 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
       if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || (s["rtol"] && !(ss.rtol > 0)) || (s["atol"] && !(ss.atol > 0)))
         r.fail(s, "simulation: t_end must be >= 0 and output_interval, rtol, atol > 0");
     }
-  } catch (const ModelError& e) {
-    // Element data the model rejects while it is being built (a duplicate marker, ...).
-    const auto it = where.find(e.element());
-    if (it != where.end()) r.fail(it->second, e.what());
-    throw InputError(path, 0, 0, e.what());
   }
-  for (const TimeFeature& f : r.features()) m.addInputFeature(f);
-  // The model's own validation pass (references, parameters), placed at the element.
-  try {
-    m.finalize();
-  } catch (const ModelError& e) {
-    const auto it = where.find(e.element());
-    if (it != where.end()) r.fail(it->second, e.what());
-    throw InputError(path, 0, 0, e.what());
+
+  const Reader& r;
+  YAML::Node root;
+  std::string path;
+  Model& m;
+  std::map<std::string, YAML::Mark> where;  // element name -> its place in the file
+  std::set<std::string> names;
+};
+
+LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  YAML::Node root = loadYaml(path);
+  Reader r(path);
+  if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
+  {
+    std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
+    Composer(r).expand(root, path, stack);
   }
+  r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
+                              "drivers", "forces", "powertrain", "simulation"});
+  LoadedModel out;
+  out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
+  out.model = std::make_unique<Model>();
+  ModelBuilder builder(r, root, path, *out.model);
+  builder.applyOverrides(overrides);
+  builder.build(out.simulation);
   return out;
 }
 }  // namespace

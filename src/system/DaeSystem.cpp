@@ -143,18 +143,30 @@ void DaeSystem::consistentValues(State& state, double* y, double* yp) {
 }
 
 void DaeSystem::buildPattern() {
+  const BodyTopology topo = bodyTopology();
+  fillPattern(topo, powertrainDependentRows());
+  colourBodies(topo.neighbours);
+  Fp_.resize(n_);
+  Fb_.resize(n_);
+  yw_.resize(n_);
+}
+
+DaeSystem::BodyTopology DaeSystem::bodyTopology() {
   const Model& m = sys_.model();
   const Workspace& ws = sys_.workspace();
   const int nb = m.numBodies();
   // Closed neighbourhoods: bodies that share a constraint or a coupling force.
-  std::vector<std::set<int>> nbr(static_cast<std::size_t>(nb));
+  BodyTopology topo;
+  auto& nbr = topo.neighbours;
+  nbr.resize(static_cast<std::size_t>(nb));
   for (int b = 0; b < nb; ++b) nbr[static_cast<std::size_t>(b)].insert(b);
   auto link = [&](int a, int b) {
     if (a < 0 || b < 0) return;
     nbr[static_cast<std::size_t>(a)].insert(b);
     nbr[static_cast<std::size_t>(b)].insert(a);
   };
-  std::vector<std::vector<int>> rowsOfBody(static_cast<std::size_t>(nb));  // active rows touching b
+  auto& rowsOfBody = topo.rowsOfBody;
+  rowsOfBody.resize(static_cast<std::size_t>(nb));
   rowBodies_.assign(static_cast<std::size_t>(nc_), {});
   const auto& cs = m.constraints();
   for (std::size_t c = 0; c < cs.size(); ++c) {
@@ -172,7 +184,8 @@ void DaeSystem::buildPattern() {
   }
   // Bodies the powertrain reads or loads: each touches every powertrain row, and the
   // powertrain's loads couple them with each other.
-  std::vector<char> ptBody(static_cast<std::size_t>(nb), 0);
+  auto& ptBody = topo.powertrainBody;
+  ptBody.assign(static_cast<std::size_t>(nb), 0);
   if (nz_ > 0) {
     std::vector<int> read;
     for (const auto& e : m.powertrain())
@@ -193,9 +206,14 @@ void DaeSystem::buildPattern() {
     for (const Body* a : bs)
       for (const Body* b : bs) link(a->index() - 1, b->index() - 1);
   }
-  // Powertrain rows that may depend on the bodies: all but the quadratures (energy
-  // bookkeeping), on which no other equation depends, so that leaving their dependence on
-  // the bodies out of the iteration matrix only delays their own Newton correction.
+  return topo;
+}
+
+// Powertrain rows that may depend on the bodies: all but the quadratures (energy
+// bookkeeping), on which no other equation depends, so that leaving their dependence on
+// the bodies out of the iteration matrix only delays their own Newton correction.
+std::vector<int> DaeSystem::powertrainDependentRows() const {
+  const Model& m = sys_.model();
   std::vector<int> ptDependentRows;
   if (nz_ > 0) {
     std::vector<char> quadrature(static_cast<std::size_t>(nz_), 0);
@@ -206,7 +224,16 @@ void DaeSystem::buildPattern() {
       if (!quadrature[static_cast<std::size_t>(k)]) ptDependentRows.push_back(oz_ + k);
     for (int r = oz_ + nz_; r < n_; ++r) ptDependentRows.push_back(r);
   }
-  // Column entries.
+  return ptDependentRows;
+}
+
+// The rows of each column: a body's q and v columns reach its neighbours' rows and its
+// constraint rows; a multiplier's column its bodies' rows.
+void DaeSystem::fillPattern(const BodyTopology& topo, const std::vector<int>& ptDependentRows) {
+  const int nb = sys_.model().numBodies();
+  const auto& nbr = topo.neighbours;
+  const auto& rowsOfBody = topo.rowsOfBody;
+  const auto& ptBody = topo.powertrainBody;
   std::vector<std::vector<int>> colRows(static_cast<std::size_t>(n_));
   const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
   for (int b = 0; b < nb; ++b) {
@@ -256,7 +283,11 @@ void DaeSystem::buildPattern() {
     for (int r : colRows[static_cast<std::size_t>(c)]) pattern_.rowIdx.push_back(r);
     pattern_.colPtr[static_cast<std::size_t>(c) + 1] = static_cast<int>(pattern_.rowIdx.size());
   }
-  // Greedy colouring of bodies whose closed neighbourhoods are disjoint.
+}
+
+// Greedy colouring of bodies whose closed neighbourhoods are disjoint.
+void DaeSystem::colourBodies(const std::vector<std::set<int>>& nbr) {
+  const int nb = static_cast<int>(nbr.size());
   color_.assign(static_cast<std::size_t>(nb), -1);
   ncolors_ = 0;
   for (int b = 0; b < nb; ++b) {
@@ -272,9 +303,6 @@ void DaeSystem::buildPattern() {
     color_[static_cast<std::size_t>(b)] = c;
     ncolors_ = std::max(ncolors_, c + 1);
   }
-  Fp_.resize(n_);
-  Fb_.resize(n_);
-  yw_.resize(n_);
 }
 
 void DaeSystem::jacobian(double t, double cj, const double* y, const double* yp, const double* F, double* val) {

@@ -12,6 +12,7 @@
 // The Jacobian dF/dy + cj dF/dy' is sparse (CSC): the blocks linear in qdot, vdot, lambda,
 // mu written analytically; the q and v columns by finite differences over structurally
 // independent column groups (a colouring of the bodies, from the model's topology).
+#include <set>
 #include <vector>
 
 #include "odyn/core/Types.h"
@@ -64,6 +65,16 @@ class DaeSystem {
 
  private:
   void powertrainResidual(double t, const double* y, const double* yp, double* F);
+  // The Jacobian's pattern from the topology.
+  struct BodyTopology {
+    std::vector<std::set<int>> neighbours;      ///< closed: bodies sharing a constraint or a coupling
+    std::vector<std::vector<int>> rowsOfBody;   ///< active constraint rows touching each body
+    std::vector<char> powertrainBody;           ///< read or loaded by the powertrain
+  };
+  BodyTopology bodyTopology();
+  std::vector<int> powertrainDependentRows() const;
+  void fillPattern(const BodyTopology& topo, const std::vector<int>& ptDependentRows);
+  void colourBodies(const std::vector<std::set<int>>& neighbours);
   bool ggl() const { return stabilized(); }
 
   DynamicSystem& sys_;

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <memory>
 #include <numbers>
 
@@ -135,6 +137,33 @@ TEST(ParallelCrankChain, ReferenceAndModelAgreeAtStart) {
   // T = ((n+1)/3 + n) w^2 / 2 = (1 + 2) / 2 = 1.5; V = g ((n+1)/2 + n) sin(theta) = 9.81 * 3.5.
   EXPECT_NEAR(mechanicalEnergy(*model, s), 1.5 + 9.81 * 3.5, 1e-12);
   EXPECT_NEAR((crankTip(*model, s) - Vec3(0, 1, 0)).norm(), 0.0, 1e-14);
+}
+
+// The in-test RK4 reference (h = 1e-4 s) against SciPy's DOP853 at rtol = atol = 1e-12,
+// stored by tools/crank_chain_reference.py in tests/data/crank_chain_reference.csv: two
+// integrators of different families, written independently, agree on theta over 20 s.
+TEST(ParallelCrankChain, ReferenceAgreesWithTheStoredDop853Solution) {
+  std::ifstream f(std::string(ODYN_SOURCE_DIR) + "/tests/data/crank_chain_reference.csv");
+  ASSERT_TRUE(f.good());
+  std::vector<double> times, th2, th10;
+  for (std::string line; std::getline(f, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    std::istringstream is(line);
+    double t, a, wa, b, wb;
+    char c;
+    is >> t >> c >> a >> c >> wa >> c >> b >> c >> wb;
+    times.push_back(t);
+    th2.push_back(a);
+    th10.push_back(b);
+  }
+  ASSERT_EQ(times.size(), 2001u);
+  const auto rk2 = CrankReference{2}.thetaAt(times), rk10 = CrankReference{10}.thetaAt(times);
+  double worst = 0;
+  for (std::size_t k = 0; k < times.size(); ++k)
+    worst = std::max({worst, std::abs(rk2[k] - th2[k]), std::abs(rk10[k] - th10[k])});
+  // RK4's global error at h = 1e-4 s over 20 s is about 1e-9 rad (measured 1.2e-9); the
+  // runs below are held to 1e-3 m, so a reference good to 1e-8 rad is five orders tighter.
+  EXPECT_LT(worst, 1e-8) << "RK4 and DOP853 differ by " << worst << " rad";
 }
 
 // Issue 10, reproducer 1: PECE ran through a turning point of the independent coordinate and

@@ -13,6 +13,7 @@
 #include <exception>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <sstream>
 
 #include "odyn/core/Error.h"
@@ -30,9 +31,14 @@ constexpr long kStepChunk = 500;
 // After a pass through a singular configuration IDA resumes once a fresh choice of rows has
 // no row less independent of the others than this (diagnoseSingularity reports below 1e-2).
 constexpr double kResumeIndependence = 3e-2;
+// IDA failing (or stalling) where a row's independence is below this is taken to be near a
+// singular configuration, and the pose is passed by PECE.
+constexpr double kPassIndependence = 1e-1;
 // Passes that IDA may need in a row (it failed again right where the last one ended) before
 // the run stops: beyond that the model is not passing one pose but stuck at it.
 constexpr int kMaxBridgesInARow = 20;
+// How many of the last written states a pass may start from.
+constexpr std::size_t kPassStartCandidates = 16;
 
 // RAII owners of the SUNDIALS objects; every return code is checked by name.
 struct Sundials {
@@ -312,12 +318,18 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   OutputSchedule schedule(state.t, tEnd, outputInterval);
   // Outputs due at tret (an event or a feature boundary) get the state reached there;
   // false when a violation stopped the run.
-  State lastWritten = state;  // where a pass through a singular configuration starts
+  // The last states written, newest last: a pass through a singular configuration starts at
+  // the newest one that is well conditioned, so PECE builds its history before the pose.
+  std::deque<State> written{state};
+  auto remember = [&]() {
+    written.push_back(state);
+    if (written.size() > kPassStartCandidates) written.pop_front();
+  };
   auto outputsDueAt = [&](double tret) {
     while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
       track(state);
       if (sink) sink->output(state, sys);
-      lastWritten = state;
+      remember();
       if (!violated.empty()) return false;
       schedule.advance();
     }
@@ -337,14 +349,19 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
   // defeats IDA's Newton iteration (the multipliers are not determined there) but not
   // coordinate partitioning, whose independent coordinates stay defined and whose eq. 7 then
   // takes the minimum-norm multipliers. So PECE, at the same tolerances, carries the state
-  // from the last point IDA reached to the next output times until the rows are well
+  // from a state written before the pose to the next output times until the rows are well
   // conditioned again; IDA restarts there. "" or why the pass failed.
   double lastBridgeEnd = -INFINITY;
   int bridgesInARow = 0;
   auto bridge = [&](const std::string& why) -> std::string {
-    // From the last state written, well before the singular pose: PECE tells the branches
-    // apart by its history, which a start at the pose itself would lack.
-    state = lastWritten;
+    // From the newest written state that is well conditioned (the oldest kept if none is):
+    // PECE tells the branches apart by its history, which a start at the pose would lack.
+    state = written.front();
+    for (auto it = written.rbegin(); it != written.rend(); ++it)
+      if (sys.freshChoiceIndependence(it->t, it->q) > kResumeIndependence) {
+        state = *it;
+        break;
+      }
     const double from = state.t;
     const long stepsBefore = bridged.steps;
     PeceIntegrator pece(opt_);
@@ -389,7 +406,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       const long steps = accSteps + nst;
       if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty()) {
         const std::string sing = sys.diagnoseSingularity(state.t, state.q);
-        if (!sing.empty() && tret > lastBridgeEnd) {
+        if (tret > lastBridgeEnd && sys.freshChoiceIndependence(state.t, state.q) < kPassIndependence) {
           if (const std::string failed = bridge("IDA made no progress"); !failed.empty()) return finish(failed);
           continue;
         }
@@ -415,8 +432,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
       // IDA fails near the pose (or could not start again right after a pass): pass it.
       long stepsSinceStart = 0;
       IDAGetNumSteps(s.mem, &stepsSinceStart);
-      const bool atResume = lastBridgeEnd == lastWritten.t && stepsSinceStart == 0;
-      if ((atResume || !sys.diagnoseSingularity(last.t, last.q).empty()) && bridgesInARow < kMaxBridgesInARow) {
+      const bool atResume = lastBridgeEnd == written.back().t && stepsSinceStart == 0;
+      if ((atResume || sys.freshChoiceIndependence(last.t, last.q) < kPassIndependence) && bridgesInARow < kMaxBridgesInARow) {
         bridgesInARow = atResume ? bridgesInARow + 1 : 0;
         if (const std::string failed = bridge(flagName(flag)); !failed.empty()) return finish(failed);
         continue;
@@ -470,7 +487,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     }
     track(state);
     if (sink) sink->output(state, sys);
-    lastWritten = state;
+    remember();
     if (!violated.empty()) return finish(violated);
     schedule.advance();
   }

@@ -405,6 +405,22 @@ TEST(ParallelCrankChain, IdaThroughSingularPositionsN2) {
   }
 }
 
+// N = 10 (21 bodies): IDA sparse through every singular position of 20 s.
+TEST(ParallelCrankChain, IdaThroughSingularPositionsN10) {
+#ifdef ODYN_SANITIZED
+  GTEST_SKIP() << "20 s of the 21-body chain with IDA takes minutes under the sanitizers";
+#endif
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-8;
+  IdaIntegrator ida(o, LinearAlgebra::Sparse);
+  const ChainRun run = runChain(10, ida, 20.0, 0.01);
+  std::printf("ida sparse N = 10: %s, tip error %.3e m, energy drift %.2e\n", run.result.message.c_str(),
+              run.maxTipError, run.maxEnergyDrift);
+  ASSERT_TRUE(run.result.completed) << run.result.message;
+  EXPECT_LT(run.maxTipError, 1e-3);
+  EXPECT_LT(run.maxEnergyDrift, 1e-4);
+}
+
 // Issue 18: rows dropped as redundant at the start were never checked again. A dropped row
 // that is in fact inconsistent stops the run with the equation named (both integrators).
 TEST(RedundantRows, AnInconsistentDroppedRowStopsTheRunNamingIt) {

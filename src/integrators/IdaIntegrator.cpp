@@ -481,6 +481,8 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
         allEvents[e]->handle(state);
       }
       sys.setModes(state.modes);
+      // A later pass must not start before the event (it would handle it again).
+      written.assign(1, state);
       // The handler may change modes, velocities or the active rows: re-initialise.
       if (const std::string failed = restart(); !failed.empty()) return finish(failed);
       continue;

@@ -34,6 +34,10 @@ ParameterOverride ParameterOverride::parse(const std::string& text) {
 
 namespace {
 
+// The key the composer adds to an included part's entries: the part's file, so that messages
+// about them name it (the reader removes the key before it checks the entry).
+constexpr const char* kSourceKey = "__odyn_source_file";
+
 // The model-file sections whose entries are registered element kinds, in build order.
 constexpr const char* kElementSections[] = {"joints", "drivers", "forces", "powertrain"};
 std::string singularOf(const std::string& section) {
@@ -60,6 +64,13 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
+  /// The same reader for another file (an included part's entries): messages name that file,
+  /// the time features go to the same list.
+  Reader inFile(std::string file) const {
+    Reader r(std::move(file));
+    r.features_ = features_;
+    return r;
+  }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
     const YAML::Mark m = at.Mark();
@@ -175,14 +186,15 @@ class Reader {
   TimeFunctionPtr function(const YAML::Node& n, const std::string& key, const std::string& who,
                            TimeFunctionPtr def = nullptr) const {
     TimeFunctionPtr f = parseFunction(n, key, who, def);
-    if (f && f != def) f->features(features_);
+    if (f && f != def) f->features(*features_);
     return f;
   }
   // A function of something else (a road profile of distance): no time features.
   TimeFunctionPtr profile(const YAML::Node& n, const std::string& key, const std::string& who) const {
     return parseFunction(n, key, who, nullptr);
   }
-  const std::vector<TimeFeature>& features() const { return features_; }
+  const std::vector<TimeFeature>& features() const { return *features_; }
+  const std::string& file() const { return file_; }
 
   TimeFunctionPtr parseFunction(const YAML::Node& n, const std::string& key, const std::string& who,
                                 TimeFunctionPtr def = nullptr) const {
@@ -237,7 +249,7 @@ class Reader {
 
  private:
   std::string file_;
-  mutable std::vector<TimeFeature> features_;
+  std::shared_ptr<std::vector<TimeFeature>> features_ = std::make_shared<std::vector<TimeFeature>>();
 };
 
 Mat3 frameOf(const Reader& r, const YAML::Node& n, const std::string& who) {
@@ -459,12 +471,18 @@ class Composer {
       if (part["powertrain"])
         for (const auto& e : part["powertrain"])
           if (e["name"]) pl.ownElements.insert(e["name"].Scalar());
-      transform(part, pl);
+      {
+        const Reader including = r_;
+        r_ = r_.inFile(f.string());  // the part's own content is reported in the part's file
+        transform(part, pl);
+        r_ = including;
+      }
       for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "powertrain"}) {
         if (!part[section]) continue;
         if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
         for (const auto& e : part[section]) {
           YAML::Node copy(e);
+          if (copy.IsMap() && !copy[kSourceKey]) copy[kSourceKey] = f.string();  // nested parts set theirs first
           // Files the part refers to are relative to the part, not to the including model.
           for (const std::string& key : fileKeys(section, copy))
             if (copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
@@ -480,6 +498,7 @@ class Composer {
           YAML::Node em;
           em["body"] = "ground";
           em["marker"] = YAML::Node(mk);
+          em[kSourceKey] = f.string();
           if (!root["external_markers"]) root["external_markers"] = YAML::Node(YAML::NodeType::Sequence);
           root["external_markers"].push_back(em);
         }
@@ -625,7 +644,7 @@ class Composer {
     return keys;
   }
 
-  const Reader& r_;
+  Reader r_;
 };
 
 }  // namespace
@@ -747,14 +766,21 @@ class ModelBuilder {
  private:
   [[noreturn]] void place(const ModelError& e) const {
     const auto it = where.find(e.element());
-    if (it != where.end()) r.fail(it->second, e.what());
+    if (it != where.end()) r.inFile(it->second.first).fail(it->second.second, e.what());
     throw InputError(path, 0, 0, e.what());
   }
-  std::string named(const YAML::Node& e, const char* section) {
-    if (!e.IsMap()) r.fail(e, std::string(section) + ": each entry must be a map");
-    const std::string n = r.text(e, "name", std::string(section) + " entry");
-    if (!names.insert(n).second) r.fail(e["name"], std::string(section) + ": duplicate element name '" + n + "'");
-    where[n] = e.Mark();
+  // A part's entry carries its file (Composer); the reader for it names that file.
+  Reader entryReader(YAML::Node e) const {
+    if (!e.IsMap() || !e[kSourceKey]) return r;
+    const std::string file = e[kSourceKey].Scalar();
+    e.remove(kSourceKey);
+    return r.inFile(file);
+  }
+  std::string named(const Reader& er, const YAML::Node& e, const char* section) {
+    if (!e.IsMap()) er.fail(e, std::string(section) + ": each entry must be a map");
+    const std::string n = er.text(e, "name", std::string(section) + " entry");
+    if (!names.insert(n).second) er.fail(e["name"], std::string(section) + ": duplicate element name '" + n + "'");
+    where[n] = {er.file(), e.Mark()};
     return n;
   }
   YAML::Node sequence(const char* key) const {
@@ -762,82 +788,85 @@ class ModelBuilder {
     if (s && !s.IsSequence()) r.fail(s, std::string("'") + key + "' must be a list");
     return s;
   }
-  void addMarkers(Body& b, const YAML::Node& list, const std::string& who) const {
+  void addMarkers(const Reader& er, Body& b, const YAML::Node& list, const std::string& who) const {
     if (!list) return;
-    if (!list.IsSequence()) r.fail(list, who + ": 'markers' must be a list");
+    if (!list.IsSequence()) er.fail(list, who + ": 'markers' must be a list");
     for (const auto& mk : list) {
       const std::string mw = who + " marker";
-      r.checkKeys(mk, mw, {"name", "point", "point_global", "z_axis", "x_axis"});
-      if (mk["point"] && mk["point_global"]) r.fail(mk, mw + ": give 'point' or 'point_global', not both");
-      const std::string n = r.text(mk, "name", mw);
+      er.checkKeys(mk, mw, {"name", "point", "point_global", "z_axis", "x_axis"});
+      if (mk["point"] && mk["point_global"]) er.fail(mk, mw + ": give 'point' or 'point_global', not both");
+      const std::string n = er.text(mk, "name", mw);
       try {
         if (mk["point_global"])
           // With point_global the axes are global too (model-format.md), as the composer
           // already takes them when it places a part.
-          b.addMarkerGlobal(n, r.vec3(mk, "point_global", mw), frameOf(r, mk, mw));
+          b.addMarkerGlobal(n, er.vec3(mk, "point_global", mw), frameOf(er, mk, mw));
         else
-          b.addMarker(n, r.vec3(mk, "point", mw, Vec3::Zero()), frameOf(r, mk, mw));
+          b.addMarker(n, er.vec3(mk, "point", mw, Vec3::Zero()), frameOf(er, mk, mw));
       } catch (const ModelError& e) {
-        r.fail(mk, e.what());
+        er.fail(mk, e.what());
       }
     }
   }
   void readBodies() {
     if (root["ground"]) {
       r.checkKeys(root["ground"], "ground", {"markers"});
-      addMarkers(m.ground(), root["ground"]["markers"], "ground");
+      addMarkers(r, m.ground(), root["ground"]["markers"], "ground");
     }
     if (const YAML::Node bodies = sequence("bodies"))
       for (const auto& b : bodies) {
-        const std::string n = named(b, "bodies");
+        const Reader er = entryReader(b);
+        const std::string n = named(er, b, "bodies");
         const std::string who = "body '" + n + "'";
-        r.checkKeys(b, who, {"name", "mass", "inertia", "position", "orientation", "velocity", "angular_velocity", "markers"});
+        er.checkKeys(b, who, {"name", "mass", "inertia", "position", "orientation", "velocity", "angular_velocity", "markers"});
         BodyProperties p;
-        p.mass = r.number(b, "mass", who);
-        p.inertia = inertiaOf(r, b, who);
-        p.position = r.vec3(b, "position", who, Vec3::Zero());
-        p.orientation = orientationOf(r, b, who, false);
-        p.velocity = r.vec3(b, "velocity", who, Vec3::Zero());
-        p.angularVelocity = r.vec3(b, "angular_velocity", who, Vec3::Zero());
-        if (n.find('.') != std::string::npos) r.fail(b["name"], who + ": body names must not contain '.'");
+        p.mass = er.number(b, "mass", who);
+        p.inertia = inertiaOf(er, b, who);
+        p.position = er.vec3(b, "position", who, Vec3::Zero());
+        p.orientation = orientationOf(er, b, who, false);
+        p.velocity = er.vec3(b, "velocity", who, Vec3::Zero());
+        p.angularVelocity = er.vec3(b, "angular_velocity", who, Vec3::Zero());
+        if (n.find('.') != std::string::npos) er.fail(b["name"], who + ": body names must not contain '.'");
         Body& body = m.addBody(n, p);
-        addMarkers(body, b["markers"], who);
+        addMarkers(er, body, b["markers"], who);
       }
   }
   // Markers a part puts on bodies it does not own (hardpoints on the chassis, ground points).
   void readExternalMarkers() {
     if (const YAML::Node ext = sequence("external_markers"))
       for (const auto& em : ext) {
-        r.checkKeys(em, "external marker", {"body", "marker"});
-        const std::string bn = r.text(em, "body", "external marker");
+        const Reader er = entryReader(em);
+        er.checkKeys(em, "external marker", {"body", "marker"});
+        const std::string bn = er.text(em, "body", "external marker");
         Body* b = bn == "ground" ? &m.ground() : m.findBody(bn);
-        if (!b) r.fail(em, "external marker: body '" + bn + "' does not exist (connect it in the include entry)");
+        if (!b) er.fail(em, "external marker: body '" + bn + "' does not exist (connect it in the include entry)");
         YAML::Node list(YAML::NodeType::Sequence);
         list.push_back(em["marker"]);
-        addMarkers(*b, list, "body '" + bn + "'");
+        addMarkers(er, *b, list, "body '" + bn + "'");
       }
   }
   // URDF mechanisms, placed on a body of this file (ground by default).
   void readUrdf() {
     if (const YAML::Node urdfs = sequence("urdf"))
       for (const auto& u : urdfs) {
-        r.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits"});
+        const Reader er = entryReader(u);
+        er.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits"});
         UrdfPlacement pl;
-        pl.prefix = r.text(u, "prefix", "urdf entry", std::string(""));
-        pl.base = r.text(u, "base", "urdf entry", std::string("ground"));
-        pl.position = r.vec3(u, "position", "urdf entry", Vec3::Zero());
-        pl.orientation = orientationOf(r, u, "urdf entry");
-        const std::string limits = r.text(u, "limits", "urdf entry", std::string("reject"));
-        if (limits != "reject" && limits != "ignore") r.fail(u["limits"], "urdf entry: 'limits' must be reject or ignore");
+        pl.prefix = er.text(u, "prefix", "urdf entry", std::string(""));
+        pl.base = er.text(u, "base", "urdf entry", std::string("ground"));
+        pl.position = er.vec3(u, "position", "urdf entry", Vec3::Zero());
+        pl.orientation = orientationOf(er, u, "urdf entry");
+        const std::string limits = er.text(u, "limits", "urdf entry", std::string("reject"));
+        if (limits != "reject" && limits != "ignore") er.fail(u["limits"], "urdf entry: 'limits' must be reject or ignore");
         pl.ignoreLimits = limits == "ignore";
-        std::filesystem::path f = r.text(u, "file", "urdf entry");
+        std::filesystem::path f = er.text(u, "file", "urdf entry");
         if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
         try {
           addUrdf(m, f.string(), pl);
         } catch (const InputError& e) {
-          r.fail(u, std::string("urdf entry: ") + e.what());
+          er.fail(u, std::string("urdf entry: ") + e.what());
         } catch (const ModelError& e) {
-          r.fail(u, std::string("urdf entry '") + f.string() + "': " + e.what());
+          er.fail(u, std::string("urdf entry '") + f.string() + "': " + e.what());
         }
       }
   }
@@ -846,7 +875,7 @@ class ModelBuilder {
       const auto g = r.numbers(root["gravity"], "gravity");
       if (g.size() != 3) r.fail(root["gravity"], "gravity must have 3 components");
       m.add<Gravity>("gravity", Vec3(g[0], g[1], g[2]));
-      where["gravity"] = root["gravity"].Mark();
+      where["gravity"] = {r.file(), root["gravity"].Mark()};
     }
   }
   // Every element section through the registry: the schema checks the keys, the kind's
@@ -858,16 +887,17 @@ class ModelBuilder {
       if (!list) continue;
       const std::string singular = singularOf(section);
       for (const auto& e : list) {
-        const std::string n = named(e, section);
-        const std::string type = r.text(e, "type", singular + " '" + n + "'");
+        const Reader er = entryReader(e);
+        const std::string n = named(er, e, section);
+        const std::string type = er.text(e, "type", singular + " '" + n + "'");
         const ElementKind* kind = registry.find(section, type);
         if (!kind)
-          r.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "' (" + registry.kindList(section) + ")");
+          er.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "' (" + registry.kindList(section) + ")");
         const std::string who = type + (std::string(section) == "drivers" ? " driver" : "") + " '" + n + "'";
         std::vector<std::string> keys{"name", "type"};
         for (const KeySpec& k : kind->keys) keys.push_back(k.name);
-        r.checkKeys(e, who, keys);
-        kind->make(YamlElementInput(r, e, n, who, path, *kind), m);
+        er.checkKeys(e, who, keys);
+        kind->make(YamlElementInput(er, e, n, who, path, *kind), m);
       }
     }
   }
@@ -901,7 +931,7 @@ class ModelBuilder {
   YAML::Node root;
   std::string path;
   Model& m;
-  std::map<std::string, YAML::Mark> where;  // element name -> its place in the file
+  std::map<std::string, std::pair<std::string, YAML::Mark>> where;  // element name -> its file and place
   std::set<std::string> names;
 };
 

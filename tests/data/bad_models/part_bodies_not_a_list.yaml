@@ -1,3 +1,3 @@
-# expect: part_bodies_not_a_list.yaml:[0-9]+:[0-9]+: included part: 'bodies' must be a list
+# expect: parts/bodies_not_a_list.yaml:2:9: included part: 'bodies' must be a list
 include:
   - {file: ../parts/bodies_not_a_list.yaml, prefix: a_}

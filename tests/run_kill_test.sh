@@ -7,8 +7,8 @@ odyn=$1 model=$2 out=$3 sig=$4
 rm -rf "$out"
 "$odyn" run "$model" -o "$out" --quiet >/dev/null 2>&1 &
 pid=$!
-# Wait for some rows, then kill.
-for _ in $(seq 1 200); do
+# Wait for some rows (up to 60 s: a sanitizer build on a loaded machine is slow), then kill.
+for _ in $(seq 1 1200); do
   csv=$(ls "$out"/*.csv 2>/dev/null | head -1)
   if [[ -n "$csv" ]] && (( $(wc -l < "$csv") > 20 )); then break; fi
   sleep 0.05

@@ -248,3 +248,12 @@ add_test(NAME cli_output_absolute_name_stays_inside
                  -DCHECK_FILE=${CMAKE_CURRENT_BINARY_DIR}/expect/absolute/out/_tmp_odyn_absolute_escape____.csv
                  "-DCHECK_ABSENT=/tmp/odyn_absolute_escape*"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+
+# Whole-car regressions that take minutes under the sanitizers; their code paths are covered
+# there by the unit tests (the coupled launch energy, the maneuvers, the override sweep), so
+# the sanitizer run in tools/run-tests.sh leaves them out (ctest -LE slow); release runs all.
+foreach(t vehicle14_coupling_a_vs_b model_vehicle14_cvt_launch)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS slow)
+  endif()
+endforeach()

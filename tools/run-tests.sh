@@ -10,7 +10,11 @@ for preset in release asan; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
   echo "=== $preset: ctest"
-  ctest --preset "$preset" -j2
+  if [[ $preset == asan ]]; then
+    ctest --preset "$preset" -j2 -LE slow  # the whole-car regressions run in release only
+  else
+    ctest --preset "$preset" -j2
+  fi
 done
 echo "=== fuzz: libFuzzer targets, fixed seed and run count (docs/reliability.md)"
 bash tools/run-fuzz.sh 20000

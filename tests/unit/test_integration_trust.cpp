@@ -383,24 +383,34 @@ TEST(Watchdog, ProjectsTheStepsToTheEnd) {
 // Both linear algebras, output intervals of 0.01 and 1 s (the pass starts at the last output
 // written; 0.001 s and 0.1 s measured too: docs/integrators.md): every singular position passed, right, and each pass in the summary.
 TEST(ParallelCrankChain, IdaThroughSingularPositionsN2) {
+#ifdef ODYN_SANITIZED
+  // Under the sanitizers: the first pass (at 2.65 s), sparse only; release runs the whole.
+  const double tEnd = 3.0;
+  const int minPasses = 1;
+#else
+  const double tEnd = 20.0;
+  const int minPasses = 3;  // twelve horizontal crossings in 20 s; IDA passes some by itself
+#endif
   for (LinearAlgebra la : {LinearAlgebra::Sparse, LinearAlgebra::Dense}) {
     for (double dt : {0.01, 1.0}) {
       if (la == LinearAlgebra::Dense && dt > 0.01) continue;  // the same passes, slower
+#ifdef ODYN_SANITIZED
+      if (la == LinearAlgebra::Dense || dt > 0.01) continue;
+#endif
       IntegratorOptions o;
       o.rtol = o.atol = 1e-8;
       IdaIntegrator ida(o, la);
-      const ChainRun run = runChain(2, ida, 20.0, dt);
+      const ChainRun run = runChain(2, ida, tEnd, dt);
       const char* name = la == LinearAlgebra::Sparse ? "sparse" : "dense";
       std::printf("ida %s, dt %g: %s, tip error %.3e m, energy drift %.2e, %ld passes\n", name, dt,
                   run.result.message.c_str(), run.maxTipError, run.maxEnergyDrift, run.result.rowSwitchCount);
       ASSERT_TRUE(run.result.completed) << name << " dt " << dt << ": " << run.result.message;
       EXPECT_LT(run.maxTipError, 1e-3) << name << " dt " << dt;
       EXPECT_LT(run.maxEnergyDrift, 1e-4) << name << " dt " << dt;
-      // Twelve horizontal crossings in 20 s; IDA passes some of them by itself.
       int passes = 0;
       for (const auto& w : run.result.rowSwitches)
         if (w.find("singular configuration") != std::string::npos && w.find("passed by coordinate partitioning") != std::string::npos) ++passes;
-      EXPECT_GE(passes, 3) << name << " dt " << dt;
+      EXPECT_GE(passes, minPasses) << name << " dt " << dt;
     }
   }
 }

@@ -171,7 +171,7 @@ RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, doub
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return result;
   }
-  DaeSystem dae(sys, form_);
+  DaeSystem dae(sys);
   Callbacks callbacks{dae, sys, allEvents, {}, nullptr};
   Sundials s;
   std::string idaMessage;

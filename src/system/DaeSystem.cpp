@@ -9,14 +9,14 @@
 
 namespace odyn {
 
-DaeSystem::DaeSystem(DynamicSystem& sys, DaeFormulation form) : sys_(sys), form_(form) {}
+DaeSystem::DaeSystem(DynamicSystem& sys) : sys_(sys) {}
 
 void DaeSystem::layout() {
   nq_ = sys_.nq();
   nv_ = sys_.nv();
   nc_ = sys_.nc();
   nz_ = sys_.nz();
-  oz_ = nq_ + nv_ + nc_ + (form_ == DaeFormulation::StabilizedIndex2 ? nc_ : 0);
+  oz_ = nq_ + nv_ + 2 * nc_;
   ptRows_.clear();
   if (nz_ > 0) {
     const Vec z0 = Vec::Zero(nz_);
@@ -72,24 +72,17 @@ void DaeSystem::residual(double t, const double* y, const double* yp, double* F)
         tmpv_ += lin_.RQ.row(ptRows_[a]).transpose() * y[oz_ + nz_ + static_cast<int>(a)];
   }
   Fv = tmpv_;
-  if (ggl()) {
-    const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
-    Eigen::Map<Vec> Fp(F + nq_ + nv_ + nc_, nc_);
-    tmp_.setZero();
-    sys_.addPositionJacobianTransposeTimes(qv_, Vec(mu), tmp_);
-    Fq -= tmp_;
-    jacobianTimes(m, ws, vv_, Jv_);
-    for (int r = 0; r < ws.nu.size(); ++r) {
-      const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
-      if (ra >= 0) {
-        Fc[ra] = Jv_[ra] - ws.nu[r];
-        Fp[ra] = ws.phi[r];
-      }
-    }
-  } else {
-    for (int r = 0; r < ws.phi.size(); ++r) {
-      const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
-      if (ra >= 0) Fc[ra] = ws.phi[r];
+  const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
+  Eigen::Map<Vec> Fp(F + nq_ + nv_ + nc_, nc_);
+  tmp_.setZero();
+  sys_.addPositionJacobianTransposeTimes(qv_, Vec(mu), tmp_);
+  Fq -= tmp_;
+  jacobianTimes(m, ws, vv_, Jv_);
+  for (int r = 0; r < ws.nu.size(); ++r) {
+    const int ra = ws.reducedRow[static_cast<std::size_t>(r)];
+    if (ra >= 0) {
+      Fc[ra] = Jv_[ra] - ws.nu[r];
+      Fp[ra] = ws.phi[r];
     }
   }
 }
@@ -244,7 +237,7 @@ void DaeSystem::fillPattern(const BodyTopology& topo, const std::vector<int>& pt
     }
     for (int ra : rowsOfBody[static_cast<std::size_t>(b)]) {
       rows.push_back(oc + ra);
-      if (ggl()) rows.push_back(om + ra);
+      rows.push_back(om + ra);
     }
     if (ptBody[static_cast<std::size_t>(b)])
       for (int r : ptDependentRows) rows.push_back(r);
@@ -260,13 +253,11 @@ void DaeSystem::fillPattern(const BodyTopology& topo, const std::vector<int>& pt
       for (int k = 0; k < 6; ++k) rows.push_back(nq_ + 6 * b + k);
     std::sort(rows.begin(), rows.end());
     colRows[static_cast<std::size_t>(oc + ra)] = rows;
-    if (ggl()) {
-      std::vector<int> rq;
-      for (int b : rowBodies_[static_cast<std::size_t>(ra)])
-        for (int k = 0; k < 7; ++k) rq.push_back(7 * b + k);
-      std::sort(rq.begin(), rq.end());
-      colRows[static_cast<std::size_t>(om + ra)] = rq;
-    }
+    std::vector<int> rq;
+    for (int b : rowBodies_[static_cast<std::size_t>(ra)])
+      for (int k = 0; k < 7; ++k) rq.push_back(7 * b + k);
+    std::sort(rq.begin(), rq.end());
+    colRows[static_cast<std::size_t>(om + ra)] = rq;
   }
   // Powertrain columns (z and its multipliers) touch the powertrain rows and the velocity
   // rows of the bodies the powertrain loads; they are few and differenced one by one.
@@ -374,11 +365,9 @@ void DaeSystem::jacobian(double t, double cj, const double* y, const double* yp,
         const Row6 J = s == 0 ? Row6(ws.eqs[c].jacI.row(k)) : Row6(ws.eqs[c].jacJ.row(k));
         const int o = bodies[s]->velocityOffset();
         for (int j = 0; j < 6; ++j) entry(oc + ra, nq_ + o + j) += J[j];  // dFv/dlambda
-        if (ggl()) {
-          const int oq = bodies[s]->coordinateOffset();
-          const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(Vec(Eigen::Map<const Vec>(y, nq_)), oq, J);
-          for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
-        }
+        const int oq = bodies[s]->coordinateOffset();
+        const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(Vec(Eigen::Map<const Vec>(y, nq_)), oq, J);
+        for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
       }
     }
   }

@@ -22,20 +22,19 @@ struct Recorder final : OutputSink {
   void output(const State& s, DynamicSystem&) override { states.push_back(s); }
 };
 
-enum class Kind { Pece, IdaDense, IdaSparse, IdaIndex3 };
+enum class Kind { Pece, IdaDense, IdaSparse };
 
 std::unique_ptr<Integrator> make(Kind k, const IntegratorOptions& o) {
   switch (k) {
     case Kind::Pece: return std::make_unique<PeceIntegrator>(o);
     case Kind::IdaDense: return std::make_unique<IdaIntegrator>(o, LinearAlgebra::Dense);
     case Kind::IdaSparse: return std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
-    case Kind::IdaIndex3: return std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse, DaeFormulation::Index3);
   }
   return nullptr;
 }
 
 const char* kindName(Kind k) {
-  static const char* const n[] = {"pece", "ida_dense", "ida_sparse", "ida_index3"};
+  static const char* const n[] = {"pece", "ida_dense", "ida_sparse"};
   return n[static_cast<int>(k)];
 }
 

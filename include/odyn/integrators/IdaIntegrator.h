@@ -11,9 +11,8 @@ namespace odyn {
 
 class IdaIntegrator final : public Integrator {
  public:
-  IdaIntegrator(const IntegratorOptions& options = {}, LinearAlgebra linearAlgebra = LinearAlgebra::Sparse,
-                DaeFormulation formulation = DaeFormulation::StabilizedIndex2)
-      : opt_(options), la_(linearAlgebra), form_(formulation) {}
+  IdaIntegrator(const IntegratorOptions& options = {}, LinearAlgebra linearAlgebra = LinearAlgebra::Sparse)
+      : opt_(options), la_(linearAlgebra) {}
   std::string name() const override { return "ida"; }
   RunResult run(DynamicSystem& system, State& state, double tEnd, double outputInterval,
                 OutputSink* sink, const std::vector<EventFunction*>& events) override;
@@ -21,7 +20,6 @@ class IdaIntegrator final : public Integrator {
  private:
   IntegratorOptions opt_;
   LinearAlgebra la_;
-  DaeFormulation form_;
 };
 
 }  // namespace odyn

@@ -1,11 +1,12 @@
 #pragma once
 // DaeSystem: the model's equations of motion as one implicit DAE F(t, y, y') = 0, owned by
 // the system so that a DAE solver (IdaIntegrator) only drives it. In r-p coordinates,
-// y = [q; v; lambda; (mu;) z; lambda_pt]:
-//   stabilized index 2 (Gear, Gupta & Leimkuhler 1985):
+// y = [q; v; lambda; mu; z; lambda_pt], in the stabilized index-2 form of Gear, Gupta &
+// Leimkuhler (1985):
 //     qdot - T(q) v - G(q)^T mu = 0,  M vdot + Phi_q^T lambda + R_q^T lambda_pt - Q = 0,
 //     Phi_q v - nu = 0,               Phi(q, t) = 0;
-//   index 3: qdot - T(q) v = 0, M vdot + Phi_q^T lambda + R_q^T lambda_pt - Q = 0, Phi = 0;
+// (an index-3 form, Phi = 0 alone, was measured and removed: docs/integrators.md, "Why
+// IDA has one formulation")
 // and the powertrain (eq. 8): J zdot + R^T lambda_pt - f = 0 for speeds, zdot - f = 0 for
 // first-order states, the active powertrain rows g = 0 (lambda_pt; rows coupled to bodies
 // give the R_q^T lambda_pt term). lambda, mu and lambda_pt are algebraic.
@@ -22,8 +23,6 @@
 
 namespace odyn {
 
-enum class DaeFormulation { StabilizedIndex2, Index3 };
-
 /// A compressed-sparse-column pattern (row indices sorted within each column).
 struct CscPattern {
   std::vector<int> colPtr, rowIdx;
@@ -32,7 +31,7 @@ struct CscPattern {
 
 class DaeSystem {
  public:
-  DaeSystem(DynamicSystem& system, DaeFormulation formulation);
+  explicit DaeSystem(DynamicSystem& system);
 
   /// Sizes and offsets for the active constraint rows and the powertrain rows active in the
   /// current modes; call again when either changes (after an event, a row switch).
@@ -45,7 +44,6 @@ class DaeSystem {
   int zOffset() const { return oz_; }
   /// The powertrain rows (global indices) whose multipliers follow z in y.
   const std::vector<int>& ptRows() const { return ptRows_; }
-  bool stabilized() const { return form_ == DaeFormulation::StabilizedIndex2; }
   /// q, v and z are differential, the multipliers algebraic.
   bool isDifferential(int k) const;
 
@@ -75,10 +73,8 @@ class DaeSystem {
   std::vector<int> powertrainDependentRows() const;
   void fillPattern(const BodyTopology& topo, const std::vector<int>& ptDependentRows);
   void colourBodies(const std::vector<std::set<int>>& neighbours);
-  bool ggl() const { return stabilized(); }
 
   DynamicSystem& sys_;
-  DaeFormulation form_;
   int nq_ = 0, nv_ = 0, nc_ = 0, nz_ = 0, oz_ = 0, n_ = 0;
   std::vector<int> ptRows_;
   PowertrainAssembly::Linearization lin_;

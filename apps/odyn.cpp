@@ -22,11 +22,11 @@
 #include "odyn/math/Rotation.h"
 #include "odyn/models/CvtPowertrain.h"
 #include "odyn/models/ReferenceModels.h"
-#include "odyn/system/ElementRegistry.h"
+#include "odyn/elements/ElementRegistry.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 #include "odyn/system/StaticEquilibrium.h"
-#include "odyn/vehicle/RollingStart.h"
+#include "odyn/system/RollingStart.h"
 #include "odyn/version.h"
 
 namespace {

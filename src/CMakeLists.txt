@@ -1,54 +1,77 @@
-add_library(odyn
-  core/PObject.cpp
-  core/InputFile.cpp
-  math/Rotation.cpp
-  math/TimeFunction.cpp
-  math/Tables.cpp
-  multibody/Body.cpp
-  multibody/Constraint.cpp
-  multibody/Force.cpp
-  multibody/constraints/Joints.cpp
-  multibody/constraints/Drivers.cpp
-  multibody/forces/Forces.cpp
-  system/Model.cpp
-  system/Workspace.cpp
-  system/Evaluation.cpp
-  system/DofAnalysis.cpp
-  system/AugmentedSystem.cpp
-  system/KinematicAnalysis.cpp
-  system/StaticEquilibrium.cpp
-  system/DynamicSystem.cpp
-  system/DaeSystem.cpp
-  system/ElementRegistry.cpp
-  system/SingularAccelerations.cpp
-  system/PowertrainAssembly.cpp
-  integrators/Integrator.cpp
-  integrators/AdamsStepper.cpp
-  integrators/PeceIntegrator.cpp
-  integrators/IdaIntegrator.cpp
-  models/ReferenceModels.cpp
-  models/CvtPowertrain.cpp
-  vehicle/MagicFormula.cpp
-  vehicle/Tire.cpp
-  vehicle/VehicleSensor.cpp
-  vehicle/AeroDrag.cpp
-  vehicle/Brake.cpp
-  vehicle/RollingStart.cpp
-  vehicle/TirFile.cpp
-  powertrain/PowertrainElement.cpp
-  powertrain/LossyTie.cpp
-  powertrain/Driveline.cpp
-  powertrain/LumpedVehicle.cpp
-  powertrain/TorqueConverter.cpp
-  powertrain/DriverAndEngine.cpp
-  powertrain/ClutchAndCvt.cpp
-  powertrain/WorkMeter.cpp
-  powertrain/WheelDrive.cpp
-  io/CsvWriter.cpp
-  io/ResultWriter.cpp
-)
-add_library(odyn::odyn ALIAS odyn)
+# The library is built in layers, each an object library that sees only its own headers
+# and those of the layers below it: an include of a higher layer's header does not
+# compile (tests/layering checks that it fails). The layers, bottom up:
+#   core -> math -> elements -> multibody -> powertrain -> vehicle -> system
+#        -> integrators -> models -> io (results) ; odyn_modelfile (model files) on top.
+# Each layer's headers are staged in its own include root (a link to include/odyn/<layer>).
+set(ODYN_LAYER_ROOT ${PROJECT_BINARY_DIR}/layers)
 configure_file(${PROJECT_SOURCE_DIR}/include/odyn/version.h.in ${PROJECT_BINARY_DIR}/include/odyn/version.h @ONLY)
+
+function(odyn_stage_layer layer)
+  file(MAKE_DIRECTORY ${ODYN_LAYER_ROOT}/${layer}/odyn)
+  if(NOT EXISTS ${ODYN_LAYER_ROOT}/${layer}/odyn/${layer})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/odyn/${layer} ${ODYN_LAYER_ROOT}/${layer}/odyn/${layer} SYMBOLIC)
+  endif()
+endfunction()
+
+# odyn_layer_includes(target layer...): the include roots of the given layers, privately.
+function(odyn_layer_includes target)
+  foreach(layer IN LISTS ARGN)
+    target_include_directories(${target} PRIVATE ${PROJECT_BINARY_DIR}/layers/${layer})
+  endforeach()
+endfunction()
+
+set(ODYN_LAYERS core math elements multibody powertrain vehicle system integrators models io)
+foreach(layer IN LISTS ODYN_LAYERS)
+  odyn_stage_layer(${layer})
+endforeach()
+set(ODYN_BELOW_core "")
+set(ODYN_BELOW_math core)
+set(ODYN_BELOW_elements core math)
+set(ODYN_BELOW_multibody core math elements)
+set(ODYN_BELOW_powertrain core math elements multibody)
+set(ODYN_BELOW_vehicle core math elements multibody powertrain)
+set(ODYN_BELOW_system core math elements multibody powertrain vehicle)
+set(ODYN_BELOW_integrators core math elements multibody powertrain vehicle system)
+set(ODYN_BELOW_models core math elements multibody powertrain vehicle system)
+set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators)
+set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
+
+set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp)
+set(ODYN_SOURCES_math math/Rotation.cpp math/TimeFunction.cpp math/Tables.cpp)
+set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
+set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp
+    multibody/constraints/Joints.cpp multibody/constraints/Drivers.cpp multibody/forces/Forces.cpp)
+set(ODYN_SOURCES_powertrain powertrain/PowertrainElement.cpp powertrain/LossyTie.cpp powertrain/Driveline.cpp
+    powertrain/LumpedVehicle.cpp powertrain/TorqueConverter.cpp powertrain/DriverAndEngine.cpp
+    powertrain/ClutchAndCvt.cpp powertrain/WorkMeter.cpp powertrain/WheelDrive.cpp)
+set(ODYN_SOURCES_vehicle vehicle/MagicFormula.cpp vehicle/Tire.cpp vehicle/VehicleSensor.cpp vehicle/AeroDrag.cpp
+    vehicle/Brake.cpp vehicle/TirFile.cpp)
+set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.cpp system/DofAnalysis.cpp
+    system/AugmentedSystem.cpp system/KinematicAnalysis.cpp system/StaticEquilibrium.cpp system/DynamicSystem.cpp
+    system/DaeSystem.cpp system/BuiltinElements.cpp system/SingularAccelerations.cpp system/PowertrainAssembly.cpp
+    system/RollingStart.cpp)
+set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
+    integrators/IdaIntegrator.cpp)
+set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
+set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp)
+
+set(ODYN_LAYER_OBJECTS "")
+foreach(layer IN LISTS ODYN_LAYERS)
+  add_library(odyn_layer_${layer} OBJECT ${ODYN_SOURCES_${layer}})
+  odyn_layer_includes(odyn_layer_${layer} ${layer} ${ODYN_BELOW_${layer}})
+  target_include_directories(odyn_layer_${layer} PRIVATE ${PROJECT_BINARY_DIR}/include)
+  target_compile_features(odyn_layer_${layer} PRIVATE cxx_std_20)
+  target_link_libraries(odyn_layer_${layer} PRIVATE Eigen3::Eigen odyn_warnings)
+  set_target_properties(odyn_layer_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  list(APPEND ODYN_LAYER_OBJECTS $<TARGET_OBJECTS:odyn_layer_${layer}>)
+endforeach()
+target_link_libraries(odyn_layer_system PRIVATE KLU::KLU)
+target_link_libraries(odyn_layer_integrators PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+                      SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU)
+
+add_library(odyn ${ODYN_LAYER_OBJECTS})
+add_library(odyn::odyn ALIAS odyn)
 target_include_directories(odyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -56,7 +79,7 @@ target_include_directories(odyn PUBLIC
 target_compile_features(odyn PUBLIC cxx_std_20)
 target_link_libraries(odyn PUBLIC Eigen3::Eigen
   PRIVATE KLU::KLU SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-          SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu $<BUILD_INTERFACE:odyn_warnings>)
+          SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
 set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Model files: a separate target, so the core never sees yaml-cpp.

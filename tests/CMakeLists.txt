@@ -257,3 +257,17 @@ foreach(t vehicle14_coupling_a_vs_b model_vehicle14_cvt_launch)
     set_tests_properties(${t} PROPERTIES LABELS slow)
   endif()
 endforeach()
+
+# Layering (issue 11): a lower layer that includes a higher layer's header does not compile.
+# The probes use the multibody layer's include roots; the first must fail for the missing
+# header, the second (the control) must build.
+foreach(probe multibody_includes_system multibody_includes_below)
+  add_library(odyn_probe_${probe} OBJECT EXCLUDE_FROM_ALL layering/${probe}.cpp)
+  odyn_layer_includes(odyn_probe_${probe} multibody core math elements)
+  target_link_libraries(odyn_probe_${probe} PRIVATE Eigen3::Eigen)
+  add_test(NAME layering_${probe}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target odyn_probe_${probe})
+  set_tests_properties(layering_${probe} PROPERTIES RUN_SERIAL TRUE LABELS layering)
+endforeach()
+set_tests_properties(layering_multibody_includes_system PROPERTIES
+                     PASS_REGULAR_EXPRESSION "odyn/system/Model.h: No such file")

@@ -20,7 +20,7 @@
 #include "odyn/math/Rotation.h"
 #include "odyn/math/Tables.h"
 #include "odyn/multibody/forces/Gravity.h"
-#include "odyn/system/ElementRegistry.h"
+#include "odyn/elements/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -297,8 +297,9 @@ Mat3 inertiaOf(const Reader& r, const YAML::Node& n, const std::string& who) {
 class YamlElementInput final : public ElementInput {
  public:
   YamlElementInput(const Reader& r, YAML::Node node, std::string name, std::string who, std::string file,
-                   const ElementKind& kind)
-      : r_(r), node_(std::move(node)), name_(std::move(name)), who_(std::move(who)), file_(std::move(file)), kind_(kind) {}
+                   const ElementKind& kind, const Model& model)
+      : r_(r), node_(std::move(node)), name_(std::move(name)), who_(std::move(who)), file_(std::move(file)), kind_(kind),
+        model_(model) {}
 
   const std::string& name() const override { return name_; }
   const std::string& who() const override { return who_; }
@@ -350,6 +351,11 @@ class YamlElementInput final : public ElementInput {
   }
   std::vector<std::string> names(const std::string& key) const override {
     const YAML::Node list = node_[key];
+    if (!list && spec(key).type == KeyType::ForceList) {  // default: every force read so far
+      std::vector<std::string> all;
+      for (const auto& f : model_.forces()) all.push_back(f->name());
+      return all;
+    }
     if (!list || !list.IsSequence()) r_.fail(list ? list : node_, who_ + ": '" + key + "' must be a list of force element names");
     std::vector<std::string> out;
     for (const auto& n : list) {
@@ -387,6 +393,7 @@ class YamlElementInput final : public ElementInput {
   const YAML::Node node_;
   std::string name_, who_, file_;
   const ElementKind& kind_;
+  const Model& model_;
 };
 
 YAML::Node loadYaml(const std::string& path) {
@@ -897,7 +904,7 @@ class ModelBuilder {
         std::vector<std::string> keys{"name", "type"};
         for (const KeySpec& k : kind->keys) keys.push_back(k.name);
         er.checkKeys(e, who, keys);
-        kind->make(YamlElementInput(er, e, n, who, path, *kind), m);
+        m.adoptElement(kind->make(YamlElementInput(er, e, n, who, path, *kind, m)));
       }
     }
   }

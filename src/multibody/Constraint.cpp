@@ -1,6 +1,8 @@
 #include "odyn/multibody/Constraint.h"
 
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -10,7 +12,7 @@ Constraint::Constraint(std::string name, MarkerRef markerI, MarkerRef markerJ)
 const Body& Constraint::bodyI() const { return *markerI_->body; }
 const Body& Constraint::bodyJ() const { return *markerJ_->body; }
 
-void Constraint::resolveReferences(const Model& model) {
+void Constraint::resolveReferences(const ElementDirectory& model) {
   markerI_ = &model.resolveMarker(refI_, *this);
   markerJ_ = &model.resolveMarker(refJ_, *this);
   if (markerI_->body == markerJ_->body)

@@ -1,7 +1,9 @@
 #include "odyn/multibody/Force.h"
 
 #include "odyn/multibody/Body.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -36,7 +38,7 @@ Vec3 KinematicsView::pointAcceleration(const BodyKinematics& b, const Vec3& s) c
 MarkerPairForce::MarkerPairForce(std::string name, MarkerRef markerI, MarkerRef markerJ)
     : Force(std::move(name)), refI_(std::move(markerI)), refJ_(std::move(markerJ)) {}
 
-void MarkerPairForce::resolveReferences(const Model& model) {
+void MarkerPairForce::resolveReferences(const ElementDirectory& model) {
   mI_ = &model.resolveMarker(refI_, *this);
   mJ_ = &model.resolveMarker(refJ_, *this);
   if (mI_->body == mJ_->body) fail("both markers are on body '" + mI_->body->name() + "'");

@@ -7,8 +7,10 @@
 #include "odyn/powertrain/Cvt.h"
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -22,7 +24,7 @@ enum ClutchMode { kSlipForward = 0, kLocked = 1, kSlipBackward = 2 };
 ClutchActuator::ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch)
     : PowertrainElement(std::move(name)), p_(p), engineName_(std::move(engine)), clutchName_(std::move(clutch)) {}
 
-void ClutchActuator::resolveReferences(const Model& model) {
+void ClutchActuator::resolveReferences(const ElementDirectory& model) {
   engine_ = &require<Engine>(model, engineName_, "engine");
   require<WetClutch>(model, clutchName_, "clutch");
 }
@@ -47,7 +49,7 @@ WetClutch::WetClutch(std::string name, WetClutchParameters p, std::string input,
     : PowertrainElement(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
       inPort_(std::move(inputPort)), outPort_(std::move(outputPort)) {}
 
-void WetClutch::resolveReferences(const Model& model) {
+void WetClutch::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   out_ = resolveSpeedState(model, *this, outName_, outPort_);
   if (!p_.actuator.empty()) actuator_ = &require<ClutchActuator>(model, p_.actuator, "clutch actuator");
@@ -156,7 +158,7 @@ RatioController::RatioController(std::string name, RatioControllerParameters p, 
     : PowertrainElement(std::move(name)), p_(std::move(p)), driverName_(std::move(driver)),
       clutchName_(std::move(clutch)), variatorName_(std::move(variator)) {}
 
-void RatioController::resolveReferences(const Model& model) {
+void RatioController::resolveReferences(const ElementDirectory& model) {
   driver_ = &require<Driver>(model, driverName_, "driver");
   clutch_ = &require<LockableCoupling>(model, clutchName_, "clutch");
   variator_ = &require<Variator>(model, variatorName_, "variator");
@@ -177,7 +179,7 @@ double RatioController::target(const PowertrainContext& ctx) const {
 
 Variator::Variator(std::string name, VariatorParameters p) : LossyTie(std::move(name), p.efficiency), p_(std::move(p)) {}
 
-void Variator::resolveReferences(const Model& model) {
+void Variator::resolveReferences(const ElementDirectory& model) {
   if (!p_.controller.empty()) controller_ = &require<RatioController>(model, p_.controller, "ratio controller");
 }
 void Variator::initialize() {
@@ -240,7 +242,7 @@ FinalDrive::FinalDrive(std::string name, std::string input, std::string inputPor
     : LossyTie(std::move(name), efficiency), inName_(std::move(input)), inPort_(std::move(inputPort)),
       wheelName_(std::move(wheels)), ratio_(ratio) {}
 
-void FinalDrive::resolveReferences(const Model& model) {
+void FinalDrive::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   wheel_ = resolveSpeedState(model, *this, wheelName_, "wheels");
 }
@@ -271,11 +273,11 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
           {"clutch", KeyType::Element, "", "", ""},
           {"time_constant", KeyType::Number, "s", defaultText(ap.timeConstant), ""},
           {"max_pressure", KeyType::Number, "Pa", defaultText(ap.maxPressure), ""}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            ClutchActuatorParameters p;
            p.timeConstant = in.number("time_constant");
            p.maxPressure = in.number("max_pressure");
-           m.add<ClutchActuator>(in.name(), p, in.text("engine"), in.text("clutch"));
+           return makeElement<ClutchActuator>(in.name(), p, in.text("engine"), in.text("clutch"));
          }});
   const WetClutchParameters cp;
   r.add({"powertrain", "wet_clutch", "wet multi-plate clutch: slipping or locked (an event switches)",
@@ -289,7 +291,7 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
           {"inner_radius", KeyType::Number, "m", defaultText(cp.innerRadius), ""},
           {"actuator", KeyType::Element, "", "none", "the clutch actuator giving the pressure"},
           {"pressure", KeyType::Number, "Pa", "0", "a fixed pressure, without an actuator"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            WetClutchParameters p;
            p.friction = in.number("mu");
            p.faces = in.integer("faces");
@@ -297,7 +299,7 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
            p.innerRadius = in.number("inner_radius");
            p.actuator = in.text("actuator");
            p.fixedPressure = in.number("pressure");
-           m.add<WetClutch>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"), in.text("output_port"));
+           return makeElement<WetClutch>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"), in.text("output_port"));
          }});
   const RatioControllerParameters rp = defaultRatioController();
   r.add({"powertrain", "ratio_controller", "CVT ratio schedule from pedal and secondary speed",
@@ -306,11 +308,11 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
           {"variator", KeyType::Element, "", "", ""},
           {"min_ratio", KeyType::Number, "", defaultText(rp.minRatio), ""},
           {"max_ratio", KeyType::Number, "", defaultText(rp.maxRatio), ""}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            RatioControllerParameters p = defaultRatioController();
            p.minRatio = in.number("min_ratio");
            p.maxRatio = in.number("max_ratio");
-           m.add<RatioController>(in.name(), p, in.text("driver"), in.text("clutch"), in.text("variator"));
+           return makeElement<RatioController>(in.name(), p, in.text("driver"), in.text("clutch"), in.text("variator"));
          }});
   const VariatorParameters vp;
   r.add({"powertrain", "cvt_variator", "CVT variator: primary and secondary inertias, ratio state with a lag",
@@ -323,7 +325,7 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
           {"max_ratio", KeyType::Number, "", defaultText(vp.maxRatio), ""},
           {"initial_ratio", KeyType::Number, "", defaultText(vp.initialRatio), ""},
           {"target_ratio", KeyType::Number, "", defaultText(vp.fixedTarget), "without a controller"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            VariatorParameters p;
            p.controller = in.text("controller");
            p.primaryInertia = in.number("primary_inertia");
@@ -334,7 +336,7 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
            p.maxRatio = in.number("max_ratio");
            p.initialRatio = in.number("initial_ratio");
            p.fixedTarget = in.number("target_ratio");
-           m.add<Variator>(in.name(), p);
+           return makeElement<Variator>(in.name(), p);
          }});
   r.add({"powertrain", "final_drive", "fixed final-drive ratio to a lumped vehicle's wheels",
          {{"input", KeyType::Element, "", "", ""},
@@ -342,8 +344,8 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
           {"wheels", KeyType::Element, "", "", "the lumped vehicle"},
           {"ratio", KeyType::Number, "", defaultText(FinalDrive::kDefaultRatio), ""},
           {"efficiency", KeyType::Number, "", defaultText(FinalDrive::kDefaultEfficiency), ""}},
-         [](const ElementInput& in, Model& m) {
-           m.add<FinalDrive>(in.name(), in.text("input"), in.text("input_port"), in.text("wheels"), in.number("ratio"),
+         [](const ElementInput& in) {
+           return makeElement<FinalDrive>(in.name(), in.text("input"), in.text("input_port"), in.text("wheels"), in.number("ratio"),
                              in.number("efficiency"));
          }});
 }

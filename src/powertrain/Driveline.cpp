@@ -4,14 +4,16 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/powertrain/LumpedVehicle.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 namespace {
 // The speed state of `element` at `port`, or a ModelError naming `referrer`.
-int resolveSpeed(const Model& m, const PowertrainElement& referrer, const std::string& element,
+int resolveSpeed(const ElementDirectory& m, const PowertrainElement& referrer, const std::string& element,
                  const std::string& port) {
   const PowertrainElement* e = findPowertrainElement(m, element);
   if (!e)
@@ -24,7 +26,7 @@ int resolveSpeed(const Model& m, const PowertrainElement& referrer, const std::s
 }
 }  // namespace
 
-int resolveSpeedState(const Model& m, const PowertrainElement& referrer, const std::string& element,
+int resolveSpeedState(const ElementDirectory& m, const PowertrainElement& referrer, const std::string& element,
                       const std::string& port) {
   return resolveSpeed(m, referrer, element, port);
 }
@@ -44,7 +46,7 @@ void Shaft::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const
 TorqueSource::TorqueSource(std::string name, std::string shaft, TimeFunctionPtr torque)
     : PowertrainElement(std::move(name)), shaftName_(std::move(shaft)), T_(std::move(torque)) {}
 
-void TorqueSource::resolveReferences(const Model& model) { index_ = resolveSpeed(model, *this, shaftName_, ""); }
+void TorqueSource::resolveReferences(const ElementDirectory& model) { index_ = resolveSpeed(model, *this, shaftName_, ""); }
 void TorqueSource::initialize() {
   if (!T_) fail("no torque function given");
 }
@@ -53,7 +55,7 @@ void TorqueSource::computeRates(const PowertrainContext& ctx, RateAccumulator& f
 GearTie::GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency)
     : LossyTie(std::move(name), efficiency), inName_(std::move(input)), outName_(std::move(output)), ratio_(ratio) {}
 
-void GearTie::resolveReferences(const Model& model) {
+void GearTie::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeed(model, *this, inName_, "");
   out_ = resolveSpeed(model, *this, outName_, "");
 }
@@ -80,20 +82,20 @@ void registerDrivelineKinds(ElementRegistry& r) {
          {{"inertia", KeyType::Number, "kg m^2", "", ""},
           {"viscous_loss", KeyType::Number, "N m s/rad", "0", ""},
           {"initial_speed", KeyType::Number, "rad/s", "0", ""}},
-         [](const ElementInput& in, Model& m) {
-           m.add<Shaft>(in.name(), in.number("inertia"), in.number("viscous_loss"), in.number("initial_speed"));
+         [](const ElementInput& in) {
+           return makeElement<Shaft>(in.name(), in.number("inertia"), in.number("viscous_loss"), in.number("initial_speed"));
          }});
   r.add({"powertrain", "torque_source", "a prescribed torque on a shaft",
          {{"shaft", KeyType::Element, "", "", "the shaft it drives"},
           {"torque", KeyType::Function, "N m", "", "against time"}},
-         [](const ElementInput& in, Model& m) { m.add<TorqueSource>(in.name(), in.text("shaft"), in.function("torque")); }});
+         [](const ElementInput& in) { return makeElement<TorqueSource>(in.name(), in.text("shaft"), in.function("torque")); }});
   r.add({"powertrain", "gear", "a fixed ratio between two shafts, input speed = ratio x output speed",
          {{"input", KeyType::Element, "", "", "input shaft"},
           {"output", KeyType::Element, "", "", "output shaft"},
           {"ratio", KeyType::Number, "", "", ""},
           {"efficiency", KeyType::Number, "", "1", "in the direction of power flow"}},
-         [](const ElementInput& in, Model& m) {
-           m.add<GearTie>(in.name(), in.text("input"), in.text("output"), in.number("ratio"), in.number("efficiency"));
+         [](const ElementInput& in) {
+           return makeElement<GearTie>(in.name(), in.text("input"), in.text("output"), in.number("ratio"), in.number("efficiency"));
          }});
 }
 

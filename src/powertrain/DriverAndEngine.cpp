@@ -6,8 +6,10 @@
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
 #include "odyn/powertrain/LumpedVehicle.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -20,7 +22,7 @@ double sat01(double x) { return std::clamp(x, 0.0, 1.0); }
 
 Driver::Driver(std::string name, DriverParameters p) : PowertrainElement(std::move(name)), p_(std::move(p)) {}
 
-void Driver::resolveReferences(const Model& model) {
+void Driver::resolveReferences(const ElementDirectory& model) {
   if (!followsSpeed()) return;
   if (p_.vehicle.find('.') != std::string::npos) {
     marker_ = &model.resolveMarker(MarkerRef::parse(p_.vehicle), *this);
@@ -82,7 +84,7 @@ void Driver::computeRates(const PowertrainContext& ctx, RateAccumulator& f) cons
 ThrottleActuator::ThrottleActuator(std::string name, ThrottleParameters p, std::string driver, std::string engine)
     : PowertrainElement(std::move(name)), p_(p), driverName_(std::move(driver)), engineName_(std::move(engine)) {}
 
-void ThrottleActuator::resolveReferences(const Model& model) {
+void ThrottleActuator::resolveReferences(const ElementDirectory& model) {
   driver_ = &require<Driver>(model, driverName_, "driver");
   engine_ = &require<Engine>(model, engineName_, "engine");
 }
@@ -132,7 +134,7 @@ Engine::Engine(std::string name, EngineParameters p, std::string throttle)
   if (p_.bsfcMap.x().empty()) p_.bsfcMap = defaultBsfcMap();
 }
 
-void Engine::resolveReferences(const Model& model) {
+void Engine::resolveReferences(const ElementDirectory& model) {
   throttle_ = &require<ThrottleActuator>(model, throttleName_, "throttle");
 }
 void Engine::initialize() {
@@ -203,7 +205,7 @@ void registerDriverAndEngineKinds(ElementRegistry& r) {
           {"kp", KeyType::Number, "s/m", defaultText(dp.kp), "proportional gain"},
           {"ki", KeyType::Number, "1/m", defaultText(dp.ki), "integral gain"},
           {"vehicle", KeyType::ElementOrMarker, "", "none", "the lumped vehicle, or a chassis marker, whose speed is followed"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            DriverParameters p;
            if (in.has("pedal")) p.pedal = in.function("pedal");
            if (in.has("brake")) p.brake = in.function("brake");
@@ -211,7 +213,7 @@ void registerDriverAndEngineKinds(ElementRegistry& r) {
            p.kp = in.number("kp");
            p.ki = in.number("ki");
            p.vehicle = in.text("vehicle");
-           m.add<Driver>(in.name(), p);
+           return makeElement<Driver>(in.name(), p);
          }});
   const ThrottleParameters tp;
   r.add({"powertrain", "throttle", "throttle actuator: first-order lag of the pedal, idle control",
@@ -219,11 +221,11 @@ void registerDriverAndEngineKinds(ElementRegistry& r) {
           {"engine", KeyType::Element, "", "", ""},
           {"time_constant", KeyType::Number, "s", defaultText(tp.timeConstant), ""},
           {"idle_speed_rpm", KeyType::Number, "rpm", defaultText(tp.idleSpeedRpm), ""}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            ThrottleParameters p;
            p.timeConstant = in.number("time_constant");
            p.idleSpeedRpm = in.number("idle_speed_rpm");
-           m.add<ThrottleActuator>(in.name(), p, in.text("driver"), in.text("engine"));
+           return makeElement<ThrottleActuator>(in.name(), p, in.text("driver"), in.text("engine"));
          }});
   const EngineParameters ep;
   r.add({"powertrain", "engine", "engine: torque map of throttle and speed with a first-order torque lag",
@@ -234,14 +236,14 @@ void registerDriverAndEngineKinds(ElementRegistry& r) {
           {"initial_speed_rpm", KeyType::Number, "rpm", defaultText(ep.initialSpeedRpm), ""},
           {"torque_map", KeyType::Table, "-, rpm, N m", "none", "torque rows (one per throttle) against speed",
            {"throttle", "speed_rpm", "torque"}}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            EngineParameters p;
            p.inertia = in.number("inertia");
            p.torqueTimeConstant = in.number("torque_time_constant");
            p.displacement = in.number("displacement");
            p.initialSpeedRpm = in.number("initial_speed_rpm");
            if (in.has("torque_map")) p.torqueMap = in.table2D("torque_map", "throttle", "speed_rpm", "torque");
-           m.add<Engine>(in.name(), p, in.text("throttle"));
+           return makeElement<Engine>(in.name(), p, in.text("throttle"));
          }});
 }
 

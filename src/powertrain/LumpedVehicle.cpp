@@ -3,15 +3,17 @@
 #include <cmath>
 
 #include "odyn/powertrain/Driver.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 LumpedVehicle::LumpedVehicle(std::string name, const LumpedVehicleParameters& p, std::string driver)
     : PowertrainElement(std::move(name)), p_(p), driverName_(std::move(driver)) {}
 
-void LumpedVehicle::resolveReferences(const Model& model) {
+void LumpedVehicle::resolveReferences(const ElementDirectory& model) {
   if (!driverName_.empty()) driver_ = &require<Driver>(model, driverName_, "driver");
 }
 
@@ -140,7 +142,7 @@ void registerLumpedVehicleKinds(ElementRegistry& r) {
           {"road_mu", KeyType::Number, "", defaultText(d.D), "peak friction D of the slip curve"},
           {"rigid_tire", KeyType::Boolean, "", "false", "no slip: the wheels roll"},
           {"initial_speed", KeyType::Number, "m/s", "0", ""}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            LumpedVehicleParameters p;
            p.mass = in.number("mass");
            p.dragCoefficient = in.number("drag_coefficient");
@@ -152,7 +154,7 @@ void registerLumpedVehicleKinds(ElementRegistry& r) {
            p.D = in.number("road_mu");
            p.rigidTire = in.boolean("rigid_tire");
            p.initialSpeed = in.number("initial_speed");
-           m.add<LumpedVehicle>(in.name(), p, in.text("driver"));
+           return makeElement<LumpedVehicle>(in.name(), p, in.text("driver"));
          }});
 }
 

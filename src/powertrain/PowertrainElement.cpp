@@ -1,6 +1,6 @@
 #include "odyn/powertrain/PowertrainElement.h"
 
-#include "odyn/system/Model.h"
+
 
 namespace odyn {
 
@@ -10,10 +10,8 @@ void PowertrainElement::initialStates(double* z0) const {
   for (int k = 0; k < numStates(); ++k) z0[k] = 0.0;
 }
 
-const PowertrainElement* findPowertrainElement(const Model& model, const std::string& name) {
-  for (const auto& e : model.powertrain())
-    if (e->name() == name) return e.get();
-  return nullptr;
+const PowertrainElement* findPowertrainElement(const ElementDirectory& model, const std::string& name) {
+  return dynamic_cast<const PowertrainElement*>(model.findElement(name));
 }
 
 }  // namespace odyn

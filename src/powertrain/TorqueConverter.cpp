@@ -6,8 +6,10 @@
 #include <stdexcept>
 
 #include "odyn/powertrain/Driveline.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -24,7 +26,7 @@ TorqueConverter::TorqueConverter(std::string name, TorqueConverterParameters p, 
     : PowertrainElement(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
       inPort_(std::move(inputPort)), outPort_(std::move(outputPort)) {}
 
-void TorqueConverter::resolveReferences(const Model& model) {
+void TorqueConverter::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   out_ = resolveSpeedState(model, *this, outName_, outPort_);
 }
@@ -169,7 +171,7 @@ void registerTorqueConverterKinds(ElementRegistry& r) {
           {"torque_ratio", KeyType::Table, "-, -", "none", "TR against speed ratio, the same speed ratios; default: illustrative data",
            {"speed_ratio", "value"}},
           {"lockup", KeyType::Function, "N m", "none", "lock-up clutch capacity against time (none: no lock-up clutch)"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            TorqueConverterParameters p = defaultTorqueConverter();
            auto table = [&](const char* key, LinearTable& out) {
              if (!in.has(key)) return;
@@ -182,7 +184,7 @@ void registerTorqueConverterKinds(ElementRegistry& r) {
            table("capacity_factor", p.capacityFactor);
            table("torque_ratio", p.torqueRatio);
            if (in.has("lockup")) p.lockup = in.function("lockup");
-           m.add<TorqueConverter>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"),
+           return makeElement<TorqueConverter>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"),
                                   in.text("output_port"));
          }});
 }

@@ -2,14 +2,16 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 namespace {
 // Hub and carrier markers and the reaction body of each driven wheel.
-void resolveWheels(const Model& model, const PowertrainElement& e, const DrivenWheel (&w)[2], const Marker* (&hub)[2],
+void resolveWheels(const ElementDirectory& model, const PowertrainElement& e, const DrivenWheel (&w)[2], const Marker* (&hub)[2],
                    const Marker* (&carrier)[2], const Body* (&reaction)[2]) {
   for (int k = 0; k < 2; ++k) {
     hub[k] = &model.resolveMarker(w[k].hub, e);
@@ -32,7 +34,7 @@ WheelFinalDrive::WheelFinalDrive(std::string name, std::string input, std::strin
     : LossyTie(std::move(name), efficiency), inName_(std::move(input)), inPort_(std::move(inputPort)),
       w_{std::move(left), std::move(right)}, ratio_(ratio) {}
 
-void WheelFinalDrive::resolveReferences(const Model& model) {
+void WheelFinalDrive::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   resolveWheels(model, *this, w_, hub_, carrier_, reaction_);
 }
@@ -98,7 +100,7 @@ HalfShafts::HalfShafts(std::string name, std::string input, std::string inputPor
     : PowertrainElement(std::move(name)), inName_(std::move(input)), inPort_(std::move(inputPort)),
       w_{std::move(left), std::move(right)}, k_(stiffness), c_(damping) {}
 
-void HalfShafts::resolveReferences(const Model& model) {
+void HalfShafts::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   resolveWheels(model, *this, w_, hub_, carrier_, reaction_);
 }
@@ -179,9 +181,9 @@ void registerWheelDriveKinds(ElementRegistry& r) {
                           {"efficiency", KeyType::Number, "", defaultText(WheelFinalDrive::kDefaultEfficiency), ""}};
   for (auto& k : wheelKeys()) fd.push_back(k);
   r.add({"powertrain", "wheel_final_drive", "final drive and open differential to two wheel joints of the multibody model", fd,
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const DrivenWheel left = wheel(in, "left"), right = wheel(in, "right");
-           m.add<WheelFinalDrive>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("ratio"),
+           return makeElement<WheelFinalDrive>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("ratio"),
                                   in.number("efficiency"));
          }});
   std::vector<KeySpec> hs{{"input", KeyType::Element, "", "", ""},
@@ -190,9 +192,9 @@ void registerWheelDriveKinds(ElementRegistry& r) {
                           {"damping", KeyType::Number, "N m s/rad", defaultText(HalfShafts::kDefaultDamping), "per shaft"}};
   for (auto& k : wheelKeys()) hs.push_back(k);
   r.add({"powertrain", "half_shafts", "compliant half-shafts from a differential to two wheel joints", hs,
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const DrivenWheel left = wheel(in, "left"), right = wheel(in, "right");
-           m.add<HalfShafts>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("stiffness"),
+           return makeElement<HalfShafts>(in.name(), in.text("input"), in.text("input_port"), left, right, in.number("stiffness"),
                              in.number("damping"));
          }});
 }

@@ -1,15 +1,16 @@
 #include "odyn/powertrain/WorkMeter.h"
 
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/elements/ElementRegistry.h"
 #include "odyn/multibody/Body.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 WorkMeter::WorkMeter(std::string name, std::vector<std::string> forces)
     : PowertrainElement(std::move(name)), names_(std::move(forces)) {}
 
-void WorkMeter::resolveReferences(const Model& model) {
+void WorkMeter::resolveReferences(const ElementDirectory& model) {
   forces_.clear();
   for (const auto& n : names_) {
     const Force* found = nullptr;
@@ -46,13 +47,7 @@ namespace odyn {
 void registerWorkMeterKinds(ElementRegistry& r) {
   r.add({"powertrain", "work_meter", "integrates the work (energy) each listed force element does",
          {{"forces", KeyType::ForceList, "", "none", "force element names (default: every force listed before it)"}},
-         [](const ElementInput& in, Model& m) {
-           std::vector<std::string> names;
-           if (in.has("forces")) names = in.names("forces");
-           else
-             for (const auto& f : m.forces()) names.push_back(f->name());
-           m.add<WorkMeter>(in.name(), std::move(names));
-         }});
+         [](const ElementInput& in) { return makeElement<WorkMeter>(in.name(), in.names("forces")); }});
 }
 
 }  // namespace odyn

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
-#include "odyn/integrators/Integrator.h"
+#include "odyn/system/EventFunction.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/SingularAccelerations.h"
 

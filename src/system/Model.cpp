@@ -1,6 +1,8 @@
 #include "odyn/system/Model.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <type_traits>
 
 #include "odyn/core/Error.h"
 
@@ -51,6 +53,28 @@ void Model::adopt(std::unique_ptr<PowertrainElement> e) {
   requireOpen();
   checkName(e->name());
   powertrain_.push_back(std::move(e));
+}
+
+void Model::adoptElement(std::unique_ptr<PObject> element) {
+  PObject* raw = element.get();
+  auto take = [&](auto* typed) {
+    element.release();
+    adopt(std::unique_ptr<std::remove_pointer_t<decltype(typed)>>(typed));
+  };
+  if (auto* c = dynamic_cast<Constraint*>(raw)) take(c);
+  else if (auto* f = dynamic_cast<Force*>(raw)) take(f);
+  else if (auto* e = dynamic_cast<PowertrainElement*>(raw)) take(e);
+  else throw std::logic_error("element '" + raw->name() + "' is neither a constraint, a force nor a powertrain element");
+}
+
+const PObject* Model::findElement(const std::string& name) const {
+  for (const auto& c : constraints_)
+    if (c->name() == name) return c.get();
+  for (const auto& f : forces_)
+    if (f->name() == name) return f.get();
+  for (const auto& e : powertrain_)
+    if (e->name() == name) return e.get();
+  return nullptr;
 }
 
 Vec Model::initialPowertrainStates() const {

@@ -2,15 +2,17 @@
 
 #include <cmath>
 
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 AeroDrag::AeroDrag(std::string name, MarkerRef marker, AeroDragParameters p)
     : Force(std::move(name)), ref_(std::move(marker)), p_(p) {}
 
-void AeroDrag::resolveReferences(const Model& model) {
+void AeroDrag::resolveReferences(const ElementDirectory& model) {
   m_ = &model.resolveMarker(ref_, *this);
   if (m_->body->isGround()) fail("the marker must be on the vehicle body, not on ground");
 }
@@ -51,12 +53,12 @@ void registerAeroDragKinds(ElementRegistry& r) {
           {"drag_coefficient", KeyType::Number, "", defaultText(d.dragCoefficient), "Cd"},
           {"frontal_area", KeyType::Number, "m^2", defaultText(d.frontalArea), "A"},
           {"air_density", KeyType::Number, "kg/m^3", defaultText(d.airDensity), "rho"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            AeroDragParameters p;
            p.dragCoefficient = in.number("drag_coefficient");
            p.frontalArea = in.number("frontal_area");
            p.airDensity = in.number("air_density");
-           m.add<AeroDrag>(in.name(), in.marker("marker"), p);
+           return makeElement<AeroDrag>(in.name(), in.marker("marker"), p);
          }});
 }
 

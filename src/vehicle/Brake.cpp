@@ -2,8 +2,10 @@
 
 #include <cmath>
 
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -49,9 +51,9 @@ void registerBrakeKinds(ElementRegistry& r) {
           {"j", KeyType::Marker, "", "", "marker on the wheel, its z axis the spin axis"},
           {"torque", KeyType::Function, "N m", "", "torque capacity against time (the brake input)"},
           {"smoothing_speed", KeyType::Number, "rad/s", "0.5", "w0 of T = -T_b tanh(w_rel / w0)"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<Brake>(in.name(), I, J, in.function("torque"), in.number("smoothing_speed"));
+           return makeElement<Brake>(in.name(), I, J, in.function("torque"), in.number("smoothing_speed"));
          }});
 }
 

@@ -5,8 +5,10 @@
 
 #include "odyn/multibody/Body.h"
 #include "odyn/core/Error.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 #include "odyn/vehicle/TirFile.h"
 
 namespace odyn {
@@ -14,7 +16,7 @@ namespace odyn {
 Tire::Tire(std::string name, MarkerRef hub, TireParameters p)
     : Force(std::move(name)), ref_(std::move(hub)), p_(p) {}
 
-void Tire::resolveReferences(const Model& model) {
+void Tire::resolveReferences(const ElementDirectory& model) {
   hub_ = &model.resolveMarker(ref_, *this);
   if (hub_->body->isGround()) fail("the hub marker must be on a wheel body, not on ground");
 }
@@ -126,7 +128,7 @@ void registerTireKinds(ElementRegistry& r) {
           {"road_profile", KeyType::Profile, "m", "none", "road height above road_height against global x"},
           {"side", KeyType::Side, "", "left", "the vehicle side (mirrors the data when they are for the other)"},
           {"spin_axis", KeyType::Side, "", "left", "where the hub's z axis points: left (ISO) or right (a mirrored part)"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            TireParameters p;
            bool tirRightSide = false;
            if (in.has("tir")) {
@@ -165,7 +167,7 @@ void registerTireKinds(ElementRegistry& r) {
            if (axis != "left" && axis != "right")
              in.fail("spin_axis", in.who() + ": spin_axis must be left or right, got '" + axis + "'");
            p.spinAxisRight = axis == "right";
-           m.add<Tire>(in.name(), in.marker("hub"), p);
+           return makeElement<Tire>(in.name(), in.marker("hub"), p);
          }});
 }
 

@@ -3,8 +3,10 @@
 #include <array>
 #include <cmath>
 
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -31,7 +33,7 @@ constexpr double kDeg = 180.0 / M_PI;
 
 VehicleSensor::VehicleSensor(std::string name, MarkerRef marker) : Force(std::move(name)), ref_(std::move(marker)) {}
 
-void VehicleSensor::resolveReferences(const Model& model) {
+void VehicleSensor::resolveReferences(const ElementDirectory& model) {
   m_ = &model.resolveMarker(ref_, *this);
   if (m_->body->isGround()) fail("the marker must be on the vehicle body, not on ground");
 }
@@ -78,7 +80,7 @@ namespace odyn {
 void registerVehicleSensorKinds(ElementRegistry& r) {
   r.add({"forces", "vehicle_sensor", "vehicle-level output channels (ISO 8855) of a chassis marker; no load",
          {{"marker", KeyType::Marker, "", "", "on the chassis, x forward, z up"}},
-         [](const ElementInput& in, Model& m) { m.add<VehicleSensor>(in.name(), in.marker("marker")); }});
+         [](const ElementInput& in) { return makeElement<VehicleSensor>(in.name(), in.marker("marker")); }});
 }
 
 }  // namespace odyn

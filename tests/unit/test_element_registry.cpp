@@ -11,7 +11,7 @@
 #include "odyn/core/Error.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/powertrain/Clutch.h"
-#include "odyn/system/ElementRegistry.h"
+#include "odyn/elements/ElementRegistry.h"
 #include "odyn/system/Model.h"
 
 using namespace odyn;

@@ -23,7 +23,7 @@ class SwitchedThrust final : public Force {
       : Force(std::move(name)), ref_(std::move(at)), thrust_(thrust) {}
   std::string_view kind() const override { return "switched_thrust"; }
   int numModes() const override { return 1; }
-  void resolveReferences(const Model& m) override { marker_ = &m.resolveMarker(ref_, *this); }
+  void resolveReferences(const ElementDirectory& m) override { marker_ = &m.resolveMarker(ref_, *this); }
   bool couplesAllBodies() const override { return false; }
   void addForces(const KinematicsView& kin, double, ForceAccumulator& acc) const override {
     if (kin.mode(modeOffset()) == 1) acc.addForceAtPoint(kin.of(*marker_->body), marker_->point, Vec3(0, 0, thrust_));

@@ -11,7 +11,7 @@
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/system/StaticEquilibrium.h"
-#include "odyn/vehicle/RollingStart.h"
+#include "odyn/system/RollingStart.h"
 
 using namespace odyn;
 

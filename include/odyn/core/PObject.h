@@ -5,7 +5,7 @@
 
 namespace odyn {
 
-class Model;
+class ElementDirectory;
 
 /// Every model element is a PObject with a unique name and a kind.
 /// The model drives each element through the lifecycle of the paper's Fig. 2:
@@ -23,7 +23,7 @@ class PObject {
   virtual std::string_view kind() const = 0;
 
   /// Resolve_Ref: look up referenced objects. Throws ModelError naming this element.
-  virtual void resolveReferences(const Model& /*model*/) {}
+  virtual void resolveReferences(const ElementDirectory& /*directory*/) {}
   /// Initialize: validate parameters. Throws ModelError naming this element.
   virtual void initialize() {}
 

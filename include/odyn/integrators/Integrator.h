@@ -9,6 +9,7 @@
 #include "odyn/math/TimeFunction.h"
 #include "odyn/system/AugmentedSystem.h"
 #include "odyn/system/DynamicSystem.h"
+#include "odyn/system/EventFunction.h"
 #include "odyn/system/State.h"
 
 namespace odyn {
@@ -88,18 +89,6 @@ class OutputSink {
  public:
   virtual ~OutputSink() = default;
   virtual void output(const State& state, DynamicSystem& system) = 0;
-};
-
-/// A switching function g(t, q, v, modes); an event is a sign change of g. The handler may
-/// change the modes (and velocities, for an impact); the integrator then restarts there.
-class EventFunction {
- public:
-  virtual ~EventFunction() = default;
-  virtual std::string name() const = 0;
-  /// Evaluated with the system's workspace holding the kinematics of the state.
-  virtual double value(const State& state, const DynamicSystem& system) const = 0;
-  /// Called at the located event time; returns true when it changed the model or state.
-  virtual bool handle(State& state) = 0;
 };
 
 struct EventRecord {

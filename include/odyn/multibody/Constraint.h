@@ -55,7 +55,7 @@ class Constraint : public PObject {
   const MarkerRef& markerRefI() const { return refI_; }
   const MarkerRef& markerRefJ() const { return refJ_; }
 
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
 
  private:
   MarkerRef refI_, refJ_;

@@ -85,7 +85,7 @@ class MarkerPairForce : public Force {
   MarkerPairForce(std::string name, MarkerRef markerI, MarkerRef markerJ);
   const Marker& markerI() const { return *mI_; }
   const Marker& markerJ() const { return *mJ_; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   bool couplesAllBodies() const override { return false; }
   std::vector<const Body*> coupledBodies() const override { return {mI_->body, mJ_->body}; }
 

@@ -2,6 +2,7 @@
 // Marker: a named body-fixed point and frame that joints and forces attach to.
 #include <string>
 
+#include "odyn/core/MarkerRef.h"
 #include "odyn/core/Types.h"
 
 namespace odyn {
@@ -20,15 +21,6 @@ struct Marker {
   Vec3 axisG() const { return frame.col(1); }
   /// The joint axis of revolute, cylindrical and translational joints.
   Vec3 axisH() const { return frame.col(2); }
-};
-
-/// A reference to a marker by name, written "body.marker" (ground is "ground.<marker>").
-struct MarkerRef {
-  std::string body;
-  std::string marker;
-  /// Parses "body.marker"; throws std::invalid_argument when there is no single '.'.
-  static MarkerRef parse(const std::string& text);
-  std::string str() const { return body + "." + marker; }
 };
 
 }  // namespace odyn

@@ -24,7 +24,7 @@ class ClutchActuator final : public PowertrainElement {
  public:
   ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch);
   std::string_view kind() const override { return "clutch_actuator"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 1; }
   std::string stateName(int) const override { return "pressure"; }
@@ -60,7 +60,7 @@ class WetClutch final : public PowertrainElement, public LockableCoupling {
   WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
             std::string inputPort = "", std::string outputPort = "");
   std::string_view kind() const override { return "wet_clutch"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numModes() const override { return 1; }
   int numStates() const override { return 1; }

@@ -25,7 +25,7 @@ class RatioController final : public PowertrainElement {
   RatioController(std::string name, RatioControllerParameters p, std::string driver, std::string clutch,
                   std::string variator);
   std::string_view kind() const override { return "ratio_controller"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numChannels() const override { return 1; }
   std::string channelName(int) const override { return "target_ratio"; }
@@ -63,7 +63,7 @@ class Variator final : public LossyTie, public SpeedSource {
  public:
   Variator(std::string name, VariatorParameters p);
   std::string_view kind() const override { return "cvt_variator"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 4; }
   std::string stateName(int k) const override;
@@ -101,7 +101,7 @@ class FinalDrive final : public LossyTie {
   FinalDrive(std::string name, std::string input, std::string inputPort, std::string wheels,
              double ratio = kDefaultRatio, double efficiency = kDefaultEfficiency);
   std::string_view kind() const override { return "final_drive"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;

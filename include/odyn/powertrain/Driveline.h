@@ -17,7 +17,7 @@ class SpeedSource {
 };
 
 /// The speed state of `element` at `port` (a SpeedSource), or a ModelError naming `referrer`.
-int resolveSpeedState(const Model& model, const PowertrainElement& referrer, const std::string& element,
+int resolveSpeedState(const ElementDirectory& model, const PowertrainElement& referrer, const std::string& element,
                       const std::string& port);
 
 /// A rigid shaft: one speed state (rad/s) with inertia J (kg m^2) and viscous loss c (N m s).
@@ -53,7 +53,7 @@ class TorqueSource final : public PowertrainElement {
   std::string stateUnit(int) const override { return "J"; }
   bool isQuadrature(int) const override { return true; }
   double quadratureRate(const PowertrainContext& ctx, int) const override { return T_->value(ctx.t) * ctx.state(index_); }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   int numChannels() const override { return 1; }
@@ -74,7 +74,7 @@ class GearTie final : public LossyTie {
  public:
   GearTie(std::string name, std::string input, std::string output, double ratio, double efficiency = 1.0);
   std::string_view kind() const override { return "gear"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numRows() const override { return 1; }
   void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;

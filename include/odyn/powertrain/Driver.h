@@ -28,7 +28,7 @@ class Driver final : public PowertrainElement {
  public:
   Driver(std::string name, DriverParameters p);
   std::string_view kind() const override { return "driver"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return followsSpeed() ? 1 : 0; }
   std::string stateName(int) const override { return "speed_error_integral"; }
@@ -66,7 +66,7 @@ class ThrottleActuator final : public PowertrainElement {
  public:
   ThrottleActuator(std::string name, ThrottleParameters p, std::string driver, std::string engine);
   std::string_view kind() const override { return "throttle"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 1; }
   std::string stateName(int) const override { return "opening"; }

@@ -30,7 +30,7 @@ class Engine final : public PowertrainElement, public SpeedSource {
  public:
   Engine(std::string name, EngineParameters p, std::string throttle);
   std::string_view kind() const override { return "engine"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 4; }
   bool isQuadrature(int k) const override { return k == 3; }

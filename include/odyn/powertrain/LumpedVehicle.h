@@ -32,7 +32,7 @@ class LumpedVehicle final : public PowertrainElement, public SpeedSource {
  public:
   LumpedVehicle(std::string name, const LumpedVehicleParameters& p, std::string driver = "");
   std::string_view kind() const override { return "lumped_vehicle"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 8; }
   /// States 3..7: energy dissipated by drag, rolling resistance, tire slip, brakes, and the

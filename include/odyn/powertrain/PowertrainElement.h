@@ -14,12 +14,12 @@
 
 #include "odyn/core/PObject.h"
 #include "odyn/core/Types.h"
+#include "odyn/elements/ElementDirectory.h"
 #include "odyn/multibody/Force.h"
 
 namespace odyn {
 
 class Body;
-class Model;
 class PowertrainElement;
 
 /// What an element sees when it evaluates: time, all powertrain states, modes, and the
@@ -139,7 +139,7 @@ class PowertrainElement : public PObject {
   /// For resolveReferences(): the powertrain element named `name` of type T, or a
   /// ModelError naming this element.
   template <class T>
-  const T& require(const Model& model, const std::string& name, const char* what) const;
+  const T& require(const ElementDirectory& model, const std::string& name, const char* what) const;
 
  private:
   friend class Model;
@@ -148,10 +148,10 @@ class PowertrainElement : public PObject {
 };
 
 /// Looks up a powertrain element by name (null if absent).
-const PowertrainElement* findPowertrainElement(const Model& model, const std::string& name);
+const PowertrainElement* findPowertrainElement(const ElementDirectory& model, const std::string& name);
 
 template <class T>
-const T& PowertrainElement::require(const Model& model, const std::string& name, const char* what) const {
+const T& PowertrainElement::require(const ElementDirectory& model, const std::string& name, const char* what) const {
   const PowertrainElement* e = findPowertrainElement(model, name);
   if (!e) fail(std::string("refers to ") + what + " '" + name + "', which does not exist");
   const T* t = dynamic_cast<const T*>(e);

@@ -35,7 +35,7 @@ class TorqueConverter final : public PowertrainElement, public LockableCoupling 
   TorqueConverter(std::string name, TorqueConverterParameters p, std::string input, std::string output,
                   std::string inputPort = "", std::string outputPort = "");
   std::string_view kind() const override { return "torque_converter"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numModes() const override { return 1; }
   int numStates() const override { return 1; }

@@ -29,7 +29,7 @@ class WheelFinalDrive final : public LossyTie {
   WheelFinalDrive(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
                   double ratio = kDefaultRatio, double efficiency = kDefaultEfficiency);
   std::string_view kind() const override { return "wheel_final_drive"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   bool couplesBodies() const override { return true; }
   std::vector<const Body*> bodiesRead() const override;
@@ -69,7 +69,7 @@ class HalfShafts final : public PowertrainElement {
   HalfShafts(std::string name, std::string input, std::string inputPort, DrivenWheel left, DrivenWheel right,
              double stiffness, double damping);
   std::string_view kind() const override { return "half_shafts"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   int numStates() const override { return 2; }
   std::string stateName(int k) const override { return k == 0 ? "twist" : "loss"; }

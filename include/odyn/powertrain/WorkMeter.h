@@ -20,7 +20,7 @@ class WorkMeter final : public PowertrainElement {
   /// Meters the named force elements (their number fixes the states).
   WorkMeter(std::string name, std::vector<std::string> forces);
   std::string_view kind() const override { return "work_meter"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   int numStates() const override { return static_cast<int>(names_.size()); }
   std::string stateName(int k) const override { return names_[static_cast<std::size_t>(k)]; }
   std::string stateUnit(int) const override { return "J"; }

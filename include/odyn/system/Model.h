@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "odyn/core/Types.h"
+#include "odyn/elements/ElementDirectory.h"
 #include "odyn/math/TimeFunction.h"
 #include "odyn/multibody/Body.h"
 #include "odyn/multibody/Constraint.h"
@@ -15,7 +16,7 @@
 
 namespace odyn {
 
-class Model {
+class Model final : public ElementDirectory {
  public:
   /// An empty model holding only the ground body, named "ground".
   Model();
@@ -36,6 +37,8 @@ class Model {
   void adopt(std::unique_ptr<Constraint> c);
   void adopt(std::unique_ptr<Force> f);
   void adopt(std::unique_ptr<PowertrainElement> e);
+  /// An element a registry factory made: a constraint, force or powertrain element.
+  void adoptElement(std::unique_ptr<PObject> element);
 
   /// Runs the lifecycle: Index_initialize (bodies and constraint rows get offsets),
   /// Resolve_Ref (elements find their markers), Initialize (elements check their data).
@@ -50,7 +53,7 @@ class Model {
   /// Moving bodies (ground excluded).
   int numBodies() const { return static_cast<int>(bodies_.size()) - 1; }
   int numCoordinates() const { return kCoordsPerBody * numBodies(); }
-  int numVelocities() const { return kVelsPerBody * numBodies(); }
+  int numVelocities() const override { return kVelsPerBody * numBodies(); }
   /// All constraint equations, redundant ones included.
   int numEquations() const { return numEquations_; }
   /// Powertrain states z and constraint rows (all, active or not).
@@ -63,18 +66,19 @@ class Model {
   std::vector<int> initialModes() const;
 
   /// bodies()[0] is ground; body k has index() == k.
-  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+  const std::vector<std::unique_ptr<Body>>& bodies() const override { return bodies_; }
   const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
-  const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
+  const std::vector<std::unique_ptr<Force>>& forces() const override { return forces_; }
   /// First global row of constraint c's equations.
   int rowOffset(std::size_t c) const { return rowOffsets_[c]; }
   /// The constraint and local equation owning global row r.
   std::pair<const Constraint*, int> rowOwner(int r) const;
 
-  const Body* findBody(const std::string& name) const;
+  const Body* findBody(const std::string& name) const override;
   Body* findBody(const std::string& name);
   /// The marker a reference names; throws ModelError naming `referrer` when it is missing.
-  const Marker& resolveMarker(const MarkerRef& ref, const PObject& referrer) const;
+  const Marker& resolveMarker(const MarkerRef& ref, const PObject& referrer) const override;
+  const PObject* findElement(const std::string& name) const override;
 
   /// q and v from the bodies' initial data (q: [r, p] per body; v: [rdot, omega']).
   Vec initialCoordinates() const;

@@ -17,7 +17,7 @@ class AeroDrag final : public Force {
  public:
   AeroDrag(std::string name, MarkerRef marker, AeroDragParameters p);
   std::string_view kind() const override { return "aero_drag"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   bool couplesAllBodies() const override { return false; }

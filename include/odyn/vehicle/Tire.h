@@ -38,7 +38,7 @@ class Tire final : public Force {
  public:
   Tire(std::string name, MarkerRef hub, TireParameters p);
   std::string_view kind() const override { return "tire"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   bool couplesAllBodies() const override { return false; }
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;

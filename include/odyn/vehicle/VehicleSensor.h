@@ -12,7 +12,7 @@ class VehicleSensor final : public Force {
  public:
   VehicleSensor(std::string name, MarkerRef marker);
   std::string_view kind() const override { return "vehicle_sensor"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void addForces(const KinematicsView&, double, ForceAccumulator&) const override {}
   bool couplesAllBodies() const override { return false; }
   std::vector<const Body*> coupledBodies() const override { return {}; }

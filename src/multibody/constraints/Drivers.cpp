@@ -1,8 +1,10 @@
 #include "odyn/multibody/constraints/Drivers.h"
 
 #include "Primitives.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -61,14 +63,14 @@ void registerDriverKinds(ElementRegistry& r) {
   rk.push_back({"function", KeyType::Function, "rad", "", "angle of i about j's z axis against time"});
   tk.push_back({"function", KeyType::Function, "m", "", "displacement of i along j's z axis against time"});
   r.add({"drivers", "rotation", "prescribed rotation about a revolute or cylindrical axis", rk,
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<RotationDriver>(in.name(), I, J, in.function("function"));
+           return makeElement<RotationDriver>(in.name(), I, J, in.function("function"));
          }});
   r.add({"drivers", "translation", "prescribed displacement along a translational or cylindrical axis", tk,
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<TranslationDriver>(in.name(), I, J, in.function("function"));
+           return makeElement<TranslationDriver>(in.name(), I, J, in.function("function"));
          }});
 }
 

@@ -3,8 +3,10 @@
 #include <cmath>
 
 #include "Primitives.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -135,29 +137,29 @@ void registerJointKinds(ElementRegistry& r) {
   const std::vector<KeySpec> ij{{"i", KeyType::Marker, "", "", "marker on the first body"},
                                 {"j", KeyType::Marker, "", "", "marker on the second body"}};
   auto joint = [&](const char* kind, const char* summary, auto make) {
-    r.add({"joints", kind, summary, ij, [make](const ElementInput& in, Model& m) {
-             make(in, m, in.marker("i"), in.marker("j"));
+    r.add({"joints", kind, summary, ij, [make](const ElementInput& in) {
+             return make(in, in.marker("i"), in.marker("j"));
            }});
   };
   joint("spherical", "coincident points (3 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<SphericalJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<SphericalJoint>(in.name(), I, J); });
   joint("revolute", "coincident points, parallel z axes (5 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<RevoluteJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<RevoluteJoint>(in.name(), I, J); });
   joint("cylindrical", "rotation about and translation along the common z axis (4 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<CylindricalJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<CylindricalJoint>(in.name(), I, J); });
   joint("translational", "translation along the common z axis, no rotation (5 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<TranslationalJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<TranslationalJoint>(in.name(), I, J); });
   joint("universal", "coincident points, z axes perpendicular (4 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<UniversalJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<UniversalJoint>(in.name(), I, J); });
   joint("fixed", "marker frames coincide (6 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<FixedJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<FixedJoint>(in.name(), I, J); });
   joint("point_on_line", "j's origin stays on i's z axis, rotation free (2 equations)",
-        [](const ElementInput& in, Model& m, MarkerRef I, MarkerRef J) { m.add<PointOnLineJoint>(in.name(), I, J); });
+        [](const ElementInput& in, MarkerRef I, MarkerRef J) { return makeElement<PointOnLineJoint>(in.name(), I, J); });
   std::vector<KeySpec> dk = ij;
   dk.push_back({"length", KeyType::Number, "m", "", "distance between the points"});
-  r.add({"joints", "distance", "constant distance between two points (1 equation)", dk, [](const ElementInput& in, Model& m) {
+  r.add({"joints", "distance", "constant distance between two points (1 equation)", dk, [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<DistanceConstraint>(in.name(), I, J, in.number("length"));
+           return makeElement<DistanceConstraint>(in.name(), I, J, in.number("length"));
          }});
 }
 

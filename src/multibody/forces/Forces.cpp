@@ -9,9 +9,11 @@
 #include "odyn/multibody/forces/PointLoads.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/ElementRegistry.h"
-#include "odyn/system/Model.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementRegistry.h"
+#include "odyn/elements/ElementDirectory.h"
+#include "odyn/multibody/Body.h"
+#include "odyn/multibody/Force.h"
 
 namespace odyn {
 
@@ -23,7 +25,7 @@ bool nonNegativeFinite(const Vec3& v) { return v.allFinite() && (v.array() >= 0)
 
 Gravity::Gravity(std::string name, const Vec3& g) : Force(std::move(name)), g_(g) {}
 
-void Gravity::resolveReferences(const Model& model) {
+void Gravity::resolveReferences(const ElementDirectory& model) {
   if (!g_.allFinite()) fail("gravity vector is not finite");
   bodies_.clear();
   for (const auto& b : model.bodies())
@@ -171,7 +173,7 @@ PointForce::PointForce(std::string name, MarkerRef marker, Vec3 direction,
     : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
       magnitude_(std::move(magnitude)), frame_(frame) {}
 
-void PointForce::resolveReferences(const Model& model) { marker_ = &model.resolveMarker(ref_, *this); }
+void PointForce::resolveReferences(const ElementDirectory& model) { marker_ = &model.resolveMarker(ref_, *this); }
 
 void PointForce::initialize() {
   if (!direction_.allFinite()) fail("direction is not finite");
@@ -190,7 +192,7 @@ PointTorque::PointTorque(std::string name, MarkerRef marker, Vec3 direction,
     : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
       magnitude_(std::move(magnitude)), frame_(frame) {}
 
-void PointTorque::resolveReferences(const Model& model) { marker_ = &model.resolveMarker(ref_, *this); }
+void PointTorque::resolveReferences(const ElementDirectory& model) { marker_ = &model.resolveMarker(ref_, *this); }
 
 void PointTorque::initialize() {
   if (!direction_.allFinite()) fail("direction is not finite");
@@ -240,7 +242,7 @@ void registerForceKinds(ElementRegistry& r) {
           {"spring_table", KeyType::Table, "m, N", "none", "spring force against length (cubic spline)", {"length", "force"}},
           {"damper_table", KeyType::Table, "m/s, N", "none", "damper force against velocity (cubic spline)", {"velocity", "force"}},
           {"actuator", KeyType::Function, "N", "none", "actuator tension against time (positive pulls together)"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            SpringDamperParameters p;
            p.stiffness = in.number("stiffness");
            if (in.isMap("damping")) {  // bilinear
@@ -255,28 +257,28 @@ void registerForceKinds(ElementRegistry& r) {
            if (in.has("damper_table")) p.damperTable = in.spline("damper_table", "velocity", "force");
            if (in.has("actuator")) p.actuator = in.function("actuator");
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<SpringDamper>(in.name(), I, J, p);
+           return makeElement<SpringDamper>(in.name(), I, J, p);
          }});
   r.add({"forces", "rotational_spring_damper", "torsional spring and damper about the common z axis of two markers",
          {i, j, {"stiffness", KeyType::Number, "N m/rad", "0", ""}, {"damping", KeyType::Number, "N m s/rad", "0", ""},
           {"free_angle", KeyType::Number, "rad", "0", "angle at zero spring torque"}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<RotationalSpringDamper>(in.name(), I, J, in.number("stiffness"), in.number("damping"), in.number("free_angle"));
+           return makeElement<RotationalSpringDamper>(in.name(), I, J, in.number("stiffness"), in.number("damping"), in.number("free_angle"));
          }});
   r.add({"forces", "bushing", "linear six-component bushing in marker i's frame",
          {i, j, {"stiffness", KeyType::Vector, "N/m", "[0, 0, 0]", "translational, along i's axes"},
           {"damping", KeyType::Vector, "N s/m", "[0, 0, 0]", ""},
           {"rotational_stiffness", KeyType::Vector, "N m/rad", "[0, 0, 0]", ""},
           {"rotational_damping", KeyType::Vector, "N m s/rad", "[0, 0, 0]", ""}},
-         [](const ElementInput& in, Model& m) {
+         [](const ElementInput& in) {
            BushingParameters p;
            p.translationalStiffness = in.vec3("stiffness");
            p.translationalDamping = in.vec3("damping");
            p.rotationalStiffness = in.vec3("rotational_stiffness");
            p.rotationalDamping = in.vec3("rotational_damping");
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<Bushing>(in.name(), I, J, p);
+           return makeElement<Bushing>(in.name(), I, J, p);
          }});
   auto pointLoad = [&](const char* kind, const char* summary, const char* unit, bool force) {
     r.add({"forces", kind, summary,
@@ -284,22 +286,22 @@ void registerForceKinds(ElementRegistry& r) {
             {"direction", KeyType::Direction, "", "", "its direction (normalised)"},
             {"magnitude", KeyType::Function, unit, "", "against time"},
             {"frame", KeyType::Text, "", "global", "global or marker: the frame of direction"}},
-           [force](const ElementInput& in, Model& m) {
+           [force](const ElementInput& in) {
              const std::string frame = in.text("frame");
              if (frame != "global" && frame != "marker") in.fail("frame", in.who() + ": 'frame' must be global or marker");
              const LoadFrame lf = frame == "global" ? LoadFrame::Global : LoadFrame::Marker;
              const MarkerRef at = in.marker("marker");
              const Vec3 d = in.vec3("direction");
-             if (force) m.add<PointForce>(in.name(), at, d, in.function("magnitude"), lf);
-             else m.add<PointTorque>(in.name(), at, d, in.function("magnitude"), lf);
+             if (force) return makeElement<PointForce>(in.name(), at, d, in.function("magnitude"), lf);
+             else return makeElement<PointTorque>(in.name(), at, d, in.function("magnitude"), lf);
            }});
   };
   pointLoad("point_force", "a force of prescribed magnitude at a marker", "N", true);
   pointLoad("point_torque", "a torque of prescribed magnitude on a marker's body", "N m", false);
   r.add({"forces", "joint_torque", "torque about marker i's z axis: +T on body j, -T on body i",
-         {i, j, {"torque", KeyType::Function, "N m", "", "T against time"}}, [](const ElementInput& in, Model& m) {
+         {i, j, {"torque", KeyType::Function, "N m", "", "T against time"}}, [](const ElementInput& in) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
-           m.add<JointTorque>(in.name(), I, J, in.function("torque"));
+           return makeElement<JointTorque>(in.name(), I, J, in.function("torque"));
          }});
 }
 

@@ -10,7 +10,7 @@ class Gravity final : public Force {
  public:
   Gravity(std::string name, const Vec3& g);
   std::string_view kind() const override { return "gravity"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   /// -sum m g . r
   double potentialEnergy(const KinematicsView& kin, double t) const override;

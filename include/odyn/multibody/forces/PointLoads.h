@@ -14,7 +14,7 @@ class PointForce final : public Force {
   PointForce(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
              LoadFrame frame = LoadFrame::Global);
   std::string_view kind() const override { return "point_force"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   bool couplesAllBodies() const override { return false; }  // acts on one body
@@ -33,7 +33,7 @@ class PointTorque final : public Force {
   PointTorque(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
               LoadFrame frame = LoadFrame::Global);
   std::string_view kind() const override { return "point_torque"; }
-  void resolveReferences(const Model& model) override;
+  void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   bool couplesAllBodies() const override { return false; }  // acts on one body

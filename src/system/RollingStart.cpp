@@ -1,4 +1,4 @@
-#include "odyn/vehicle/RollingStart.h"
+#include "odyn/system/RollingStart.h"
 
 #include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"

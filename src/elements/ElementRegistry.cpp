@@ -1,4 +1,4 @@
-#include "odyn/system/ElementRegistry.h"
+#include "odyn/elements/ElementRegistry.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,28 +20,6 @@ const KeySpec* ElementKind::key(const std::string& name) const {
   for (const auto& k : keys)
     if (k.name == name) return &k;
   return nullptr;
-}
-
-const ElementRegistry& ElementRegistry::builtin() {
-  static const ElementRegistry registry = [] {
-    ElementRegistry r;
-    registerJointKinds(r);
-    registerDriverKinds(r);
-    registerForceKinds(r);
-    registerTireKinds(r);
-    registerBrakeKinds(r);
-    registerAeroDragKinds(r);
-    registerVehicleSensorKinds(r);
-    registerDrivelineKinds(r);
-    registerDriverAndEngineKinds(r);
-    registerClutchAndCvtKinds(r);
-    registerWheelDriveKinds(r);
-    registerWorkMeterKinds(r);
-    registerLumpedVehicleKinds(r);
-    registerTorqueConverterKinds(r);
-    return r;
-  }();
-  return registry;
 }
 
 void ElementRegistry::add(ElementKind kind) {

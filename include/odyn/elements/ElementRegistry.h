@@ -11,14 +11,13 @@
 #include <utility>
 #include <vector>
 
+#include "odyn/core/MarkerRef.h"
+#include "odyn/core/PObject.h"
 #include "odyn/core/Types.h"
 #include "odyn/math/Tables.h"
 #include "odyn/math/TimeFunction.h"
-#include "odyn/multibody/Marker.h"
 
 namespace odyn {
-
-class Model;
 
 /// What a key holds; the composer rewrites references and geometry by these types.
 enum class KeyType {
@@ -85,6 +84,7 @@ class ElementInput {
   virtual TimeFunctionPtr spline(const std::string& key, const std::string& x, const std::string& y) const = 0;
   /// A Table key's fields as a 2-D table z(x, y), z given as a list of rows.
   virtual Table2D table2D(const std::string& key, const std::string& x, const std::string& y, const std::string& z) const = 0;
+  /// A ForceList key; when absent, every force element of the model read so far.
   virtual std::vector<std::string> names(const std::string& key) const = 0;
   /// A File key, resolved against the file that names it.
   virtual std::string path(const std::string& key) const = 0;
@@ -92,7 +92,14 @@ class ElementInput {
   [[noreturn]] virtual void fail(const std::string& key, const std::string& what) const = 0;
 };
 
-using ElementFactory = std::function<void(const ElementInput&, Model&)>;
+/// Makes the element a file entry describes; the reader adds it to the model.
+using ElementFactory = std::function<std::unique_ptr<PObject>(const ElementInput&)>;
+
+/// What a factory returns: the element, owned, as a PObject.
+template <class T, class... Args>
+std::unique_ptr<PObject> makeElement(Args&&... args) {
+  return std::make_unique<T>(std::forward<Args>(args)...);
+}
 
 struct ElementKind {
   std::string section;   ///< joints, drivers, forces, powertrain

@@ -271,3 +271,9 @@ foreach(probe multibody_includes_system multibody_includes_below)
 endforeach()
 set_tests_properties(layering_multibody_includes_system PROPERTIES
                      PASS_REGULAR_EXPRESSION "odyn/system/Model.h: No such file")
+
+# Code for the next engineer (issue 11): no function of src/ over 80 lines.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME source_functions_at_most_80_lines
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py 80)
+set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layering)

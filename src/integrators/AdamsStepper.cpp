@@ -88,6 +88,99 @@ bool AdamsStepper::start(double t0, const Vec& y0, const Vec& f0, double h0, con
   return true;
 }
 
+void AdamsStepper::predict(int kk, double h, double* s, double* W) {
+  for (int j = 0; j < kk; ++j) s[j] = (tHist_[j] - t_) / h;
+  F_.leftCols(kk) = fHist_.leftCols(kk);
+  dividedDifferences(s, kk, F_, D_);
+  newtonWeights(s, kk, 0.0, 1.0, W);
+  yp_ = y_;
+  for (int i = 0; i < kk; ++i) yp_ += h * W[i] * D_.col(i);
+}
+
+AdamsStepper::Estimates AdamsStepper::correct(int kk, double h, double* s, double* W) {
+  // The next terms of the Newton form give the error estimates at the other orders.
+  const int m = std::min(kk + 2, nHist_ + 1);
+  Estimates est;
+  s[0] = 1.0;
+  F_.col(0) = fp_;
+  for (int j = 1; j < m; ++j) {
+    s[j] = (tHist_[j - 1] - t_) / h;
+    F_.col(j) = fHist_.col(j - 1);
+  }
+  dividedDifferences(s, m, F_, D_);
+  newtonWeights(s, m, 0.0, 1.0, W);
+  yc_ = y_;
+  for (int i = 0; i < kk; ++i) yc_ += h * W[i] * D_.col(i);
+  e_ = h * W[kk] * D_.col(kk);
+  est.err = errorNorm(e_, y_, yc_);
+  if (kk >= 2) est.km1 = errorNorm(h * W[kk - 1] * D_.col(kk - 1), y_, yc_);
+  if (kk >= 3) est.km2 = errorNorm(h * W[kk - 2] * D_.col(kk - 2), y_, yc_);
+  if (m >= kk + 2) est.kp1 = errorNorm(h * W[kk + 1] * D_.col(kk + 1), y_, yc_);
+  return est;
+}
+
+void AdamsStepper::reject(bool ok, int kk, double h, int failures, const Estimates& est) {
+  ++rejected_;
+  startPhase_ = false;
+  equalSteps_ = 0;
+  if (!ok) {
+    h_ = 0.25 * h;
+    k_ = 1;
+    return;
+  }
+  if (kk >= 2 && est.km1 < est.err) k_ = kk - 1;
+  if (failures >= 3) k_ = 1;
+  const double r = 0.9 * std::pow(est.err, -1.0 / (kk + 1));
+  h_ = h * std::clamp(r, 0.1, 0.5);
+}
+
+void AdamsStepper::acceptPoint(double tn1, const Vec& fc, int kk) {
+  const int keep = std::min(nHist_ + 1, kHist);
+  for (int j = keep - 1; j >= 1; --j) {
+    tHist_[j] = tHist_[j - 1];
+    fHist_.col(j) = fHist_.col(j - 1);
+  }
+  tHist_[0] = tn1;
+  fHist_.col(0) = fc;
+  nHist_ = keep;
+  tPrev_ = t_;
+  t_ = tn1;
+  yPrev_ = y_;
+  y_ = yc_;
+  kLast_ = kk;
+}
+
+void AdamsStepper::chooseNext(int kk, double h, bool clipped, const Estimates& est) {
+  if (startPhase_) {
+    // Raise the order and double the step while the errors keep falling.
+    if ((kk >= 2 && est.km1 <= est.err) || est.err * std::pow(2.0, kk + 1) > 0.5 || kk >= opt_.maxOrder) {
+      startPhase_ = false;
+    } else {
+      k_ = kk + 1;
+      h_ = 2 * h;
+      equalSteps_ = 0;
+      return;
+    }
+  }
+  int knew = kk;
+  double enew = est.err;
+  if (kk >= 2 && std::max(est.km1, kk >= 3 ? est.km2 : 0.0) <= est.err) {
+    knew = kk - 1;
+    enew = est.km1;
+  } else if (kk < opt_.maxOrder && equalSteps_ >= kk + 1 && est.kp1 < est.err) {
+    knew = kk + 1;
+    enew = est.kp1;
+  }
+  const double r = std::pow(0.5 / std::max(enew, 1e-300), 1.0 / (knew + 1));
+  double hnew = h;
+  if (clipped) hnew = std::max(h, h_);  // a step shortened to hit tStop says nothing new
+  else if (r >= 2.0) hnew = 2 * h;
+  else if (r < 1.0) hnew = h * std::clamp(r, 0.5, 0.9);
+  equalSteps_ = (hnew == h && !clipped) ? equalSteps_ + 1 : 0;
+  h_ = hnew;
+  k_ = knew;
+}
+
 AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
   const int n = static_cast<int>(y_.size());
   double s[kHist + 1], W[kHist + 1];
@@ -104,42 +197,14 @@ AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
       return Status::StepSizeUnderflow;
     const double tn1 = clipped ? tStop : t_ + h;
     const int kk = std::min({k_, nHist_, std::min(opt_.maxOrder, kMaxOrder)});
-
-    // P: Adams-Bashforth on the kk most recent points.
-    for (int j = 0; j < kk; ++j) s[j] = (tHist_[j] - t_) / h;
-    F_.leftCols(kk) = fHist_.leftCols(kk);
-    dividedDifferences(s, kk, F_, D_);
-    newtonWeights(s, kk, 0.0, 1.0, W);
-    yp_ = y_;
-    for (int i = 0; i < kk; ++i) yp_ += h * W[i] * D_.col(i);
-
-    // E.
+    predict(kk, h, s, W);
     fp_.resize(n);
     ++evals_;
-    bool ok = f(tn1, yp_, fp_);
-    // C: Adams-Moulton on the new point and the kk-1 most recent ones; the next terms give
-    // the error estimates at orders kk, kk-1, kk-2 and kk+1.
-    const int m = std::min(kk + 2, nHist_ + 1);
-    double err = INFINITY, ekm1 = INFINITY, ekm2 = INFINITY, ekp1 = INFINITY;
-    if (ok) {
-      s[0] = 1.0;
-      F_.col(0) = fp_;
-      for (int j = 1; j < m; ++j) {
-        s[j] = (tHist_[j - 1] - t_) / h;
-        F_.col(j) = fHist_.col(j - 1);
-      }
-      dividedDifferences(s, m, F_, D_);
-      newtonWeights(s, m, 0.0, 1.0, W);
-      yc_ = y_;
-      for (int i = 0; i < kk; ++i) yc_ += h * W[i] * D_.col(i);
-      e_ = h * W[kk] * D_.col(kk);
-      err = errorNorm(e_, y_, yc_);
-      if (kk >= 2) ekm1 = errorNorm(h * W[kk - 1] * D_.col(kk - 1), y_, yc_);
-      if (kk >= 3) ekm2 = errorNorm(h * W[kk - 2] * D_.col(kk - 2), y_, yc_);
-      if (m >= kk + 2) ekp1 = errorNorm(h * W[kk + 1] * D_.col(kk + 1), y_, yc_);
-    }
+    bool ok = f(tn1, yp_, fp_);  // E
+    Estimates est;
+    if (ok) est = correct(kk, h, s, W);
     Vec fc(n);
-    if (ok && err <= 1.0) {
+    if (ok && est.err <= 1.0) {
       ++evals_;
       ok = f(tn1, yc_, fc);  // the final E of PECE
       if (ok && accept_) {
@@ -148,73 +213,19 @@ AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
         // step is taken and counted, so the caller can warn (a floor the check cannot
         // resolve must not end the run by step-size underflow).
         if (!(pe <= 1.0)) {
-          if (++checkRejections < kMaxCheckRejections) err = std::isfinite(pe) ? pe : 1e10;
+          if (++checkRejections < kMaxCheckRejections) est.err = std::isfinite(pe) ? pe : 1e10;
           else ++checkOverrides_;
         }
       }
     }
-    if (!ok || !(err <= 1.0)) {
-      ++rejected_;
+    if (!ok || !(est.err <= 1.0)) {
       ++failures;
-      startPhase_ = false;
-      equalSteps_ = 0;
-      if (!ok) {
-        h_ = 0.25 * h;
-        k_ = 1;
-        if (failures > 30) return Status::EvaluationFailed;
-        continue;
-      }
-      if (kk >= 2 && ekm1 < err) k_ = kk - 1;
-      if (failures >= 3) k_ = 1;
-      const double r = 0.9 * std::pow(err, -1.0 / (kk + 1));
-      h_ = h * std::clamp(r, 0.1, 0.5);
+      reject(ok, kk, h, failures, est);
+      if (!ok && failures > 30) return Status::EvaluationFailed;
       continue;
     }
-
-    // Accept: shift the history.
-    const int keep = std::min(nHist_ + 1, kHist);
-    for (int j = keep - 1; j >= 1; --j) {
-      tHist_[j] = tHist_[j - 1];
-      fHist_.col(j) = fHist_.col(j - 1);
-    }
-    tHist_[0] = tn1;
-    fHist_.col(0) = fc;
-    nHist_ = keep;
-    tPrev_ = t_;
-    t_ = tn1;
-    yPrev_ = y_;
-    y_ = yc_;
-    kLast_ = kk;
-
-    // Order and next step.
-    int knew = kk;
-    double enew = err;
-    if (startPhase_) {
-      // Raise the order and double the step while the errors keep falling.
-      if ((kk >= 2 && ekm1 <= err) || err * std::pow(2.0, kk + 1) > 0.5 || kk >= opt_.maxOrder) {
-        startPhase_ = false;
-      } else {
-        k_ = kk + 1;
-        h_ = 2 * h;
-        equalSteps_ = 0;
-        return Status::Ok;
-      }
-    }
-    if (kk >= 2 && std::max(ekm1, kk >= 3 ? ekm2 : 0.0) <= err) {
-      knew = kk - 1;
-      enew = ekm1;
-    } else if (kk < opt_.maxOrder && equalSteps_ >= kk + 1 && ekp1 < err) {
-      knew = kk + 1;
-      enew = ekp1;
-    }
-    const double r = std::pow(0.5 / std::max(enew, 1e-300), 1.0 / (knew + 1));
-    double hnew = h;
-    if (clipped) hnew = std::max(h, h_);  // a step shortened to hit tStop says nothing new
-    else if (r >= 2.0) hnew = 2 * h;
-    else if (r < 1.0) hnew = h * std::clamp(r, 0.5, 0.9);
-    equalSteps_ = (hnew == h && !clipped) ? equalSteps_ + 1 : 0;
-    h_ = hnew;
-    k_ = knew;
+    acceptPoint(tn1, fc, kk);
+    chooseNext(kk, h, clipped, est);
     return Status::Ok;
   }
 }

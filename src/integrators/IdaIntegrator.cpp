@@ -14,9 +14,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <deque>
+#include <memory>
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/integrators/RunScaffold.h"
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/system/DaeSystem.h"
 #include "odyn/system/KinematicAnalysis.h"
@@ -47,13 +49,21 @@ struct Sundials {
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
-  ~Sundials() {
+  // Frees the solver and its vectors (the context stays for the next setup).
+  void releaseSolver() {
     if (mem) IDAFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     if (yy) N_VDestroy(yy);
     if (yp) N_VDestroy(yp);
     if (id) N_VDestroy(id);
+    mem = nullptr;
+    LS = nullptr;
+    A = nullptr;
+    yy = yp = id = nullptr;
+  }
+  ~Sundials() {
+    releaseSolver();
     if (ctx) SUNContext_Free(&ctx);
   }
 };
@@ -144,356 +154,405 @@ int jacFn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, 
   }
 }
 
-}  // namespace
+// One IDA run over the system's DAE: the SUNDIALS objects, rebuilt after events, row
+// switches and input features; the passes of singular configurations by PECE. The shared
+// parts (result, violations, outputs, events list, watchdog) are the scaffold's.
+class IdaRun {
+ public:
+  IdaRun(const IntegratorOptions& opt, LinearAlgebra la, DynamicSystem& sys, State& state, double tEnd,
+         const std::vector<EventFunction*>& events)
+      : opt_(opt), la_(la), sys_(sys), model_(sys.model()), state_(state), tEnd_(tEnd), userEvents_(events),
+        run_(sys, state, tEnd, opt, events), st_(run_.stats()), dae_(sys),
+        callbacks_{dae_, sys, run_.events(), {}, nullptr}, tStop_(tEnd) {}
 
-RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, double outputInterval,
-                             OutputSink* sink, const std::vector<EventFunction*>& events) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  RunResult result;
-  IntegratorStats& st = result.stats;
-  const Model& model = sys.model();
-  if (state.modes.empty()) state.modes = model.initialModes();
-  sys.setModes(state.modes);
-  std::vector<EventFunction*> allEvents = events;
-  for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
-  if (state.z.size() != sys.nz()) state.z = model.initialPowertrainStates();
-  if (model.numCoordinates() == 0 && sys.nz() == 0) {
-    // Nothing to integrate (SUNDIALS cannot take an empty vector): the state is constant.
-    if (sink) sink->output(state, sys);
-    OutputSchedule schedule(state.t, tEnd, outputInterval);
-    for (; !schedule.done(); schedule.advance()) {
-      state.t = schedule.next();
-      if (sink) sink->output(state, sys);
-    }
-    result.t = state.t;
-    result.completed = true;
-    result.message = "completed";
-    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return result;
-  }
-  DaeSystem dae(sys);
-  Callbacks callbacks{dae, sys, allEvents, {}, nullptr};
-  Sundials s;
-  std::string idaMessage;
-  long accSteps = 0, accRes = 0, accJac = 0, accSetups = 0, accFails = 0;
+  RunResult run(double outputInterval, OutputSink* sink);
 
-  IntegratorStats bridged;  // the steps of the passes through singular configurations (PECE)
-  auto collect = [&]() {
-    if (!s.mem) return;
-    long v = 0, w = 0;
-    IDAGetNumSteps(s.mem, &v);
-    st.steps = accSteps + v + bridged.steps;
-    IDAGetNumResEvals(s.mem, &v);
-    IDAGetNumLinResEvals(s.mem, &w);
-    st.functionEvaluations = accRes + v + w + bridged.functionEvaluations;
-    IDAGetNumJacEvals(s.mem, &v);
-    st.jacobianEvaluations = accJac + v + bridged.jacobianEvaluations;
-    IDAGetNumLinSolvSetups(s.mem, &v);
-    st.factorizations = accSetups + v + bridged.factorizations;
-    IDAGetNumErrTestFails(s.mem, &v);
-    IDAGetNumNonlinSolvConvFails(s.mem, &w);
-    st.rejectedSteps = accFails + v + w + bridged.rejectedSteps;
-    st.repartitions = bridged.repartitions;
-  };
-  const long singularBefore = sys.singularSolves();
-  auto finish = [&](const std::string& message) {
+ private:
+  RunResult constantRun(double outputInterval, OutputSink* sink);
+  void collect();
+  RunResult finish(const std::string& message) {
     collect();
-    result.t = state.t;
-    result.stats.singularSolves = sys.singularSolves() - singularBefore;
-    result.completed = message.empty();
-    result.message = message.empty() ? "completed" : message;
-    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return result;
-  };
-  // Tracks the violations; a violation beyond the limit (a redundant row that is not, an
-  // input the constraints cannot follow) is a failure: the message names the equations.
-  std::string violated;
-  const double violationLimit = opt_.violationLimit();
-  auto track = [&](const State& x) {
-    const auto [pv, vv] = sys.violations(x.t, x.q, x.v);
-    st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
-    st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
-    if (!(pv <= violationLimit) && violated.empty())
-      violated = atTime(x.t) + "the constraints are violated beyond " + std::to_string(violationLimit) + ": " +
-                 sys.describeViolations(violationLimit);
-    return violated.empty();
-  };
+    return run_.finish(message);
+  }
+  void setup();
+  void keepCounts();
+  void createSolver();
+  void setTolerances();
+  void setLinearSolver();
+  std::string restart();
+  void remember();
+  bool outputsDueAt(double tret);
+  std::string bridge(const std::string& why);
+  void absorbPass(const RunResult& r);
+  std::string onTooMuchWork(double tret, bool& goOn);
+  std::string onFailure(int flag, double tret, bool& goOn);
+  std::string onRoot(double tret);
+  long stepsSoFar() const {
+    long nst = 0;
+    IDAGetNumSteps(s_.mem, &nst);
+    return accSteps_ + nst;
+  }
 
-  // Consistent y, yp at the current state (assembled, rows selected): eq. 7 gives vdot, lambda.
-  auto consistent = [&]() { dae.consistentValues(state, N_VGetArrayPointer(s.yy), N_VGetArrayPointer(s.yp)); };
+  const IntegratorOptions& opt_;
+  LinearAlgebra la_;
+  DynamicSystem& sys_;
+  const Model& model_;
+  State& state_;
+  double tEnd_;
+  const std::vector<EventFunction*>& userEvents_;
+  RunScaffold run_;
+  IntegratorStats& st_;
+  DaeSystem dae_;
+  Callbacks callbacks_;
+  Sundials s_;
+  std::string idaMessage_;
+  long accSteps_ = 0, accRes_ = 0, accJac_ = 0, accSetups_ = 0, accFails_ = 0;
+  IntegratorStats bridged_;  // the steps of the passes through singular configurations (PECE)
+  double restartStep_ = 0.0, tStop_, lastSwitchTime_ = -INFINITY, stepAfterBridge_ = 0.0;
+  std::unique_ptr<OutputSchedule> schedule_;
+  OutputSink* sink_ = nullptr;
+  // The last states written, newest last: a pass through a singular configuration starts at
+  // the newest one that is well conditioned, so PECE builds its history before the pose.
+  std::deque<State> written_;
+  double lastBridgeEnd_ = -INFINITY;
+  int bridgesInARow_ = 0;
+};
 
+// The statistics so far: the finished IDA instances', the current one's and the passes'.
+void IdaRun::collect() {
+  if (!s_.mem) return;
+  long v = 0, w = 0;
+  IDAGetNumSteps(s_.mem, &v);
+  st_.steps = accSteps_ + v + bridged_.steps;
+  IDAGetNumResEvals(s_.mem, &v);
+  IDAGetNumLinResEvals(s_.mem, &w);
+  st_.functionEvaluations = accRes_ + v + w + bridged_.functionEvaluations;
+  IDAGetNumJacEvals(s_.mem, &v);
+  st_.jacobianEvaluations = accJac_ + v + bridged_.jacobianEvaluations;
+  IDAGetNumLinSolvSetups(s_.mem, &v);
+  st_.factorizations = accSetups_ + v + bridged_.factorizations;
+  IDAGetNumErrTestFails(s_.mem, &v);
+  IDAGetNumNonlinSolvConvFails(s_.mem, &w);
+  st_.rejectedSteps = accFails_ + v + w + bridged_.rejectedSteps;
+  st_.repartitions = bridged_.repartitions;
+}
 
-  // Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
-  double restartStep = 0.0, tStop = tEnd, lastSwitchTime = -INFINITY, stepAfterBridge = 0.0;
-  const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
-  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
-  auto setup = [&]() {
-    if (s.mem) {
-      // Restart at the step size IDA had reached: from a tiny first step the index-2
-      // iteration matrix is ill conditioned (cj ~ 1/h).
-      sunrealtype h = 0;
-      if (IDAGetLastStep(s.mem, &h) == IDA_SUCCESS && h > 0) restartStep = 0.1 * h;
-      // After a pass through a singular configuration IDA's last step is the tiny one it
-      // failed with: start from the steps the pass took instead.
-      if (stepAfterBridge > 0) restartStep = stepAfterBridge;
-      stepAfterBridge = 0;
-      collect();
-      accSteps = st.steps - bridged.steps; accRes = st.functionEvaluations - bridged.functionEvaluations;
-      accJac = st.jacobianEvaluations - bridged.jacobianEvaluations;
-      accSetups = st.factorizations - bridged.factorizations; accFails = st.rejectedSteps - bridged.rejectedSteps;
-      IDAFree(&s.mem);
-      SUNLinSolFree(s.LS);
-      SUNMatDestroy(s.A);
-      N_VDestroy(s.yy);
-      N_VDestroy(s.yp);
-      N_VDestroy(s.id);
-      s.mem = nullptr; s.LS = nullptr; s.A = nullptr; s.yy = s.yp = s.id = nullptr;
+// Before the solver is rebuilt: its step size and its counts carry over.
+void IdaRun::keepCounts() {
+  // Restart at the step size IDA had reached: from a tiny first step the index-2
+  // iteration matrix is ill conditioned (cj ~ 1/h).
+  sunrealtype h = 0;
+  if (IDAGetLastStep(s_.mem, &h) == IDA_SUCCESS && h > 0) restartStep_ = 0.1 * h;
+  // After a pass through a singular configuration IDA's last step is the tiny one it
+  // failed with: start from the steps the pass took instead.
+  if (stepAfterBridge_ > 0) restartStep_ = stepAfterBridge_;
+  stepAfterBridge_ = 0;
+  collect();
+  accSteps_ = st_.steps - bridged_.steps;
+  accRes_ = st_.functionEvaluations - bridged_.functionEvaluations;
+  accJac_ = st_.jacobianEvaluations - bridged_.jacobianEvaluations;
+  accSetups_ = st_.factorizations - bridged_.factorizations;
+  accFails_ = st_.rejectedSteps - bridged_.rejectedSteps;
+}
+
+// Builds (or rebuilds, after an event changed the row set) every SUNDIALS object.
+void IdaRun::setup() {
+  if (s_.mem) {
+    keepCounts();
+    s_.releaseSolver();
+  }
+  if (!s_.ctx) check(SUNContext_Create(nullptr, &s_.ctx), "SUNContext_Create");
+  // Assemble first: the active rows, and so every size, are those of the assembled pose.
+  assemblePositions(model_, state_, sys_.workspace());
+  solveVelocities(model_, state_, sys_.workspace());
+  sys_.selectIndependentRows(state_.t, state_.q);
+  dae_.layout();
+  createSolver();
+  setTolerances();
+  // IDA returns every kStepChunk steps (IDA_TOO_MUCH_WORK), so the watchdog sees a run
+  // that no longer advances.
+  check(IDASetMaxNumSteps(s_.mem, std::min<long>(opt_.maxSteps, kStepChunk)), "IDASetMaxNumSteps");
+  const InputSchedule& inputs = run_.inputs();
+  if (const double hmax = inputs.maxStepAt(state_.t); std::isfinite(hmax)) check(IDASetMaxStep(s_.mem, hmax), "IDASetMaxStep");
+  if (restartStep_ > 0) check(IDASetInitStep(s_.mem, std::min(restartStep_, inputs.maxStepAt(state_.t))), "IDASetInitStep");
+  else if (opt_.initialStep > 0) check(IDASetInitStep(s_.mem, opt_.initialStep), "IDASetInitStep");
+  tStop_ = std::min(tEnd_, inputs.nextStop(state_.t));
+  check(IDASetStopTime(s_.mem, tStop_), "IDASetStopTime");
+  setLinearSolver();
+  const auto& events = run_.events();
+  if (!events.empty()) check(IDARootInit(s_.mem, static_cast<int>(events.size()), rootFn), "IDARootInit");
+}
+
+// The vectors at consistent values (eq. 7 gives vdot, lambda), the id vector, IDAInit.
+void IdaRun::createSolver() {
+  const int n = dae_.size();
+  s_.yy = checkPtr(N_VNew_Serial(n, s_.ctx), "N_VNew_Serial");
+  s_.yp = checkPtr(N_VNew_Serial(n, s_.ctx), "N_VNew_Serial");
+  s_.id = checkPtr(N_VNew_Serial(n, s_.ctx), "N_VNew_Serial");
+  dae_.consistentValues(state_, N_VGetArrayPointer(s_.yy), N_VGetArrayPointer(s_.yp));
+  double* id = N_VGetArrayPointer(s_.id);
+  for (int k = 0; k < n; ++k) id[k] = dae_.isDifferential(k) ? 1.0 : 0.0;
+  s_.mem = checkPtr(IDACreate(s_.ctx), "IDACreate");
+  check(IDAInit(s_.mem, resFn, state_.t, s_.yy, s_.yp), "IDAInit");
+  check(IDASetUserData(s_.mem, &callbacks_), "IDASetUserData");
+  check(IDASetErrHandlerFn(s_.mem, errorHandler, &idaMessage_), "IDASetErrHandlerFn");
+}
+
+// Algebraic variables are out of the error test; in the Newton convergence test they get
+// loose weights too, since index-2 multipliers carry errors of order 1/h that would
+// otherwise stall the corrector at small steps.
+void IdaRun::setTolerances() {
+  const int n = dae_.size();
+  N_Vector atol = checkPtr(N_VNew_Serial(n, s_.ctx), "N_VNew_Serial");
+  double* a = N_VGetArrayPointer(atol);
+  // odyn's tolerances bound every component (max norm); IDA tests a weighted RMS norm.
+  // max_i |e_i / w_i| <= sqrt(N) WRMS, so dividing by sqrt(N) keeps the same meaning.
+  const double scale = 1.0 / std::sqrt(static_cast<double>(std::max(1, dae_.nq() + dae_.nv() + dae_.nz())));
+  for (int k = 0; k < n; ++k) a[k] = dae_.isDifferential(k) ? opt_.atol * scale : opt_.algebraicAtol;
+  const int flag = IDASVtolerances(s_.mem, opt_.rtol * scale, atol);
+  N_VDestroy(atol);
+  check(flag, "IDASVtolerances");
+  check(IDASetId(s_.mem, s_.id), "IDASetId");
+  check(IDASetSuppressAlg(s_.mem, SUNTRUE), "IDASetSuppressAlg");
+}
+
+void IdaRun::setLinearSolver() {
+  const int n = dae_.size();
+  if (la_ == LinearAlgebra::Dense) {
+    s_.A = checkPtr(SUNDenseMatrix(n, n, s_.ctx), "SUNDenseMatrix");
+    s_.LS = checkPtr(SUNLinSol_Dense(s_.yy, s_.A, s_.ctx), "SUNLinSol_Dense");
+    check(IDASetLinearSolver(s_.mem, s_.LS, s_.A), "IDASetLinearSolver");
+    return;
+  }
+  dae_.buildPattern();
+  s_.A = checkPtr(SUNSparseMatrix(n, n, dae_.pattern().nnz(), CSC_MAT, s_.ctx), "SUNSparseMatrix");
+  s_.LS = checkPtr(SUNLinSol_KLU(s_.yy, s_.A, s_.ctx), "SUNLinSol_KLU");
+  check(IDASetLinearSolver(s_.mem, s_.LS, s_.A), "IDASetLinearSolver");
+  check(IDASetJacFn(s_.mem, jacFn), "IDASetJacFn");
+}
+
+// Rebuilds IDA at the current state: "" or why it failed.
+std::string IdaRun::restart() {
+  try {
+    collect();
+    setup();
+  } catch (const Error& e) {
+    return atTime(state_.t) + e.what();
+  }
+  return "";
+}
+
+void IdaRun::remember() {
+  written_.push_back(state_);
+  if (written_.size() > kPassStartCandidates) written_.pop_front();
+}
+
+// Outputs due at tret (an event or a feature boundary) get the state reached there;
+// false when a violation stopped the run.
+bool IdaRun::outputsDueAt(double tret) {
+  OutputSchedule& schedule = *schedule_;
+  while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
+    const bool ok = run_.write(state_, sink_);
+    remember();
+    if (!ok) return false;
+    schedule.advance();
+  }
+  return true;
+}
+
+void IdaRun::absorbPass(const RunResult& r) {
+  run_.absorb(r);
+  bridged_.steps += r.stats.steps;
+  bridged_.functionEvaluations += r.stats.functionEvaluations;
+  bridged_.jacobianEvaluations += r.stats.jacobianEvaluations;
+  bridged_.factorizations += r.stats.factorizations;
+  bridged_.rejectedSteps += r.stats.rejectedSteps;
+  bridged_.repartitions += r.stats.repartitions;
+}
+
+// A dead-centre position, where the full constraint Jacobian loses rank for an instant,
+// defeats IDA's Newton iteration (the multipliers are not determined there) but not
+// coordinate partitioning, whose independent coordinates stay defined and whose eq. 7 then
+// takes the minimum-norm multipliers. So PECE, at the same tolerances, carries the state
+// from a state written before the pose to the next output times until the rows are well
+// conditioned again; IDA restarts there. "" or why the pass failed.
+std::string IdaRun::bridge(const std::string& why) {
+  // From the newest written state that is well conditioned (the oldest kept if none is):
+  // PECE tells the branches apart by its history, which a start at the pose would lack.
+  state_ = written_.front();
+  for (auto it = written_.rbegin(); it != written_.rend(); ++it)
+    if (sys_.freshChoiceIndependence(it->t, it->q) > kResumeIndependence) {
+      state_ = *it;
+      break;
     }
-    if (!s.ctx) check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
-    // Assemble first: the active rows, and so every size, are those of the assembled pose.
-    assemblePositions(model, state, sys.workspace());
-    solveVelocities(model, state, sys.workspace());
-    sys.selectIndependentRows(state.t, state.q);
-    dae.layout();
-    const int n = dae.size();
-    s.yy = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-    s.yp = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-    s.id = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-    consistent();
-    double* id = N_VGetArrayPointer(s.id);
-    auto differential = [&](int k) { return dae.isDifferential(k); };
-    for (int k = 0; k < n; ++k) id[k] = differential(k) ? 1.0 : 0.0;
-    s.mem = checkPtr(IDACreate(s.ctx), "IDACreate");
-    check(IDAInit(s.mem, resFn, state.t, s.yy, s.yp), "IDAInit");
-    check(IDASetUserData(s.mem, &callbacks), "IDASetUserData");
-    check(IDASetErrHandlerFn(s.mem, errorHandler, &idaMessage), "IDASetErrHandlerFn");
-    // Algebraic variables are out of the error test; in the Newton convergence test they
-    // get loose weights too, since index-2/3 multipliers carry errors of order 1/h that
-    // would otherwise stall the corrector at small steps.
-    {
-      N_Vector atol = checkPtr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-      double* a = N_VGetArrayPointer(atol);
-      // odyn's tolerances bound every component (max norm); IDA tests a weighted RMS norm.
-      // max_i |e_i / w_i| <= sqrt(N) WRMS, so dividing by sqrt(N) keeps the same meaning.
-      const double scale = 1.0 / std::sqrt(static_cast<double>(std::max(1, dae.nq() + dae.nv() + dae.nz())));
-      for (int k = 0; k < n; ++k) a[k] = differential(k) ? opt_.atol * scale : opt_.algebraicAtol;
-      const int flag = IDASVtolerances(s.mem, opt_.rtol * scale, atol);
-      N_VDestroy(atol);
-      check(flag, "IDASVtolerances");
-    }
-    check(IDASetId(s.mem, s.id), "IDASetId");
-    check(IDASetSuppressAlg(s.mem, SUNTRUE), "IDASetSuppressAlg");
-    // IDA returns every kStepChunk steps (IDA_TOO_MUCH_WORK), so the watchdog sees a run
-    // that no longer advances.
-    check(IDASetMaxNumSteps(s.mem, std::min<long>(opt_.maxSteps, kStepChunk)), "IDASetMaxNumSteps");
-    if (const double hmax = inputs.maxStepAt(state.t); std::isfinite(hmax)) check(IDASetMaxStep(s.mem, hmax), "IDASetMaxStep");
-    if (restartStep > 0) check(IDASetInitStep(s.mem, std::min(restartStep, inputs.maxStepAt(state.t))), "IDASetInitStep");
-    else if (opt_.initialStep > 0) check(IDASetInitStep(s.mem, opt_.initialStep), "IDASetInitStep");
-    tStop = std::min(tEnd, inputs.nextStop(state.t));
-    check(IDASetStopTime(s.mem, tStop), "IDASetStopTime");
-    if (la_ == LinearAlgebra::Dense) {
-      s.A = checkPtr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
-      s.LS = checkPtr(SUNLinSol_Dense(s.yy, s.A, s.ctx), "SUNLinSol_Dense");
-      check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
-    } else {
-      dae.buildPattern();
-      s.A = checkPtr(SUNSparseMatrix(n, n, dae.pattern().nnz(), CSC_MAT, s.ctx), "SUNSparseMatrix");
-      s.LS = checkPtr(SUNLinSol_KLU(s.yy, s.A, s.ctx), "SUNLinSol_KLU");
-      check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver");
-      check(IDASetJacFn(s.mem, jacFn), "IDASetJacFn");
-    }
-    if (!allEvents.empty()) check(IDARootInit(s.mem, static_cast<int>(allEvents.size()), rootFn), "IDARootInit");
-  };
+  const double from = state_.t;
+  const long stepsBefore = bridged_.steps;
+  PeceIntegrator pece(opt_);
+  OutputSchedule& schedule = *schedule_;
+  while (!schedule.done()) {
+    const double to = schedule.next();
+    RunResult r = pece.run(sys_, state_, to, std::max(to - state_.t, 1e-300), nullptr, userEvents_);
+    sys_.setModes(state_.modes);
+    absorbPass(r);
+    if (!r.completed) return "passing a singular configuration from t = " + std::to_string(from) + " s: " + r.message;
+    if (!outputsDueAt(state_.t)) return run_.violated();
+    if (schedule.done() || sys_.freshChoiceIndependence(state_.t, state_.q) > kResumeIndependence) break;
+  }
+  std::ostringstream os;
+  os.precision(10);
+  os << "at t = " << from << " s: singular configuration (" << why << "), passed by coordinate partitioning (PECE) to t = "
+     << state_.t << " s";
+  run_.result().switchedRows(os.str());
+  lastBridgeEnd_ = state_.t;
+  if (bridged_.steps > stepsBefore) stepAfterBridge_ = 0.1 * (state_.t - from) / static_cast<double>(bridged_.steps - stepsBefore);
+  return schedule.done() ? "" : restart();
+}
 
+// A chunk of steps done: go on (goOn) unless the run stalls, runs out of time or of steps;
+// a stall near a singular configuration is passed. "" or why the run stops.
+std::string IdaRun::onTooMuchWork(double tret, bool& goOn) {
+  goOn = true;
+  dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);
+  const long steps = stepsSoFar();
+  if (const std::string stalled = run_.watchdog().check(tret, steps + st_.events); !stalled.empty()) {
+    const std::string sing = sys_.diagnoseSingularity(state_.t, state_.q);
+    if (tret > lastBridgeEnd_ && sys_.freshChoiceIndependence(state_.t, state_.q) < kPassIndependence)
+      return bridge("IDA made no progress");
+    goOn = false;
+    return atTime(tret) + stalled + (sing.empty() ? "" : "; " + sing);
+  }
+  if (steps >= opt_.maxSteps) {
+    goOn = false;
+    return atTime(tret) + "the step limit was reached";
+  }
+  return "";
+}
+
+// IDASolve failed with `flag`: choose the rows anew or pass a singular configuration and go
+// on (goOn), or say why the run stops.
+std::string IdaRun::onFailure(int flag, double tret, bool& goOn) {
+  goOn = false;
+  if (!callbacks_.error) {
+    // The kept rows may have become dependent while the full Jacobian kept its rank (an
+    // overconstrained loop that moves): choose them anew at the last point reached and go
+    // on, unless that changes nothing or keeps failing at the same time.
+    State last = state_;
+    dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), last);
+    std::string dropped;
+    if (tret > lastSwitchTime_ && sys_.reselectRows(last.t, last.q, &dropped)) {
+      lastSwitchTime_ = tret;
+      run_.result().switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
+      state_ = last;
+      goOn = true;
+      return restart();
+    }
+    // IDA fails near the pose (or could not start again right after a pass): pass it.
+    long stepsSinceStart = 0;
+    IDAGetNumSteps(s_.mem, &stepsSinceStart);
+    const bool atResume = lastBridgeEnd_ == written_.back().t && stepsSinceStart == 0;
+    if ((atResume || sys_.freshChoiceIndependence(last.t, last.q) < kPassIndependence) && bridgesInARow_ < kMaxBridgesInARow) {
+      bridgesInARow_ = atResume ? bridgesInARow_ + 1 : 0;
+      goOn = true;
+      return bridge(flagName(flag));
+    }
+  }
+  std::string why = flagName(flag);
+  if (!idaMessage_.empty()) why += " (" + idaMessage_ + ")";
+  if (callbacks_.error) {
+    try {
+      std::rethrow_exception(callbacks_.error);
+    } catch (const std::exception& e) {
+      why += std::string(" (") + e.what() + ")";
+    }
+  }
+  // On failure IDA returns the last point it reached; diagnose there.
+  dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);
+  const std::string sing = sys_.diagnoseSingularity(state_.t, state_.q);
+  if (!sing.empty()) why += "; " + sing;
+  return atTime(state_.t) + "IDASolve failed: " + why;
+}
+
+// Events at tret: outputs due at the instant get the state before the handler (as PECE
+// does; IDA could not be asked for them after re-initialising), then the handlers, then a
+// fresh start. "" or why the run stops.
+std::string IdaRun::onRoot(double tret) {
+  if (!outputsDueAt(tret)) return run_.violated();
+  const auto& events = run_.events();
+  std::vector<int> which(events.size(), 0);
+  IDAGetRootInfo(s_.mem, which.data());
+  for (std::size_t e = 0; e < events.size(); ++e) {
+    if (!which[e]) continue;
+    ++st_.events;
+    run_.result().events.push_back({events[e]->name(), tret});
+    events[e]->handle(state_);
+  }
+  sys_.setModes(state_.modes);
+  // A later pass must not start before the event (it would handle it again).
+  written_.assign(1, state_);
+  // The handler may change modes, velocities or the active rows: re-initialise.
+  return restart();
+}
+
+// Nothing to integrate (SUNDIALS cannot take an empty vector): the state is constant.
+RunResult IdaRun::constantRun(double outputInterval, OutputSink* sink) {
+  if (sink) sink->output(state_, sys_);
+  OutputSchedule schedule(state_.t, tEnd_, outputInterval);
+  for (; !schedule.done(); schedule.advance()) {
+    state_.t = schedule.next();
+    if (sink) sink->output(state_, sys_);
+  }
+  return run_.finish("");
+}
+
+RunResult IdaRun::run(double outputInterval, OutputSink* sink) {
+  if (model_.numCoordinates() == 0 && sys_.nz() == 0) return constantRun(outputInterval, sink);
+  sink_ = sink;
   try {
     setup();
   } catch (const Error& e) {
-    return finish(atTime(state.t) + e.what());
+    return finish(atTime(state_.t) + e.what());
   }
-  track(state);
-  if (sink) sink->output(state, sys);
-  if (!violated.empty()) return finish(violated);
-  if (!(outputInterval > 0) || !(tEnd >= state.t))
-    return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
-  OutputSchedule schedule(state.t, tEnd, outputInterval);
-  // Outputs due at tret (an event or a feature boundary) get the state reached there;
-  // false when a violation stopped the run.
-  // The last states written, newest last: a pass through a singular configuration starts at
-  // the newest one that is well conditioned, so PECE builds its history before the pose.
-  std::deque<State> written{state};
-  auto remember = [&]() {
-    written.push_back(state);
-    if (written.size() > kPassStartCandidates) written.pop_front();
-  };
-  auto outputsDueAt = [&](double tret) {
-    while (!schedule.done() && schedule.next() <= tret + 1e-13 * std::max(1.0, std::abs(tret))) {
-      track(state);
-      if (sink) sink->output(state, sys);
-      remember();
-      if (!violated.empty()) return false;
-      schedule.advance();
-    }
-    return true;
-  };
-  // Rebuilds IDA at the current state: "" or why it failed.
-  auto restart = [&]() -> std::string {
-    try {
-      collect();
-      setup();
-    } catch (const Error& e) {
-      return atTime(state.t) + e.what();
-    }
-    return "";
-  };
-  // A dead-centre position, where the full constraint Jacobian loses rank for an instant,
-  // defeats IDA's Newton iteration (the multipliers are not determined there) but not
-  // coordinate partitioning, whose independent coordinates stay defined and whose eq. 7 then
-  // takes the minimum-norm multipliers. So PECE, at the same tolerances, carries the state
-  // from a state written before the pose to the next output times until the rows are well
-  // conditioned again; IDA restarts there. "" or why the pass failed.
-  double lastBridgeEnd = -INFINITY;
-  int bridgesInARow = 0;
-  auto bridge = [&](const std::string& why) -> std::string {
-    // From the newest written state that is well conditioned (the oldest kept if none is):
-    // PECE tells the branches apart by its history, which a start at the pose would lack.
-    state = written.front();
-    for (auto it = written.rbegin(); it != written.rend(); ++it)
-      if (sys.freshChoiceIndependence(it->t, it->q) > kResumeIndependence) {
-        state = *it;
-        break;
-      }
-    const double from = state.t;
-    const long stepsBefore = bridged.steps;
-    PeceIntegrator pece(opt_);
-    while (!schedule.done()) {
-      const double to = schedule.next();
-      RunResult r = pece.run(sys, state, to, std::max(to - state.t, 1e-300), nullptr, events);
-      sys.setModes(state.modes);
-      for (const auto& e : r.events) result.events.push_back(e);
-      for (const auto& w : r.warnings) result.warn(w);
-      for (const auto& w : r.rowSwitches) result.switchedRows(w);
-      bridged.steps += r.stats.steps;
-      bridged.functionEvaluations += r.stats.functionEvaluations;
-      bridged.jacobianEvaluations += r.stats.jacobianEvaluations;
-      bridged.factorizations += r.stats.factorizations;
-      bridged.rejectedSteps += r.stats.rejectedSteps;
-      bridged.repartitions += r.stats.repartitions;
-      st.events += r.stats.events;
-      st.maxPositionViolation = std::max(st.maxPositionViolation, r.stats.maxPositionViolation);
-      st.maxVelocityViolation = std::max(st.maxVelocityViolation, r.stats.maxVelocityViolation);
-      if (!r.completed) return "passing a singular configuration from t = " + std::to_string(from) + " s: " + r.message;
-      if (!outputsDueAt(state.t)) return violated;
-      if (schedule.done() || sys.freshChoiceIndependence(state.t, state.q) > kResumeIndependence) break;
-    }
-    std::ostringstream os;
-    os.precision(10);
-    os << "at t = " << from << " s: singular configuration (" << why << "), passed by coordinate partitioning (PECE) to t = "
-       << state.t << " s";
-    result.switchedRows(os.str());
-    lastBridgeEnd = state.t;
-    if (bridged.steps > stepsBefore) stepAfterBridge = 0.1 * (state.t - from) / static_cast<double>(bridged.steps - stepsBefore);
-    return schedule.done() ? "" : restart();
-  };
-  while (!schedule.done()) {
-    const double tout = schedule.next();
-    double tret = state.t;
-    const int flag = IDASolve(s.mem, tout, &tret, s.yy, s.yp, IDA_NORMAL);
-    if (flag == IDA_TOO_MUCH_WORK) {
-      // A chunk of steps done: go on unless the run stalls, runs out of time or of steps.
-      dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
-      long nst = 0;
-      IDAGetNumSteps(s.mem, &nst);
-      const long steps = accSteps + nst;
-      if (const std::string stalled = watchdog.check(tret, steps + st.events); !stalled.empty()) {
-        const std::string sing = sys.diagnoseSingularity(state.t, state.q);
-        if (tret > lastBridgeEnd && sys.freshChoiceIndependence(state.t, state.q) < kPassIndependence) {
-          if (const std::string failed = bridge("IDA made no progress"); !failed.empty()) return finish(failed);
-          continue;
-        }
-        return finish(atTime(tret) + stalled + (sing.empty() ? "" : "; " + sing));
-      }
-      if (steps >= opt_.maxSteps) return finish(atTime(tret) + "the step limit was reached");
+  if (!run_.write(state_, sink)) return finish(run_.violated());
+  if (const std::string bad = run_.checkRequest(tEnd_, outputInterval); !bad.empty()) return finish(bad);
+  schedule_ = std::make_unique<OutputSchedule>(state_.t, tEnd_, outputInterval);
+  written_.assign(1, state_);
+  while (!schedule_->done()) {
+    const double tout = schedule_->next();
+    double tret = state_.t;
+    const int flag = IDASolve(s_.mem, tout, &tret, s_.yy, s_.yp, IDA_NORMAL);
+    if (flag == IDA_TOO_MUCH_WORK || flag < 0) {
+      bool goOn = false;
+      const std::string failed = flag == IDA_TOO_MUCH_WORK ? onTooMuchWork(tret, goOn) : onFailure(flag, tret, goOn);
+      if (!failed.empty() || !goOn) return finish(failed.empty() ? "internal: a failure without a reason" : failed);
       continue;
     }
-    if (flag < 0 && !callbacks.error) {
-      // The kept rows may have become dependent while the full Jacobian kept its rank (an
-      // overconstrained loop that moves): choose them anew at the last point reached and go
-      // on, unless that changes nothing or keeps failing at the same time.
-      State last = state;
-      dae.stateOf(tret, N_VGetArrayPointer(s.yy), last);
-      std::string dropped;
-      if (tret > lastSwitchTime && sys.reselectRows(last.t, last.q, &dropped)) {
-        lastSwitchTime = tret;
-        result.switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
-        state = last;
-        if (const std::string failed = restart(); !failed.empty()) return finish(failed);
-        continue;
-      }
-      // IDA fails near the pose (or could not start again right after a pass): pass it.
-      long stepsSinceStart = 0;
-      IDAGetNumSteps(s.mem, &stepsSinceStart);
-      const bool atResume = lastBridgeEnd == written.back().t && stepsSinceStart == 0;
-      if ((atResume || sys.freshChoiceIndependence(last.t, last.q) < kPassIndependence) && bridgesInARow < kMaxBridgesInARow) {
-        bridgesInARow = atResume ? bridgesInARow + 1 : 0;
-        if (const std::string failed = bridge(flagName(flag)); !failed.empty()) return finish(failed);
-        continue;
-      }
-    }
-    if (flag < 0) {
-      std::string why = flagName(flag);
-      if (!idaMessage.empty()) why += " (" + idaMessage + ")";
-      if (callbacks.error) {
-        try {
-          std::rethrow_exception(callbacks.error);
-        } catch (const std::exception& e) {
-          why += std::string(" (") + e.what() + ")";
-        }
-      }
-      // On failure IDA returns the last point it reached; diagnose there.
-      dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
-      const std::string sing = sys.diagnoseSingularity(state.t, state.q);
-      if (!sing.empty()) why += "; " + sing;
-      return finish(atTime(state.t) + "IDASolve failed: " + why);
-    }
-    dae.stateOf(tret, N_VGetArrayPointer(s.yy), state);
-    {
-      long nst = 0;
-      IDAGetNumSteps(s.mem, &nst);
-      if (const std::string stalled = watchdog.check(tret, accSteps + nst + st.events); !stalled.empty())
-        return finish(atTime(tret) + stalled);
-    }
-    if (flag == IDA_TSTOP_RETURN && tret < tEnd) {
+    dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);
+    if (const std::string stalled = run_.watchdog().check(tret, stepsSoFar() + st_.events); !stalled.empty())
+      return finish(atTime(tret) + stalled);
+    if (flag == IDA_TSTOP_RETURN && tret < tEnd_) {
       // An input's feature begins or ends: outputs due now, then a fresh start there.
-      if (!outputsDueAt(tret)) return finish(violated);
+      if (!outputsDueAt(tret)) return finish(run_.violated());
       if (const std::string failed = restart(); !failed.empty()) return finish(failed);
       continue;
     }
     if (flag == IDA_ROOT_RETURN) {
-      // Outputs due at the event instant get the state before the handler (as PECE does);
-      // IDA could not be asked for them after re-initialising there.
-      if (!outputsDueAt(tret)) return finish(violated);
-      std::vector<int> which(allEvents.size(), 0);
-      IDAGetRootInfo(s.mem, which.data());
-      for (std::size_t e = 0; e < allEvents.size(); ++e) {
-        if (!which[e]) continue;
-        ++st.events;
-        result.events.push_back({allEvents[e]->name(), tret});
-        allEvents[e]->handle(state);
-      }
-      sys.setModes(state.modes);
-      // A later pass must not start before the event (it would handle it again).
-      written.assign(1, state);
-      // The handler may change modes, velocities or the active rows: re-initialise.
-      if (const std::string failed = restart(); !failed.empty()) return finish(failed);
+      if (const std::string failed = onRoot(tret); !failed.empty()) return finish(failed);
       continue;
     }
-    track(state);
-    if (sink) sink->output(state, sys);
+    const bool ok = run_.write(state_, sink);
     remember();
-    if (!violated.empty()) return finish(violated);
-    schedule.advance();
+    if (!ok) return finish(run_.violated());
+    schedule_->advance();
   }
   return finish("");
+}
+
+}  // namespace
+
+RunResult IdaIntegrator::run(DynamicSystem& sys, State& state, double tEnd, double outputInterval, OutputSink* sink,
+                             const std::vector<EventFunction*>& events) {
+  IdaRun ida(opt_, la_, sys, state, tEnd, events);
+  return ida.run(outputInterval, sink);
 }
 
 }  // namespace odyn

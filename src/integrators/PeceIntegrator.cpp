@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/integrators/RunScaffold.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -141,316 +143,370 @@ class Partition {
   bool needRepartition_ = false;
 };
 
-}  // namespace
-
-RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd,
-                              double outputInterval, OutputSink* sink,
-                              const std::vector<EventFunction*>& events) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  RunResult result;
-  IntegratorStats& st = result.stats;
-  const Model& model = sys.model();
-  const int nq = model.numCoordinates();
-  if (state.modes.empty()) state.modes = model.initialModes();
-  sys.setModes(state.modes);
-
-  const long singularBefore = sys.singularSolves();
-  auto finish = [&](const std::string& message) {
-    result.t = state.t;
-    result.stats.singularSolves = sys.singularSolves() - singularBefore;
-    result.completed = message.empty();
-    result.message = message.empty() ? "completed" : message;
-    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return result;
-  };
-
-  // Consistent initial conditions from the assembly and velocity analyses.
-  try {
-    assemblePositions(model, state, sys.workspace());
-    solveVelocities(model, state, sys.workspace());
-  } catch (const AnalysisError& e) {
-    return finish(atTime(state.t) + e.what());
+// One PECE run: the partition, the Adams stepper over y = [q; qdot; z], events located on
+// the dense output, outputs by interpolation. The shared parts (result, violations,
+// outputs, events list, watchdog) are the scaffold's.
+class PeceRun {
+ public:
+  PeceRun(const IntegratorOptions& opt, DynamicSystem& sys, State& state, double tEnd,
+          const std::vector<EventFunction*>& events)
+      : opt_(opt), sys_(sys), model_(sys.model()), state_(state), tEnd_(tEnd), run_(sys, state, tEnd, opt, events),
+        st_(run_.stats()), nq_(model_.numCoordinates()), nz_(sys.nz()), part_(sys, st_),
+        stepper_(AdamsStepper::Options{opt.rtol, opt.atol, opt.maxStep, AdamsStepper::kMaxOrder}) {
+    q_.resize(nq_);
+    qd_.resize(nq_);
+    z_.resize(nz_);
+    y_.resize(2 * nq_ + nz_);
+    rhs_ = [this](double t, const Vec& y, Vec& f) { return evaluate(t, y, f); };
+    stepper_.setAcceptanceCheck([this](const Vec& yc) { return dependentError(yc); });
   }
 
-  const int nz = sys.nz();
-  if (state.z.size() != nz) state.z = model.initialPowertrainStates();
-  Partition part(sys, st);
-  Vec q(nq), qd(nq), z(nz), v, vdot, lambda, qdd, zdot, lambdaPt;
-  // f(t, y) for y = [q; qdot; z]: project onto the constraints, solve eq. 7 and eq. 8, map
-  // to r-p accelerations.
-  std::string lastFailure;  // why the last evaluation failed, for the final message
-  AdamsStepper::Rhs rhs = [&](double t, const Vec& y, Vec& f) -> bool {
-    ++st.functionEvaluations;
-    if (!y.allFinite()) {
-      lastFailure = "the integrated state is not finite";
-      return false;
-    }
-    if (!part.project(t, y, q, qd)) {
-      lastFailure = "the dependent coordinates could not be recovered";
-      return false;
-    }
-    z = y.tail(nz);
-    try {
-      sys.vFromQdot(q, qd, v);
-      if (nz > 0) sys.projectPowertrain(t, q, v, z);
-      sys.rates(t, q, v, z, vdot, lambda, zdot, lambdaPt);
-    } catch (const NonFiniteError&) {
-      throw;  // bad data: no smaller step helps
-    } catch (const AnalysisError& e) {
-      lastFailure = e.what();
-      return false;
-    }
-    f.resize(2 * nq + nz);
-    if (nq > 0) {
-      sys.qddotFromVdot(q, v, vdot, qdd);
-      f.head(nq) = qd;
-      f.segment(nq, nq) = qdd;
-    }
-    if (nz > 0) f.tail(nz) = zdot;
-    return true;
-  };
-  AdamsStepper stepper(AdamsStepper::Options{opt_.rtol, opt_.atol, opt_.maxStep, AdamsStepper::kMaxOrder});
-  // The error estimate covers the independent coordinates only. The final projection of a
-  // step shows the dependent ones' error: how far it moved them from their integrated
-  // values. Near a singular pose the dependent block amplifies every error in w, and a step
-  // that moved them by more than the tolerance allows is retried smaller (issue 10).
-  // What the projection can resolve sets a floor: the Newton tolerance and the rounding of
-  // the dependent solve, both amplified by 1/rcond of the dependent block.
-  stepper.setAcceptanceCheck([&](const Vec& yc) {
-    if (nq == 0) return 0.0;
-    const double amplification = 1.0 / std::max(part.lastRcond(), 1e-300);
-    // Rounding is norm-wise: a component's floor scales with the largest of its kind.
-    const double scaleQ = yc.head(nq).cwiseAbs().maxCoeff(), scaleV = yc.segment(nq, nq).cwiseAbs().maxCoeff();
-    double worst = 0;
-    for (int i = 0; i < 2 * nq; ++i) {
-      const double projected = i < nq ? q[i] : qd[i - nq];
-      const double floor = (kPositionTolerance + 10 * kEps * (1 + (i < nq ? scaleQ : scaleV))) * amplification;
-      const double allowed = opt_.rtol * std::abs(yc[i]) + opt_.atol + floor;
-      const double r = std::abs(projected - yc[i]) / allowed;
-      if (!(r <= worst)) worst = r;
-    }
-    return worst / kDependentAllowance;
-  });
-  Vec y(2 * nq + nz), f;
-  std::vector<EventFunction*> allEvents = events;
-  for (EventFunction* e : sys.elementEvents()) allEvents.push_back(e);
+  RunResult run(double outputInterval, OutputSink* sink);
 
-  // (Re)starts at the current state: after the start and after every event.
-  const InputSchedule inputs(model.inputFeatures(), opt_.maxStep);
-  ProgressWatchdog watchdog(state.t, tEnd, opt_.maxWallSeconds, opt_.maxSteps);
-  auto start = [&]() {
-    stepper.setMaxStep(inputs.maxStepAt(state.t));
-    sys.selectIndependentRows(state.t, state.q);
-    part.choose(state.t, state.q);
-    stepper.setErrorMask(part.errorMask(nz));
-    if (nz > 0) sys.projectPowertrain(state.t, state.q, state.v, state.z);
-    y.head(nq) = state.q;
-    Vec qd0;
-    sys.qdotFromV(state.q, state.v, qd0);
-    y.segment(nq, nq) = qd0;
-    y.tail(nz) = state.z;
-    if (!rhs(state.t, y, f)) throw AnalysisError(atTime(state.t) + "cannot evaluate the initial accelerations");
-    if (!stepper.start(state.t, y, f, opt_.initialStep, rhs))
-      throw AnalysisError(atTime(state.t) + "the starting step could not be evaluated");
-  };
-  // The consistent state at t inside the last step (for outputs and events).
-  auto stateAt = [&](double t, State& s) -> bool {
-    Vec yy;
-    stepper.interpolate(t, yy);
-    if (!part.project(t, yy, q, qd, /*probe=*/true)) return false;
-    s.t = t;
-    s.q = q;
-    sys.vFromQdot(q, qd, s.v);
-    s.modes = state.modes;
-    s.z = yy.tail(nz);
-    if (nz > 0) sys.projectPowertrain(t, s.q, s.v, s.z);
-    return true;
-  };
-  // Tracks the violations; a violation beyond the limit (a redundant row that is not, an
-  // input the constraints cannot follow) is a failure: the message names the equations.
-  std::string violated;
-  const double violationLimit = opt_.violationLimit();
-  auto track = [&](const State& s) {
-    const auto [pv, vv] = sys.violations(s.t, s.q, s.v);
-    st.maxPositionViolation = std::max(st.maxPositionViolation, pv);
-    st.maxVelocityViolation = std::max(st.maxVelocityViolation, vv);
-    if (!(pv <= violationLimit) && violated.empty())
-      violated = atTime(s.t) + "the constraints are violated beyond " + std::to_string(violationLimit) + ": " +
-                 sys.describeViolations(violationLimit);
-    return violated.empty();
-  };
-  auto eventValue = [&](EventFunction& e, const State& s) {
-    sys.violations(s.t, s.q, s.v);  // leaves the kinematics of s in the workspace
-    return e.value(s, sys);
-  };
+ private:
+  bool evaluate(double t, const Vec& y, Vec& f);
+  double dependentError(const Vec& yc) const;
+  void start();
+  bool stateAt(double t, State& s);
+  double eventValue(EventFunction& e, const State& s) {
+    sys_.violations(s.t, s.q, s.v);  // leaves the kinematics of s in the workspace
+    return e.value(s, sys_);
+  }
+  void resetEventValues() {
+    const auto& evs = run_.events();
+    for (std::size_t e = 0; e < evs.size(); ++e) gPrev_[e] = eventValue(*evs[e], state_);
+  }
+  std::string restart();
+  std::string stepFailed(AdamsStepper::Status status, bool& goOn);
+  State acceptStep();
+  std::string locateEvent(std::size_t e, const State& now, double gNow, double& tEvent);
+  int firstEvent(const State& now, double& tEvent, std::string& failed);
+  std::string writeOutputsUpTo(double tUpTo, double tn, const State& now, OutputSink* sink);
+  std::string handleEvent(std::size_t e, double tEvent, const State& now);
 
+  const IntegratorOptions& opt_;
+  DynamicSystem& sys_;
+  const Model& model_;
+  State& state_;
+  double tEnd_;
+  RunScaffold run_;
+  IntegratorStats& st_;
+  const int nq_, nz_;
+  Partition part_;
+  AdamsStepper stepper_;
+  AdamsStepper::Rhs rhs_;
+  Vec q_, qd_, z_, v_, vdot_, lambda_, qdd_, zdot_, lambdaPt_, y_, f_;
+  std::string lastFailure_;  // why the last evaluation failed, for the final message
+  std::vector<double> gPrev_;
+  std::unique_ptr<OutputSchedule> schedule_;
+  long rejectedBefore_ = 0, overridesSeen_ = 0;
+  double lastSwitchTime_ = -INFINITY;
+};
+
+// f(t, y) for y = [q; qdot; z]: project onto the constraints, solve eq. 7 and eq. 8, map
+// to r-p accelerations.
+bool PeceRun::evaluate(double t, const Vec& y, Vec& f) {
+  ++st_.functionEvaluations;
+  if (!y.allFinite()) {
+    lastFailure_ = "the integrated state is not finite";
+    return false;
+  }
+  if (!part_.project(t, y, q_, qd_)) {
+    lastFailure_ = "the dependent coordinates could not be recovered";
+    return false;
+  }
+  z_ = y.tail(nz_);
+  try {
+    sys_.vFromQdot(q_, qd_, v_);
+    if (nz_ > 0) sys_.projectPowertrain(t, q_, v_, z_);
+    sys_.rates(t, q_, v_, z_, vdot_, lambda_, zdot_, lambdaPt_);
+  } catch (const NonFiniteError&) {
+    throw;  // bad data: no smaller step helps
+  } catch (const AnalysisError& e) {
+    lastFailure_ = e.what();
+    return false;
+  }
+  f.resize(2 * nq_ + nz_);
+  if (nq_ > 0) {
+    sys_.qddotFromVdot(q_, v_, vdot_, qdd_);
+    f.head(nq_) = qd_;
+    f.segment(nq_, nq_) = qdd_;
+  }
+  if (nz_ > 0) f.tail(nz_) = zdot_;
+  return true;
+}
+
+// The error estimate covers the independent coordinates only. The final projection of a
+// step shows the dependent ones' error: how far it moved them from their integrated
+// values. Near a singular pose the dependent block amplifies every error in w, and a step
+// that moved them by more than the tolerance allows is retried smaller (issue 10).
+// What the projection can resolve sets a floor: the Newton tolerance and the rounding of
+// the dependent solve, both amplified by 1/rcond of the dependent block.
+double PeceRun::dependentError(const Vec& yc) const {
+  if (nq_ == 0) return 0.0;
+  const double amplification = 1.0 / std::max(part_.lastRcond(), 1e-300);
+  // Rounding is norm-wise: a component's floor scales with the largest of its kind.
+  const double scaleQ = yc.head(nq_).cwiseAbs().maxCoeff(), scaleV = yc.segment(nq_, nq_).cwiseAbs().maxCoeff();
+  double worst = 0;
+  for (int i = 0; i < 2 * nq_; ++i) {
+    const double projected = i < nq_ ? q_[i] : qd_[i - nq_];
+    const double floor = (PeceIntegrator::kPositionTolerance + 10 * kEps * (1 + (i < nq_ ? scaleQ : scaleV))) * amplification;
+    const double allowed = opt_.rtol * std::abs(yc[i]) + opt_.atol + floor;
+    const double r = std::abs(projected - yc[i]) / allowed;
+    if (!(r <= worst)) worst = r;
+  }
+  return worst / kDependentAllowance;
+}
+
+// (Re)starts at the current state: after the start and after every event.
+void PeceRun::start() {
+  stepper_.setMaxStep(run_.inputs().maxStepAt(state_.t));
+  sys_.selectIndependentRows(state_.t, state_.q);
+  part_.choose(state_.t, state_.q);
+  stepper_.setErrorMask(part_.errorMask(nz_));
+  if (nz_ > 0) sys_.projectPowertrain(state_.t, state_.q, state_.v, state_.z);
+  y_.head(nq_) = state_.q;
+  Vec qd0;
+  sys_.qdotFromV(state_.q, state_.v, qd0);
+  y_.segment(nq_, nq_) = qd0;
+  y_.tail(nz_) = state_.z;
+  if (!rhs_(state_.t, y_, f_)) throw AnalysisError(atTime(state_.t) + "cannot evaluate the initial accelerations");
+  if (!stepper_.start(state_.t, y_, f_, opt_.initialStep, rhs_))
+    throw AnalysisError(atTime(state_.t) + "the starting step could not be evaluated");
+}
+
+// The consistent state at t inside the last step (for outputs and events).
+bool PeceRun::stateAt(double t, State& s) {
+  Vec yy;
+  stepper_.interpolate(t, yy);
+  if (!part_.project(t, yy, q_, qd_, /*probe=*/true)) return false;
+  s.t = t;
+  s.q = q_;
+  sys_.vFromQdot(q_, qd_, s.v);
+  s.modes = state_.modes;
+  s.z = yy.tail(nz_);
+  if (nz_ > 0) sys_.projectPowertrain(t, s.q, s.v, s.z);
+  return true;
+}
+
+// A restart at the current state (new rows, an input's feature): "" or why it failed.
+std::string PeceRun::restart() {
   try {
     start();
   } catch (const AnalysisError& e) {
-    return finish(e.what());
+    return e.what();
   }
-  track(state);
-  if (sink) sink->output(state, sys);
-  if (!violated.empty()) return finish(violated);
-  if (!(outputInterval > 0) || !(tEnd >= state.t))
-    return finish(atTime(state.t) + "the output interval must be positive and the end time not before the start");
-  OutputSchedule schedule(state.t, tEnd, outputInterval);
-  const std::vector<EventFunction*>& evs = allEvents;
-  std::vector<double> gPrev(evs.size());
-  for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
-  long rejectedBefore = 0, overridesSeen = 0;
-  double lastSwitchTime = -INFINITY;
-  // A restart at the current state (new rows, an input's feature): "" or why it failed.
-  auto restart = [&]() -> std::string {
-    try {
-      start();
-    } catch (const AnalysisError& e) {
-      return e.what();
-    }
-    for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
-    return "";
-  };
+  resetEventValues();
+  return "";
+}
 
-  while (state.t < tEnd) {
-    if (st.steps >= opt_.maxSteps) return finish(atTime(state.t) + "the step limit was reached");
-    if (const std::string stalled = watchdog.check(state.t, st.steps + st.events); !stalled.empty())
-      return finish(part.diagnose(state.t, state.q, stalled + (lastFailure.empty() ? "" : " (last evaluation failure: " + lastFailure + ")")));
+// No step size worked. The kept rows may have become dependent while the full Jacobian
+// kept its rank (an overconstrained loop that moves): choose them anew at the last accepted
+// point and go on (goOn), once per point, if that gives a clearly better-conditioned set.
+// Otherwise: why the run stops.
+std::string PeceRun::stepFailed(AdamsStepper::Status status, bool& goOn) {
+  goOn = false;
+  std::string dropped;
+  if (state_.t > lastSwitchTime_ && sys_.reselectRows(state_.t, state_.q, &dropped)) {
+    lastSwitchTime_ = state_.t;
+    run_.result().switchedRows(atTime(state_.t) + "redundant rows chosen anew after a failed step, dropped: " + dropped);
+    goOn = true;
+    return restart();
+  }
+  st_.rejectedSteps = rejectedBefore_ + stepper_.rejections();
+  const std::string why = status == AdamsStepper::Status::StepSizeUnderflow
+                              ? "the step size fell below the time resolution" +
+                                    (lastFailure_.empty() ? std::string() : " (last evaluation failure: " + lastFailure_ + ")")
+                              : "no step size gave an evaluable state (last: " + lastFailure_ + ")";
+  return part_.diagnose(state_.t, state_.q, why);
+}
+
+// The stepper's final E projected the accepted point into q, qd: keep that, check the
+// partition's conditioning there, and return the new state.
+State PeceRun::acceptStep() {
+  ++st_.steps;
+  const double tn = stepper_.t();
+  if (stepper_.checkOverrides() > overridesSeen_) {
+    overridesSeen_ = stepper_.checkOverrides();
+    run_.result().warn(atTime(tn) + "the projection moved the dependent coordinates by more than the tolerance even at a "
+                       "reduced step (rcond of the dependent block " + std::to_string(part_.lastRcond()) +
+                       "): near a singular configuration, accuracy there is not guaranteed");
+  }
+  part_.checkConditioning();
+  y_.head(nq_) = q_;
+  y_.segment(nq_, nq_) = qd_;
+  y_.tail(nz_) = z_;
+  stepper_.replaceCurrent(y_);
+  State now = state_;
+  now.t = tn;
+  now.q = q_;
+  now.z = z_;
+  sys_.vFromQdot(q_, qd_, now.v);
+  return now;
+}
+
+// Event e's sign change over the last step (g = gNow at its end), located by Illinois on
+// the dense output: tEvent is the first time past the crossing. "" or why it failed.
+std::string PeceRun::locateEvent(std::size_t e, const State& now, double gNow, double& tEvent) {
+  EventFunction& ev = *run_.events()[e];
+  double a = stepper_.tPrevious(), b = now.t, ga = gPrev_[e], gb = gNow;
+  int side = 0;
+  State probe = now;
+  for (int it = 0; it < 200 && b - a > opt_.eventTolerance; ++it) {
+    double c = b - gb * (b - a) / (gb - ga);
+    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    if (!stateAt(c, probe)) return part_.diagnose(c, q_, "no consistent state while locating event '" + ev.name() + "'");
+    const double gc = eventValue(ev, probe);
+    if ((gc < 0) == (gb < 0)) {
+      b = c;
+      gb = gc;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = c;
+      ga = gc;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  tEvent = b;
+  return "";
+}
+
+// The first event over the last step (a sign change, or g landing exactly on zero from a
+// non-zero start): its index and time, -1 when none fired; failed says why locating failed.
+int PeceRun::firstEvent(const State& now, double& tEvent, std::string& failed) {
+  const auto& evs = run_.events();
+  int fired = -1;
+  tEvent = now.t;
+  for (std::size_t e = 0; e < evs.size(); ++e) {
+    const double g1 = eventValue(*evs[e], now);
+    if (gPrev_[e] == 0 || (g1 != 0 && (gPrev_[e] < 0) == (g1 < 0))) continue;
+    double te = now.t;
+    if (failed = locateEvent(e, now, g1, te); !failed.empty()) return -1;
+    if (fired < 0 || te < tEvent) {
+      fired = static_cast<int>(e);
+      tEvent = te;
+    }
+  }
+  return fired;
+}
+
+// Outputs up to tUpTo (an event or the step's end tn), interpolated: "" or why the run stops.
+std::string PeceRun::writeOutputsUpTo(double tUpTo, double tn, const State& now, OutputSink* sink) {
+  OutputSchedule& schedule = *schedule_;
+  while (!schedule.done() && schedule.next() <= tUpTo) {
+    State out = now;
+    const double to = schedule.next();
+    if (to == tn) out = now;
+    else if (!stateAt(to, out)) return part_.diagnose(to, q_, "no consistent output state");
+    if (!run_.write(out, sink)) return run_.violated();
+    schedule.advance();
+  }
+  return "";
+}
+
+// Handles event e at tEvent and restarts there: "" or why the run stops.
+std::string PeceRun::handleEvent(std::size_t e, double tEvent, const State& now) {
+  EventFunction& event = *run_.events()[e];
+  State ev = now;
+  if (tEvent != now.t && !stateAt(tEvent, ev))
+    return part_.diagnose(tEvent, q_, "no consistent state at event '" + event.name() + "'");
+  ++st_.events;
+  run_.result().events.push_back({event.name(), tEvent});
+  event.handle(ev);
+  state_ = ev;
+  sys_.setModes(state_.modes);
+  rejectedBefore_ += stepper_.rejections();
+  try {
+    solveVelocities(model_, state_, sys_.workspace());
+    start();
+  } catch (const AnalysisError& err) {
+    return err.what();
+  }
+  resetEventValues();
+  return "";
+}
+
+RunResult PeceRun::run(double outputInterval, OutputSink* sink) {
+  // Consistent initial conditions from the assembly and velocity analyses.
+  try {
+    assemblePositions(model_, state_, sys_.workspace());
+    solveVelocities(model_, state_, sys_.workspace());
+  } catch (const AnalysisError& e) {
+    return run_.finish(atTime(state_.t) + e.what());
+  }
+  try {
+    start();
+  } catch (const AnalysisError& e) {
+    return run_.finish(e.what());
+  }
+  if (!run_.write(state_, sink)) return run_.finish(run_.violated());
+  if (const std::string bad = run_.checkRequest(tEnd_, outputInterval); !bad.empty()) return run_.finish(bad);
+  schedule_ = std::make_unique<OutputSchedule>(state_.t, tEnd_, outputInterval);
+  const auto& evs = run_.events();
+  gPrev_.assign(evs.size(), 0.0);
+  resetEventValues();
+  while (state_.t < tEnd_) {
+    if (st_.steps >= opt_.maxSteps) return run_.finish(atTime(state_.t) + "the step limit was reached");
+    if (const std::string stalled = run_.watchdog().check(state_.t, st_.steps + st_.events); !stalled.empty())
+      return run_.finish(part_.diagnose(state_.t, state_.q, stalled + (lastFailure_.empty() ? "" : " (last evaluation failure: " + lastFailure_ + ")")));
     // Stop at the inputs' features (restarting there) and keep the step short inside them.
-    const double tStop = std::min(tEnd, inputs.nextStop(state.t));
-    stepper.setMaxStep(inputs.maxStepAt(state.t));
+    const double tStop = std::min(tEnd_, run_.inputs().nextStop(state_.t));
+    stepper_.setMaxStep(run_.inputs().maxStepAt(state_.t));
     AdamsStepper::Status status;
-    lastFailure.clear();
+    lastFailure_.clear();
     try {
-      status = stepper.step(rhs, tStop);
+      status = stepper_.step(rhs_, tStop);
     } catch (const NonFiniteError& e) {
-      st.rejectedSteps = rejectedBefore + stepper.rejections();
-      return finish(atTime(stepper.t()) + e.what());
+      st_.rejectedSteps = rejectedBefore_ + stepper_.rejections();
+      return run_.finish(atTime(stepper_.t()) + e.what());
     }
     if (status != AdamsStepper::Status::Ok) {
-      // The kept rows may have become dependent while the full Jacobian kept its rank (an
-      // overconstrained loop that moves): choose them anew at the last accepted point and
-      // go on, once per point, if that gives a clearly better-conditioned set.
-      std::string dropped;
-      if (state.t > lastSwitchTime && sys.reselectRows(state.t, state.q, &dropped)) {
-        lastSwitchTime = state.t;
-        result.switchedRows(atTime(state.t) + "redundant rows chosen anew after a failed step, dropped: " + dropped);
-        if (const std::string failed = restart(); !failed.empty()) return finish(failed);
-        continue;
-      }
-      st.rejectedSteps = rejectedBefore + stepper.rejections();
-      const std::string why = status == AdamsStepper::Status::StepSizeUnderflow
-                                  ? "the step size fell below the time resolution" +
-                                        (lastFailure.empty() ? std::string() : " (last evaluation failure: " + lastFailure + ")")
-                                  : "no step size gave an evaluable state (last: " + lastFailure + ")";
-      return finish(part.diagnose(state.t, state.q, why));
+      bool goOn = false;
+      const std::string failed = stepFailed(status, goOn);
+      if (!failed.empty()) return run_.finish(failed);
+      continue;  // goOn: restarted with the new rows
     }
-    ++st.steps;
-    const double tn = stepper.t();
-    if (stepper.checkOverrides() > overridesSeen) {
-      overridesSeen = stepper.checkOverrides();
-      result.warn(atTime(tn) + "the projection moved the dependent coordinates by more than the tolerance even at a "
-                  "reduced step (rcond of the dependent block " + std::to_string(part.lastRcond()) +
-                  "): near a singular configuration, accuracy there is not guaranteed");
-    }
-    // The stepper's final E projected the accepted point into q, qd: keep that, and check
-    // the partition's conditioning there.
-    part.checkConditioning();
-    y.head(nq) = q;
-    y.segment(nq, nq) = qd;
-    y.tail(nz) = z;
-    stepper.replaceCurrent(y);
-    State now = state;
-    now.t = tn;
-    now.q = q;
-    now.z = z;
-    sys.vFromQdot(q, qd, now.v);
-
-    // Events: sign changes over the step, located by Illinois on the dense output.
-    int fired = -1;
-    double tEvent = tn;
-    for (std::size_t e = 0; e < evs.size(); ++e) {
-      const double g1 = eventValue(*evs[e], now);
-      // A crossing: the sign changes, or g lands exactly on zero (from a non-zero start).
-      if (gPrev[e] == 0 || (g1 != 0 && (gPrev[e] < 0) == (g1 < 0))) continue;
-      double a = stepper.tPrevious(), b = tn, ga = gPrev[e], gb = g1;
-      int side = 0;
-      State probe = now;
-      for (int it = 0; it < 200 && b - a > opt_.eventTolerance; ++it) {
-        double c = b - gb * (b - a) / (gb - ga);
-        if (!(c > a && c < b)) c = 0.5 * (a + b);
-        if (!stateAt(c, probe)) return finish(part.diagnose(c, q, "no consistent state while locating event '" + evs[e]->name() + "'"));
-        const double gc = eventValue(*evs[e], probe);
-        if ((gc < 0) == (gb < 0)) {
-          b = c;
-          gb = gc;
-          if (side == -1) ga *= 0.5;
-          side = -1;
-        } else {
-          a = c;
-          ga = gc;
-          if (side == 1) gb *= 0.5;
-          side = 1;
-        }
-      }
-      if (fired < 0 || b < tEvent) {
-        fired = static_cast<int>(e);
-        tEvent = b;  // the first time past the crossing
-      }
-    }
-
-    // Outputs up to the event or the step's end.
-    const double tUpTo = fired >= 0 ? tEvent : tn;
-    while (!schedule.done() && schedule.next() <= tUpTo) {
-      State out = now;
-      const double to = schedule.next();
-      if (to == tn) out = now;
-      else if (!stateAt(to, out)) return finish(part.diagnose(to, q, "no consistent output state"));
-      track(out);
-      if (sink) sink->output(out, sys);
-      if (!violated.empty()) return finish(violated);
-      schedule.advance();
-    }
-
+    const State now = acceptStep();
+    double tEvent = now.t;
+    std::string failed;
+    const int fired = firstEvent(now, tEvent, failed);
+    if (!failed.empty()) return run_.finish(failed);
+    if (failed = writeOutputsUpTo(fired >= 0 ? tEvent : now.t, now.t, now, sink); !failed.empty()) return run_.finish(failed);
     if (fired >= 0) {
-      State ev = now;
-      if (tEvent != tn && !stateAt(tEvent, ev))
-        return finish(part.diagnose(tEvent, q, "no consistent state at event '" + evs[static_cast<std::size_t>(fired)]->name() + "'"));
-      ++st.events;
-      result.events.push_back({evs[static_cast<std::size_t>(fired)]->name(), tEvent});
-      evs[static_cast<std::size_t>(fired)]->handle(ev);
-      state = ev;
-      sys.setModes(state.modes);
-      rejectedBefore += stepper.rejections();
-      try {
-        solveVelocities(model, state, sys.workspace());
-        start();
-      } catch (const AnalysisError& e) {
-        return finish(e.what());
-      }
-      for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
+      if (failed = handleEvent(static_cast<std::size_t>(fired), tEvent, now); !failed.empty()) return run_.finish(failed);
       continue;
     }
-    state = now;
-    if (!track(state)) return finish(violated);
-    if (tn == tStop && tStop < tEnd) {
+    state_ = now;
+    if (!run_.track(state_)) return run_.finish(run_.violated());
+    if (now.t == tStop && tStop < tEnd_) {
       // An input's feature begins or ends: restart there (low order, a fresh step) so the
       // history of the smooth part before it does not carry over.
-      if (const std::string failed = restart(); !failed.empty()) return finish(failed);
+      if (failed = restart(); !failed.empty()) return run_.finish(failed);
       continue;
     }
-    for (std::size_t e = 0; e < evs.size(); ++e) gPrev[e] = eventValue(*evs[e], state);
-    if (part.needRepartition()) {
-      ++st.repartitions;
+    resetEventValues();
+    if (part_.needRepartition()) {
+      ++st_.repartitions;
       try {
-        part.choose(state.t, state.q);
+        part_.choose(state_.t, state_.q);
       } catch (const AnalysisError& e) {
-        return finish(e.what());
+        return run_.finish(e.what());
       }
-      stepper.setErrorMask(part.errorMask(nz));
+      stepper_.setErrorMask(part_.errorMask(nz_));
     }
   }
-  st.rejectedSteps = rejectedBefore + stepper.rejections();
-  return finish("");
+  st_.rejectedSteps = rejectedBefore_ + stepper_.rejections();
+  return run_.finish("");
+}
+
+}  // namespace
+
+RunResult PeceIntegrator::run(DynamicSystem& sys, State& state, double tEnd, double outputInterval, OutputSink* sink,
+                              const std::vector<EventFunction*>& events) {
+  PeceRun pece(opt_, sys, state, tEnd, events);
+  return pece.run(outputInterval, sink);
 }
 
 }  // namespace odyn

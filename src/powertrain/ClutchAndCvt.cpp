@@ -266,7 +266,9 @@ double FinalDrive::channelValue(const PowertrainContext& ctx, int k) const {
 // ---- Model-file kinds ------------------------------------------------------------------
 namespace odyn {
 
-void registerClutchAndCvtKinds(ElementRegistry& r) {
+namespace {
+
+void registerClutchKinds(ElementRegistry& r) {
   const ClutchActuatorParameters ap;
   r.add({"powertrain", "clutch_actuator", "clutch pressure: engagement with engine speed, first-order lag",
          {{"engine", KeyType::Element, "", "", ""},
@@ -301,6 +303,9 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
            p.fixedPressure = in.number("pressure");
            return makeElement<WetClutch>(in.name(), p, in.text("input"), in.text("output"), in.text("input_port"), in.text("output_port"));
          }});
+}
+
+void registerCvtKinds(ElementRegistry& r) {
   const RatioControllerParameters rp = defaultRatioController();
   r.add({"powertrain", "ratio_controller", "CVT ratio schedule from pedal and secondary speed",
          {{"driver", KeyType::Element, "", "", ""},
@@ -348,6 +353,13 @@ void registerClutchAndCvtKinds(ElementRegistry& r) {
            return makeElement<FinalDrive>(in.name(), in.text("input"), in.text("input_port"), in.text("wheels"), in.number("ratio"),
                              in.number("efficiency"));
          }});
+}
+
+}  // namespace
+
+void registerClutchAndCvtKinds(ElementRegistry& r) {
+  registerClutchKinds(r);
+  registerCvtKinds(r);
 }
 
 }  // namespace odyn

@@ -27,6 +27,35 @@ Vec residual(const Model& model, const Vec& q, double t, const Vec& lam, Workspa
   return R;
 }
 
+// The Newton step [dq; dlambda] of the static residual R at (q, lambda): K from central
+// differences in velocity space, the multiplier columns exact. R is re-evaluated at q.
+Vec newtonStep(const Model& model, const State& state, const Vec& lam, Workspace& ws, const StaticOptions& options,
+               Mat& K, Vec& R) {
+  const int nv = model.numVelocities(), na = ws.numActive;
+  for (int k = 0; k < nv; ++k) {
+    const double h = 1e-6;
+    Vec dx = Vec::Zero(nv);
+    dx[k] = h;
+    Vec qp = state.q, qm = state.q;
+    incrementCoordinates(model, qp, dx);
+    incrementCoordinates(model, qm, -dx);
+    K.col(k) = (residual(model, qp, state.t, lam, ws) - residual(model, qm, state.t, lam, ws)) / (2 * h);
+  }
+  R = residual(model, state.q, state.t, lam, ws);
+  const Mat J = denseConstraintJacobian(model, ws, true);
+  K.topRightCorner(nv, na) = -J.transpose();
+  K.bottomRightCorner(na, na).setZero();
+  Eigen::ColPivHouseholderQR<Mat> qr(K);
+  if (qr.rank() < K.rows() && options.allowNeutralDirections) return Eigen::CompleteOrthogonalDecomposition<Mat>(K).solve(-R);
+  if (qr.rank() < K.rows()) {
+    std::ostringstream os;
+    os << "static equilibrium: the stiffness is singular (rank " << qr.rank() << " of " << K.rows()
+       << "); the model has a direction with no restoring force";
+    throw AnalysisError(os.str());
+  }
+  return qr.solve(-R);
+}
+
 }  // namespace
 
 StaticResult solveStaticEquilibrium(const Model& model, State& state, Workspace& ws,
@@ -67,32 +96,7 @@ StaticResult solveStaticEquilibrium(const Model& model, State& state, Workspace&
          << " iterations (relative force residual " << rn << ")";
       throw AnalysisError(os.str());
     }
-    // Central-difference stiffness in velocity space; the multiplier columns are exact.
-    for (int k = 0; k < nv; ++k) {
-      const double h = 1e-6;
-      Vec dx = Vec::Zero(nv);
-      dx[k] = h;
-      Vec qp = state.q, qm = state.q;
-      incrementCoordinates(model, qp, dx);
-      incrementCoordinates(model, qm, -dx);
-      K.col(k) = (residual(model, qp, state.t, lam, ws) - residual(model, qm, state.t, lam, ws)) / (2 * h);
-    }
-    R = residual(model, state.q, state.t, lam, ws);
-    const Mat J = denseConstraintJacobian(model, ws, true);
-    K.topRightCorner(nv, na) = -J.transpose();
-    K.bottomRightCorner(na, na).setZero();
-    Eigen::ColPivHouseholderQR<Mat> qr(K);
-    Vec step;
-    if (qr.rank() < K.rows() && options.allowNeutralDirections) {
-      step = Eigen::CompleteOrthogonalDecomposition<Mat>(K).solve(-R);
-    } else if (qr.rank() < K.rows()) {
-      std::ostringstream os;
-      os << "static equilibrium: the stiffness is singular (rank " << qr.rank() << " of "
-         << K.rows() << "); the model has a direction with no restoring force";
-      throw AnalysisError(os.str());
-    } else {
-      step = qr.solve(-R);
-    }
+    const Vec step = newtonStep(model, state, lam, ws, options, K, R);
     double alpha = 1.0;
     const Vec q0 = state.q, lam0 = lam;
     for (int ls = 0; ls < 20; ++ls) {

@@ -29,16 +29,9 @@ const std::set<std::string> kCoefficientSections = {"LONGITUDINAL_COEFFICIENTS",
                                                     "ALIGNING_COEFFICIENTS", "OVERTURNING_COEFFICIENTS",
                                                     "ROLLING_COEFFICIENTS", "SCALING_COEFFICIENTS"};
 
-}  // namespace
-
-TirData readTirFile(const std::string& path) {
-  checkInputFile(path, "tire data file");
-  std::ifstream f(path);
-  if (!f) throw InputError(path, 0, 0, "cannot open the tire data file");
-  TirData out;
-  MagicFormulaCoefficients& c = out.mf;
-  c = MagicFormulaCoefficients{};
-  // Start from zero for every coefficient the file may set: a TIR file lists what it uses.
+// The coefficients a file may set, by key, each zeroed (a TIR file lists what it uses)
+// except the friction scalings LMUX and LMUY (1 unless given).
+std::map<std::string, double*> coefficientFields(MagicFormulaCoefficients& c) {
   std::map<std::string, double*> fields = {
       {"FNOMIN", &c.FNOMIN}, {"UNLOADED_RADIUS", &c.UNLOADED_RADIUS},
       {"PCX1", &c.PCX1}, {"PDX1", &c.PDX1}, {"PDX2", &c.PDX2}, {"PEX1", &c.PEX1}, {"PEX2", &c.PEX2}, {"PEX3", &c.PEX3},
@@ -53,6 +46,49 @@ TirData readTirFile(const std::string& path) {
       {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2}, {"SSZ1", &c.SSZ1}, {"SSZ2", &c.SSZ2}, {"LMUX", &c.LMUX}, {"LMUY", &c.LMUY}};
   for (auto& [k, p] : fields)
     if (k != "LMUX" && k != "LMUY") *p = 0.0;
+  return fields;
+}
+
+struct LineRef {
+  const std::string& path;
+  int line, column;
+};
+
+// A numeric entry: the few the tire model reads directly, a Magic Formula coefficient, or
+// (in a coefficient section) one odyn does not model, which must then be neutral.
+void storeValue(const LineRef& at, const std::string& section, const std::string& key, const std::string& text,
+                double value, std::map<std::string, double*>& fields, TirData& out) {
+  if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; return; }
+  if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; return; }
+  if (key == "QSY1") { out.rollingResistance = value; return; }
+  if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
+  const auto it = fields.find(key);
+  if (it != fields.end()) {
+    *it->second = value;
+    return;
+  }
+  if (!kCoefficientSections.count(section) || kCamberOnly.count(key)) return;
+  if (key.rfind("PTX", 0) == 0 || key.rfind("PTY", 0) == 0) return;  // relaxation lengths: steady-state slip here
+  if (section == "SCALING_COEFFICIENTS") {
+    if (value != 1.0)
+      throw InputError(at.path, at.line, at.column, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
+    return;
+  }
+  if (value != 0.0)
+    throw InputError(at.path, at.line, at.column, "coefficient " + key + " = " + text +
+                                          " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
+}
+
+}  // namespace
+
+TirData readTirFile(const std::string& path) {
+  checkInputFile(path, "tire data file");
+  std::ifstream f(path);
+  if (!f) throw InputError(path, 0, 0, "cannot open the tire data file");
+  TirData out;
+  MagicFormulaCoefficients& c = out.mf;
+  c = MagicFormulaCoefficients{};
+  std::map<std::string, double*> fields = coefficientFields(c);
   std::string line, section;
   int lineNo = 0;
   std::set<std::string> seen;
@@ -96,25 +132,7 @@ TirData readTirFile(const std::string& path) {
         throw InputError(path, lineNo, valueCol, key + ": expected a number, got '" + text + "'");
     }
     if (!seen.insert(key).second) throw InputError(path, lineNo, col0, key + " is given twice");
-    if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; continue; }
-    if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; continue; }
-    if (key == "QSY1") { out.rollingResistance = value; continue; }
-    if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
-    const auto it = fields.find(key);
-    if (it != fields.end()) {
-      *it->second = value;
-      continue;
-    }
-    if (!kCoefficientSections.count(section) || kCamberOnly.count(key)) continue;
-    if (key.rfind("PTX", 0) == 0 || key.rfind("PTY", 0) == 0) continue;  // relaxation lengths: steady-state slip here
-    if (section == "SCALING_COEFFICIENTS") {
-      if (value != 1.0)
-        throw InputError(path, lineNo, col0, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
-      continue;
-    }
-    if (value != 0.0)
-      throw InputError(path, lineNo, col0, "coefficient " + key + " = " + text +
-                                            " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
+    storeValue({path, lineNo, col0}, section, key, text, value, fields, out);
   }
   if (!(c.FNOMIN > 0)) throw InputError(path, 0, 0, "FNOMIN must be given and positive");
   if (!(c.UNLOADED_RADIUS > 0)) throw InputError(path, 0, 0, "UNLOADED_RADIUS must be given and positive");

@@ -72,6 +72,20 @@ class AdamsStepper {
   // Divided differences of columns F(:, 0..m-1) on nodes s, into D (same shape).
   static void dividedDifferences(const double* s, int m, const Mat& F, Mat& D);
   double errorNorm(const Vec& e, const Vec& y0, const Vec& y1) const;
+  // The error estimates of a corrected step at orders kk, kk-1, kk-2 and kk+1.
+  struct Estimates {
+    double err = INFINITY, km1 = INFINITY, km2 = INFINITY, kp1 = INFINITY;
+  };
+  // P: Adams-Bashforth of order kk over step h into yp_.
+  void predict(int kk, double h, double* s, double* W);
+  // C: Adams-Moulton on fp_ (at t + h) and the kk-1 most recent points into yc_.
+  Estimates correct(int kk, double h, double* s, double* W);
+  // Accepts the corrected point at tn1 with rate fc: the history shifts.
+  void acceptPoint(double tn1, const Vec& fc, int kk);
+  // Order and step for the next step after an accepted one (the start phase doubles both).
+  void chooseNext(int kk, double h, bool clipped, const Estimates& est);
+  // After a rejected step (ok = the evaluations worked): a smaller step and order.
+  void reject(bool ok, int kk, double h, int failures, const Estimates& est);
 
   Options opt_;
   std::vector<char> mask_;

@@ -42,7 +42,7 @@ set(ODYN_SOURCES_math math/Rotation.cpp math/TimeFunction.cpp math/Tables.cpp)
 set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
 set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp
     multibody/constraints/Joints.cpp multibody/constraints/Drivers.cpp multibody/forces/Forces.cpp)
-set(ODYN_SOURCES_powertrain powertrain/PowertrainElement.cpp powertrain/LossyTie.cpp powertrain/Driveline.cpp
+set(ODYN_SOURCES_powertrain powertrain/PowertrainElement.cpp powertrain/FrictionCoupling.cpp powertrain/LossyTie.cpp powertrain/Driveline.cpp
     powertrain/LumpedVehicle.cpp powertrain/TorqueConverter.cpp powertrain/DriverAndEngine.cpp
     powertrain/ClutchAndCvt.cpp powertrain/WorkMeter.cpp powertrain/WheelDrive.cpp)
 set(ODYN_SOURCES_vehicle vehicle/MagicFormula.cpp vehicle/Tire.cpp vehicle/VehicleSensor.cpp vehicle/AeroDrag.cpp

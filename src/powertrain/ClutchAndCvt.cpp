@@ -16,7 +16,6 @@ namespace odyn {
 
 namespace {
 constexpr double kRadPerSecPerRpm = 2 * std::numbers::pi / 60;
-enum ClutchMode { kSlipForward = 0, kLocked = 1, kSlipBackward = 2 };
 }  // namespace
 
 // ---- Clutch actuator ---------------------------------------------------------------------
@@ -46,7 +45,7 @@ void ClutchActuator::computeRates(const PowertrainContext& ctx, RateAccumulator&
 
 WetClutch::WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
                      std::string inputPort, std::string outputPort)
-    : PowertrainElement(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
+    : FrictionCoupling(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
       inPort_(std::move(inputPort)), outPort_(std::move(outputPort)) {}
 
 void WetClutch::resolveReferences(const ElementDirectory& model) {
@@ -75,8 +74,8 @@ double WetClutch::capacity(const PowertrainContext& ctx) const {
 }
 double WetClutch::torque(const PowertrainContext& ctx) const {
   const int m = ctx.mode(modeOffset());
-  if (m == kLocked) return ctx.multiplier(rowIndex(0));
-  return m == kSlipForward ? capacity(ctx) : -capacity(ctx);
+  if (m == FrictionCoupling::kLocked) return ctx.multiplier(rowIndex(0));
+  return m == FrictionCoupling::kSlipForward ? capacity(ctx) : -capacity(ctx);
 }
 
 void WetClutch::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
@@ -86,44 +85,8 @@ void WetClutch::computeRates(const PowertrainContext& ctx, RateAccumulator& f) c
   f.add(out_, T);
 }
 
-void WetClutch::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
-  w.coefficient(0, in_, 1.0, 1.0);
-  w.coefficient(0, out_, -1.0, -1.0);
-  w.gamma(0, 0.0);
-  w.value(0, slip(ctx));
-}
-
-double WetClutch::switchingFunction(const PowertrainContext& ctx, int k) const {
-  const int m = ctx.mode(modeOffset());
-  if (k == 0) {  // lock-up: the slip speed reaching zero
-    if (m == kLocked) return 1.0;
-    return m == kSlipForward ? slip(ctx) : -slip(ctx);
-  }
-  // break-away: the torque the lock needs exceeding the capacity
-  if (m != kLocked) return 1.0;
-  return capacity(ctx) - std::abs(ctx.multiplier(rowIndex(0)));
-}
-
-std::string WetClutch::handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const {
-  int& m = modes[static_cast<std::size_t>(modeOffset())];
-  if (k == 0) {
-    m = kLocked;
-    if (actuator_) modes[static_cast<std::size_t>(actuator_->modeOffset())] = 1;  // latch full pressure
-    return "lock-up";
-  }
-  m = ctx.multiplier(rowIndex(0)) >= 0 ? kSlipForward : kSlipBackward;
-  return "break-away";
-}
-
-void WetClutch::validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const {
-  validateLock(ctx, modes);
-}
-
-void WetClutch::validateLock(const PowertrainContext& ctx, std::vector<int>& modes) const {
-  int& m = modes[static_cast<std::size_t>(modeOffset())];
-  if (m != kLocked) return;
-  const double lam = ctx.multiplier(rowIndex(0));
-  if (std::abs(lam) > capacity(ctx)) m = lam >= 0 ? kSlipForward : kSlipBackward;
+void WetClutch::onLock(std::vector<int>& modes) const {
+  if (actuator_) modes[static_cast<std::size_t>(actuator_->modeOffset())] = 1;
 }
 
 std::string WetClutch::channelName(int k) const {

@@ -23,7 +23,7 @@ TorqueConverterParameters defaultTorqueConverter() {
 
 TorqueConverter::TorqueConverter(std::string name, TorqueConverterParameters p, std::string input, std::string output,
                                  std::string inputPort, std::string outputPort)
-    : PowertrainElement(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
+    : FrictionCoupling(std::move(name)), p_(std::move(p)), inName_(std::move(input)), outName_(std::move(output)),
       inPort_(std::move(inputPort)), outPort_(std::move(outputPort)) {}
 
 void TorqueConverter::resolveReferences(const ElementDirectory& model) {
@@ -101,40 +101,6 @@ double TorqueConverter::quadratureRate(const PowertrainContext& ctx, int) const 
   const Torques h = hydrodynamic(wp, wt);
   const double fluid = -(h.input * wp + h.output * wt);
   return locked(ctx) ? fluid : fluid + lockupTorque(ctx) * (wp - wt);
-}
-
-void TorqueConverter::writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const {
-  w.coefficient(0, in_, 1.0, 1.0);
-  w.coefficient(0, out_, -1.0, -1.0);
-  w.gamma(0, 0.0);
-  w.value(0, slip(ctx));
-}
-
-double TorqueConverter::switchingFunction(const PowertrainContext& ctx, int k) const {
-  const int m = ctx.mode(modeOffset());
-  if (k == 0) {  // lock-up: the slip reaching zero while the clutch has capacity
-    if (m == kLocked || !(lockupCapacity(ctx) > 0)) return 1.0;
-    return m == kSlipForward ? slip(ctx) : -slip(ctx);
-  }
-  if (m != kLocked) return 1.0;  // break-away: the lock needs more than the capacity
-  return lockupCapacity(ctx) - std::abs(ctx.multiplier(rowIndex(0)));
-}
-
-std::string TorqueConverter::handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const {
-  int& m = modes[static_cast<std::size_t>(modeOffset())];
-  if (k == 0) {
-    m = kLocked;
-    return "lock-up";
-  }
-  m = ctx.multiplier(rowIndex(0)) >= 0 ? kSlipForward : kSlipBackward;
-  return "break-away";
-}
-
-void TorqueConverter::validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const {
-  int& m = modes[static_cast<std::size_t>(modeOffset())];
-  if (m != kLocked) return;
-  const double lam = ctx.multiplier(rowIndex(0));
-  if (std::abs(lam) > lockupCapacity(ctx)) m = lam >= 0 ? kSlipForward : kSlipBackward;
 }
 
 std::string TorqueConverter::channelName(int k) const {

@@ -2,7 +2,7 @@
 // The clutch actuator (powertrain.md B4) and the wet multi-plate start clutch (B5), whose
 // lock is a state-rate constraint row switched on and off by events.
 #include "odyn/powertrain/Driveline.h"
-#include "odyn/powertrain/LockableCoupling.h"
+#include "odyn/powertrain/FrictionCoupling.h"
 
 namespace odyn {
 
@@ -50,53 +50,35 @@ struct WetClutchParameters {
   double fixedPressure = 0.0;
 };
 
-/// Modes: 0 slipping with w_in > w_out, 1 locked, 2 slipping with w_in < w_out. Slipping
-/// transmits T_cap sign(slip); locked adds the row w_in - w_out = 0, its multiplier the
-/// transmitted torque. Events: the slip speed crossing zero locks it (if the torque needed
-/// stays within capacity; otherwise the slip reverses); |lambda| exceeding capacity breaks
-/// it away.
-class WetClutch final : public PowertrainElement, public LockableCoupling {
+/// Slipping, it transmits T_cap sign(slip); its lock, modes and events are those of every
+/// FrictionCoupling (FrictionCoupling.h).
+class WetClutch final : public FrictionCoupling {
  public:
   WetClutch(std::string name, WetClutchParameters p, std::string input, std::string output,
             std::string inputPort = "", std::string outputPort = "");
   std::string_view kind() const override { return "wet_clutch"; }
   void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
-  int numModes() const override { return 1; }
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "heat"; }
-  std::string stateUnit(int) const override { return "J"; }
-  bool isQuadrature(int) const override { return true; }
   double quadratureRate(const PowertrainContext& ctx, int) const override { return locked(ctx) ? 0.0 : torque(ctx) * slip(ctx); }
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
-  int numRows() const override { return 1; }
-  bool rowActive(const PowertrainContext& ctx, int) const override { return locked(ctx); }
-  void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
-  int numSwitchingFunctions() const override { return 2; }
-  double switchingFunction(const PowertrainContext& ctx, int k) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const override;
   int numChannels() const override { return 5; }
   std::string channelName(int k) const override;
   std::string channelUnit(int k) const override;
   double channelValue(const PowertrainContext& ctx, int k) const override;
 
-  bool locked(const PowertrainContext& ctx) const override { return ctx.mode(modeOffset()) == 1; }
   double capacity(const PowertrainContext& ctx) const;
-  double slip(const PowertrainContext& ctx) const { return ctx.state(in_) - ctx.state(out_); }
+  double lockCapacity(const PowertrainContext& ctx) const override { return capacity(ctx); }
   /// Torque transmitted from input to output (the multiplier when locked).
   double torque(const PowertrainContext& ctx) const;
   /// Mean friction radius (uniform pressure) and piston area.
   double meanRadius() const;
   double area() const;
-  /// After a lock, the multiplier must stay within capacity; if not, slip in its direction.
-  void validateLock(const PowertrainContext& lockedCtx, std::vector<int>& modes) const;
-  void validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const override;
 
  private:
   WetClutchParameters p_;
   std::string inName_, outName_, inPort_, outPort_;
-  int in_ = -1, out_ = -1;
   const ClutchActuator* actuator_ = nullptr;
+  void onLock(std::vector<int>& modes) const override;  // latches the actuator's full pressure
 };
 
 }  // namespace odyn

@@ -15,7 +15,7 @@
 
 #include "odyn/math/Tables.h"
 #include "odyn/math/TimeFunction.h"
-#include "odyn/powertrain/LockableCoupling.h"
+#include "odyn/powertrain/FrictionCoupling.h"
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {
@@ -30,33 +30,21 @@ struct TorqueConverterParameters {
 /// SR 0.87): replace them with the data of the converter modelled.
 TorqueConverterParameters defaultTorqueConverter();
 
-class TorqueConverter final : public PowertrainElement, public LockableCoupling {
+class TorqueConverter final : public FrictionCoupling {
  public:
   TorqueConverter(std::string name, TorqueConverterParameters p, std::string input, std::string output,
                   std::string inputPort = "", std::string outputPort = "");
   std::string_view kind() const override { return "torque_converter"; }
   void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
-  int numModes() const override { return 1; }
-  int numStates() const override { return 1; }
-  std::string stateName(int) const override { return "heat"; }
-  std::string stateUnit(int) const override { return "J"; }
-  bool isQuadrature(int) const override { return true; }
   double quadratureRate(const PowertrainContext& ctx, int) const override;
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
-  int numRows() const override { return 1; }
-  bool rowActive(const PowertrainContext& ctx, int) const override { return locked(ctx); }
-  void writeRows(const PowertrainContext& ctx, PowertrainRowWriter& w) const override;
   int numSwitchingFunctions() const override { return p_.lockup ? 2 : 0; }
-  double switchingFunction(const PowertrainContext& ctx, int k) const override;
-  std::string handleEvent(const PowertrainContext& ctx, int k, std::vector<int>& modes) const override;
-  void validateModes(const PowertrainContext& ctx, std::vector<int>& modes) const override;
   int numChannels() const override { return 5; }
   std::string channelName(int k) const override;
   std::string channelUnit(int k) const override;
   double channelValue(const PowertrainContext& ctx, int k) const override;
 
-  bool locked(const PowertrainContext& ctx) const override { return ctx.mode(modeOffset()) == kLocked; }
   /// The hydrodynamic torques on the input and on the output shaft (N m) at (w_p, w_t).
   struct Torques {
     double input = 0.0, output = 0.0;
@@ -65,18 +53,17 @@ class TorqueConverter final : public PowertrainElement, public LockableCoupling 
   /// The lock-up clutch's torque from input to output (the multiplier when locked).
   double lockupTorque(const PowertrainContext& ctx) const;
   double lockupCapacity(const PowertrainContext& ctx) const;
+  double lockCapacity(const PowertrainContext& ctx) const override { return lockupCapacity(ctx); }
   double speedRatio(const PowertrainContext& ctx) const;
 
-  static constexpr int kSlipForward = 0, kLocked = 1, kSlipBackward = 2;
 
  private:
   // Torque magnitude through the fluid with the driving member at w (rad/s) and SR in [0, 1].
   double fluidTorque(double w, double sr) const;
-  double slip(const PowertrainContext& ctx) const { return ctx.state(in_) - ctx.state(out_); }
 
   TorqueConverterParameters p_;
   std::string inName_, outName_, inPort_, outPort_;
-  int in_ = -1, out_ = -1;
+  bool canLock(const PowertrainContext& ctx) const override { return lockupCapacity(ctx) > 0; }
 };
 
 }  // namespace odyn

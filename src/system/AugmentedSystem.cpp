@@ -1,5 +1,7 @@
 #include "odyn/system/AugmentedSystem.h"
 
+#include "odyn/system/ActiveRows.h"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <sstream>
@@ -35,24 +37,11 @@ class DenseAugmentedSolver final : public AugmentedSolver {
       K_.block<3, 3>(o, o).diagonal().setConstant(b->mass());
       K_.block<3, 3>(o + 3, o + 3) = b->inertia();
     }
-    const auto& cs = model.constraints();
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-      const Constraint& con = *cs[c];
-      const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
-      for (int k = 0; k < con.numEquations(); ++k) {
-        const int ra = ws.reducedRow[static_cast<std::size_t>(model.rowOffset(c) + k)];
-        if (ra < 0) continue;
-        const int row = nv_ + ra;
-        if (oi >= 0) {
-          K_.block<1, 6>(row, oi) = ws.eqs[c].jacI.row(k);
-          K_.block<6, 1>(oi, row) = ws.eqs[c].jacI.row(k).transpose();
-        }
-        if (oj >= 0) {
-          K_.block<1, 6>(row, oj) = ws.eqs[c].jacJ.row(k);
-          K_.block<6, 1>(oj, row) = ws.eqs[c].jacJ.row(k).transpose();
-        }
-      }
-    }
+    forEachActiveBlock(model, ws, [&](int ra, const Body& b, const Row6& J) {
+      const int row = nv_ + ra, o = b.velocityOffset();
+      K_.block<1, 6>(row, o) = J;
+      K_.block<6, 1>(o, row) = J.transpose();
+    });
     lu_.compute(K_);
     const double rc = lu_.rcond();
     rcond_ = rc;

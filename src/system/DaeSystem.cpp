@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "odyn/system/ActiveRows.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -352,25 +353,15 @@ void DaeSystem::jacobian(double t, double cj, const double* y, const double* yp,
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) entry(nq_ + o + 3 + j, nq_ + o + 3 + i) += cj * b->inertia()(i, j);
   }
-  const auto& cs = m.constraints();
   const int oc = nq_ + nv_, om = nq_ + nv_ + nc_;
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    const Constraint& con = *cs[c];
-    const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
-    for (int k = 0; k < con.numEquations(); ++k) {
-      const int ra = ws.reducedRow[static_cast<std::size_t>(m.rowOffset(c) + k)];
-      if (ra < 0) continue;
-      for (int s = 0; s < 2; ++s) {
-        if (bodies[s]->isGround()) continue;
-        const Row6 J = s == 0 ? Row6(ws.eqs[c].jacI.row(k)) : Row6(ws.eqs[c].jacJ.row(k));
-        const int o = bodies[s]->velocityOffset();
-        for (int j = 0; j < 6; ++j) entry(oc + ra, nq_ + o + j) += J[j];  // dFv/dlambda
-        const int oq = bodies[s]->coordinateOffset();
-        const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(Vec(Eigen::Map<const Vec>(y, nq_)), oq, J);
-        for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
-      }
-    }
-  }
+  const Eigen::Map<const Vec> q(y, nq_);
+  forEachActiveBlock(m, ws, [&](int ra, const Body& b, const Row6& J) {
+    const int o = b.velocityOffset();
+    for (int j = 0; j < 6; ++j) entry(oc + ra, nq_ + o + j) += J[j];  // dFv/dlambda
+    const int oq = b.coordinateOffset();
+    const Eigen::Matrix<double, 1, 7> Grp = sys_.positionJacobianRow(q, oq, J);
+    for (int j = 0; j < 7; ++j) entry(om + ra, oq + j) -= Grp[j];  // dFq/dmu
+  });
 }
 
 }  // namespace odyn

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/system/ActiveRows.h"
 #include "odyn/system/EventFunction.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/SingularAccelerations.h"
@@ -300,25 +301,13 @@ void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) 
   }
   if (!G) return;
   G->setZero(nPositionRows(), nq());
-  const auto& cs = model_.constraints();
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    const Constraint& con = *cs[c];
-    const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
-    for (int k = 0; k < con.numEquations(); ++k) {
-      const int ra = ws_.reducedRow[static_cast<std::size_t>(model_.rowOffset(c) + k)];
-      if (ra < 0) continue;
-      for (int s = 0; s < 2; ++s) {
-        const Body& b = *bodies[s];
-        if (b.isGround()) continue;
-        const Row6 J = s == 0 ? Row6(ws_.eqs[c].jacI.row(k)) : Row6(ws_.eqs[c].jacJ.row(k));
-        const int o = b.coordinateOffset();
-        const Quat p = q.segment<4>(o + 3).normalized();
-        // delta pi' = 2 G(p) delta p for unit p (Phi is invariant to the scale of p).
-        G->block<1, 3>(ra, o) += J.head<3>();
-        G->block<1, 4>(ra, o + 3) += 2.0 * J.tail<3>() * Gmat(p);
-      }
-    }
-  }
+  forEachActiveBlock(model_, ws_, [&](int ra, const Body& b, const Row6& J) {
+    const int o = b.coordinateOffset();
+    const Quat p = q.segment<4>(o + 3).normalized();
+    // delta pi' = 2 G(p) delta p for unit p (Phi is invariant to the scale of p).
+    G->block<1, 3>(ra, o) += J.head<3>();
+    G->block<1, 4>(ra, o + 3) += 2.0 * J.tail<3>() * Gmat(p);
+  });
   for (const auto& b : model_.bodies()) {
     if (b->isGround()) continue;
     const int o = b->coordinateOffset();
@@ -326,7 +315,7 @@ void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) 
   }
 }
 
-Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Vec& q, int o, const Row6& J) const {
+Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Eigen::Ref<const Vec>& q, int o, const Row6& J) const {
   Eigen::Matrix<double, 1, 7> row;
   row.head<3>() = J.head<3>();
   row.tail<4>() = 2.0 * J.tail<3>() * Gmat(q.segment<4>(o + 3).normalized());
@@ -334,21 +323,10 @@ Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Vec& q, int
 }
 
 void DynamicSystem::addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const {
-  const auto& cs = model_.constraints();
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    const Constraint& con = *cs[c];
-    const Body* bodies[2] = {&con.bodyI(), &con.bodyJ()};
-    for (int k = 0; k < con.numEquations(); ++k) {
-      const int ra = ws_.reducedRow[static_cast<std::size_t>(model_.rowOffset(c) + k)];
-      if (ra < 0) continue;
-      for (int s = 0; s < 2; ++s) {
-        if (bodies[s]->isGround()) continue;
-        const Row6 J = s == 0 ? Row6(ws_.eqs[c].jacI.row(k)) : Row6(ws_.eqs[c].jacJ.row(k));
-        const int o = bodies[s]->coordinateOffset();
-        out.segment<7>(o) += positionJacobianRow(q, o, J).transpose() * mu[ra];
-      }
-    }
-  }
+  forEachActiveBlock(model_, ws_, [&](int ra, const Body& b, const Row6& J) {
+    const int o = b.coordinateOffset();
+    out.segment<7>(o) += positionJacobianRow(q, o, J).transpose() * mu[ra];
+  });
 }
 
 void DynamicSystem::velocityRhs(double t, const Vec& q, Vec& rhs) {

@@ -1,5 +1,7 @@
 #include "odyn/system/Evaluation.h"
 
+#include "odyn/system/ActiveRows.h"
+
 #include "odyn/core/Error.h"
 
 #include <vector>
@@ -97,33 +99,16 @@ Mat denseConstraintJacobian(const Model& model, const Workspace& ws, bool active
 }
 
 void jacobianTimes(const Model& model, const Workspace& ws, const Vec& v, Vec& out) {
-  const auto& cs = model.constraints();
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    const Constraint& con = *cs[c];
-    const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
-    for (int k = 0; k < con.numEquations(); ++k) {
-      const int ra = ws.reducedRow[static_cast<std::size_t>(model.rowOffset(c) + k)];
-      if (ra < 0) continue;
-      double s = 0;
-      if (oi >= 0) s += ws.eqs[c].jacI.row(k).dot(v.segment<6>(oi));
-      if (oj >= 0) s += ws.eqs[c].jacJ.row(k).dot(v.segment<6>(oj));
-      out[ra] = s;
-    }
-  }
+  out.head(ws.numActive).setZero();
+  forEachActiveBlock(model, ws, [&](int ra, const Body& b, const Row6& J) {
+    out[ra] += J.dot(v.segment<6>(b.velocityOffset()));
+  });
 }
 
 void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Vec& lambda, Vec& out) {
-  const auto& cs = model.constraints();
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    const Constraint& con = *cs[c];
-    const int oi = con.bodyI().velocityOffset(), oj = con.bodyJ().velocityOffset();
-    for (int k = 0; k < con.numEquations(); ++k) {
-      const int ra = ws.reducedRow[static_cast<std::size_t>(model.rowOffset(c) + k)];
-      if (ra < 0) continue;
-      if (oi >= 0) out.segment<6>(oi) += ws.eqs[c].jacI.row(k).transpose() * lambda[ra];
-      if (oj >= 0) out.segment<6>(oj) += ws.eqs[c].jacJ.row(k).transpose() * lambda[ra];
-    }
-  }
+  forEachActiveBlock(model, ws, [&](int ra, const Body& b, const Row6& J) {
+    out.segment<6>(b.velocityOffset()) += J.transpose() * lambda[ra];
+  });
 }
 
 Mat denseMassMatrix(const Model& model) {

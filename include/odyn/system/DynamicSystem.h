@@ -92,7 +92,7 @@ class DynamicSystem {
   /// constraint Jacobian blocks evaluated last.
   void addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const;
   /// The r-p Jacobian row of one body (7 entries) from its velocity-form row J (6 entries).
-  Eigen::Matrix<double, 1, 7> positionJacobianRow(const Vec& q, int coordinateOffset, const Row6& J) const;
+  Eigen::Matrix<double, 1, 7> positionJacobianRow(const Eigen::Ref<const Vec>& q, int coordinateOffset, const Row6& J) const;
   /// Right side of G qdot = rhs: [nu (active); 0 per body].
   void velocityRhs(double t, const Vec& q, Vec& rhs);
 

@@ -10,42 +10,29 @@ namespace odyn {
 
 using namespace detail;
 
-RotationDriver::RotationDriver(std::string name, MarkerRef markerI, MarkerRef markerJ,
-                               TimeFunctionPtr angle)
-    : Constraint(std::move(name), std::move(markerI), std::move(markerJ)), angle_(std::move(angle)) {}
-
-void RotationDriver::initialize() {
-  if (!angle_) fail("no angle function given");
+void FunctionDriver::initialize() {
+  if (!function_) fail(std::string("no ") + what_ + " function given");
 }
 
 void RotationDriver::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
                               ConstraintEquations& out) const {
   const ScalarKin th = relativeAngle(ki, markerI(), kj, markerJ());
   // The branch of theta nearest theta_d(t): stateless multi-turn driving.
-  out.phi[0] = wrapToPi(th.val - angle_->value(t));
-  out.nu[0] = angle_->derivative(t);
-  out.gamma[0] = angle_->secondDerivative(t) - th.ddot0;
+  out.phi[0] = wrapToPi(th.val - function_->value(t));
+  out.nu[0] = function_->derivative(t);
+  out.gamma[0] = function_->secondDerivative(t) - th.ddot0;
   out.jacI.row(0) = th.dI;
   out.jacJ.row(0) = th.dJ;
 }
 std::string RotationDriver::equationName(int) const { return "rotation angle"; }
 
-TranslationDriver::TranslationDriver(std::string name, MarkerRef markerI, MarkerRef markerJ,
-                                     TimeFunctionPtr displacement)
-    : Constraint(std::move(name), std::move(markerI), std::move(markerJ)),
-      displacement_(std::move(displacement)) {}
-
-void TranslationDriver::initialize() {
-  if (!displacement_) fail("no displacement function given");
-}
-
 void TranslationDriver::evaluate(const BodyKinematics& ki, const BodyKinematics& kj, double t,
                                  ConstraintEquations& out) const {
   const ScalarKin s = dot(bodyVector(ki, markerI().axisH(), true),
                           separation(ki, markerI().point, kj, markerJ().point));
-  out.phi[0] = s.val - displacement_->value(t);
-  out.nu[0] = displacement_->derivative(t);
-  out.gamma[0] = displacement_->secondDerivative(t) - s.ddot0;
+  out.phi[0] = s.val - function_->value(t);
+  out.nu[0] = function_->derivative(t);
+  out.gamma[0] = function_->secondDerivative(t) - s.ddot0;
   out.jacI.row(0) = s.dI;
   out.jacJ.row(0) = s.dJ;
 }

@@ -168,14 +168,13 @@ double Bushing::potentialEnergy(const KinematicsView& kin, double) const {
 
 // ---- Point loads ---------------------------------------------------------------------------
 
-PointForce::PointForce(std::string name, MarkerRef marker, Vec3 direction,
-                       TimeFunctionPtr magnitude, LoadFrame frame)
-    : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
-      magnitude_(std::move(magnitude)), frame_(frame) {}
+MarkerLoad::MarkerLoad(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude, LoadFrame frame)
+    : Force(std::move(name)), ref_(std::move(marker)), direction_(direction), magnitude_(std::move(magnitude)),
+      frame_(frame) {}
 
-void PointForce::resolveReferences(const ElementDirectory& model) { marker_ = &model.resolveMarker(ref_, *this); }
+void MarkerLoad::resolveReferences(const ElementDirectory& model) { marker_ = &model.resolveMarker(ref_, *this); }
 
-void PointForce::initialize() {
+void MarkerLoad::initialize() {
   if (!direction_.allFinite()) fail("direction is not finite");
   if (!(direction_.norm() > 0)) fail("direction must not be zero");
   if (!magnitude_) fail("no magnitude function given");
@@ -185,19 +184,6 @@ void PointForce::addForces(const KinematicsView& kin, double t, ForceAccumulator
   const BodyKinematics& k = kin.of(*marker_->body);
   const Vec3 dir = frame_ == LoadFrame::Global ? direction_ : Vec3(k.A * marker_->frame * direction_);
   acc.addForceAtPoint(k, marker_->point, magnitude_->value(t) * dir);
-}
-
-PointTorque::PointTorque(std::string name, MarkerRef marker, Vec3 direction,
-                         TimeFunctionPtr magnitude, LoadFrame frame)
-    : Force(std::move(name)), ref_(std::move(marker)), direction_(direction),
-      magnitude_(std::move(magnitude)), frame_(frame) {}
-
-void PointTorque::resolveReferences(const ElementDirectory& model) { marker_ = &model.resolveMarker(ref_, *this); }
-
-void PointTorque::initialize() {
-  if (!direction_.allFinite()) fail("direction is not finite");
-  if (!(direction_.norm() > 0)) fail("direction must not be zero");
-  if (!magnitude_) fail("no magnitude function given");
 }
 
 void PointTorque::addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const {

@@ -7,19 +7,16 @@ namespace odyn {
 /// Frame in which a load's direction is fixed.
 enum class LoadFrame { Global, Marker };
 
-/// A force f(t) * direction at a marker's origin; direction fixed in the global frame or in
-/// the marker's frame (a follower force).
-class PointForce final : public Force {
+/// A load f(t) * direction at one marker, the direction fixed in the global frame or in
+/// the marker's frame (a follower load): what a point force and a point torque share.
+class MarkerLoad : public Force {
  public:
-  PointForce(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
-             LoadFrame frame = LoadFrame::Global);
-  std::string_view kind() const override { return "point_force"; }
+  MarkerLoad(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude, LoadFrame frame);
   void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
-  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   bool couplesAllBodies() const override { return false; }  // acts on one body
 
- private:
+ protected:
   MarkerRef ref_;
   const Marker* marker_ = nullptr;
   Vec3 direction_;
@@ -27,23 +24,24 @@ class PointForce final : public Force {
   LoadFrame frame_;
 };
 
-/// A torque f(t) * direction on a marker's body, direction global or in the marker's frame.
-class PointTorque final : public Force {
+/// A force f(t) * direction at a marker's origin.
+class PointForce final : public MarkerLoad {
+ public:
+  PointForce(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
+             LoadFrame frame = LoadFrame::Global)
+      : MarkerLoad(std::move(name), std::move(marker), direction, std::move(magnitude), frame) {}
+  std::string_view kind() const override { return "point_force"; }
+  void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
+};
+
+/// A torque f(t) * direction on a marker's body.
+class PointTorque final : public MarkerLoad {
  public:
   PointTorque(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
-              LoadFrame frame = LoadFrame::Global);
+              LoadFrame frame = LoadFrame::Global)
+      : MarkerLoad(std::move(name), std::move(marker), direction, std::move(magnitude), frame) {}
   std::string_view kind() const override { return "point_torque"; }
-  void resolveReferences(const ElementDirectory& model) override;
-  void initialize() override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
-  bool couplesAllBodies() const override { return false; }  // acts on one body
-
- private:
-  MarkerRef ref_;
-  const Marker* marker_ = nullptr;
-  Vec3 direction_;
-  TimeFunctionPtr magnitude_;
-  LoadFrame frame_;
 };
 
 /// A torque T(t) about marker I's h axis (a revolute's axis): +T on body j, -T on body i.

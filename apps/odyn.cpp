@@ -33,7 +33,7 @@ namespace {
 
 using namespace odyn;
 
-// Documented exit codes (docs/cli.md).
+// Documented exit codes (docs/reliability.md, "Exit codes of odyn").
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitBadInput = 3;

@@ -87,5 +87,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 add_library(odyn_modelfile io/ModelFile.cpp io/UrdfImport.cpp)
 add_library(odyn::modelfile ALIAS odyn_modelfile)
+# Linked through urdfdom's imported target (not its library paths), so the exported package
+# names no file of this machine; exported as odyn::modelfile, the in-tree alias's name.
 target_include_directories(odyn_modelfile PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp ${urdfdom_LIBRARIES} $<BUILD_INTERFACE:odyn_warnings>)
+target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp urdfdom::urdfdom_model $<BUILD_INTERFACE:odyn_warnings>)
+set_target_properties(odyn_modelfile PROPERTIES EXPORT_NAME modelfile)

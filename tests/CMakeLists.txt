@@ -38,6 +38,7 @@ add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test
+                 -DMODEL_FILE=${PROJECT_SOURCE_DIR}/models/four_bar.yaml
                  -DCXX_FLAGS=${_consumer_flags} -DLINK_FLAGS=${_consumer_flags}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
@@ -25,7 +26,13 @@ Driver::Driver(std::string name, DriverParameters p) : PowertrainElement(std::mo
 void Driver::resolveReferences(const ElementDirectory& model) {
   if (!followsSpeed()) return;
   if (p_.vehicle.find('.') != std::string::npos) {
-    marker_ = &model.resolveMarker(MarkerRef::parse(p_.vehicle), *this);
+    MarkerRef ref;
+    try {
+      ref = MarkerRef::parse(p_.vehicle);
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());  // a ModelError naming the driver, not a bare std:: exception
+    }
+    marker_ = &model.resolveMarker(ref, *this);
   } else {
     vehicle_ = &require<LumpedVehicle>(model, p_.vehicle, "vehicle");
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Degrees of freedom and redundant constraints, by a rank-revealing QR of Phi_q^T.
+// Degrees of freedom and redundant constraints, by Gram-Schmidt over the rows of Phi_q.
 #include <string>
 #include <vector>
 

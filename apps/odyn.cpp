@@ -14,8 +14,7 @@
 #include <unistd.h>
 
 #include "odyn/core/Error.h"
-#include "odyn/integrators/IdaIntegrator.h"
-#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/integrators/Scenario.h"
 #include "odyn/io/CsvWriter.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/io/ResultWriter.h"
@@ -25,8 +24,6 @@
 #include "odyn/elements/ElementRegistry.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
-#include "odyn/system/StaticEquilibrium.h"
-#include "odyn/system/RollingStart.h"
 #include "odyn/version.h"
 
 namespace {
@@ -248,26 +245,14 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
         double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
         std::unique_ptr<Model> model) {
   std::filesystem::create_directories(outDir);
-  std::unique_ptr<Integrator> integ;
-  if (integrator == "pece") integ = std::make_unique<PeceIntegrator>(opt);
-  else if (integrator == "ida") integ = std::make_unique<IdaIntegrator>(opt, LinearAlgebra::Sparse);
-  else if (integrator == "ida-dense") integ = std::make_unique<IdaIntegrator>(opt, LinearAlgebra::Dense);
-  else throw std::invalid_argument("unknown integrator '" + integrator + "' (pece, ida, ida-dense)");
+  const std::unique_ptr<Integrator> integ = makeIntegrator(integrator, opt);
   DynamicSystem sys(*model, LinearAlgebra::Sparse);
   State s = model->initialState();
-  if (settle) {
-    Workspace ws(*model);
-    StaticOptions so;
-    so.allowNeutralDirections = true;
-    const StaticResult st = solveStaticEquilibrium(*model, s, ws, so);
-    std::cout << "settled: static equilibrium in " << st.iterations << " iterations, relative force residual "
-              << st.residual << "\n";
-  }
-  if (initialSpeed != 0.0) {
-    Workspace ws(*model);
-    rollingStart(*model, s, ws, Vec3(initialSpeed, 0, 0));
-    std::cout << "rolling start at " << initialSpeed << " m/s\n";
-  }
+  const StartReport start = prepareStart(*model, s, StartOptions{settle, initialSpeed});
+  if (start.settled)
+    std::cout << "settled: static equilibrium in " << start.equilibrium.iterations << " iterations, relative force residual "
+              << start.equilibrium.residual << "\n";
+  if (start.rolling) std::cout << "rolling start at " << initialSpeed << " m/s\n";
   const std::string stem = safeFileStem(name);
   const std::string csvPath = outDir + "/" + stem + ".csv";
   ResultWriter writer(csvPath, *model);

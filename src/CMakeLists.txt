@@ -51,7 +51,7 @@ set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.
     system/AugmentedSystem.cpp system/KinematicAnalysis.cpp system/StaticEquilibrium.cpp system/DynamicSystem.cpp
     system/DaeSystem.cpp system/BuiltinElements.cpp system/SingularAccelerations.cpp system/PowertrainAssembly.cpp
     system/RollingStart.cpp)
-set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
+set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
     integrators/IdaIntegrator.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
 set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp)

@@ -913,7 +913,8 @@ class ModelBuilder {
       r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed",
                                     "max_step", "initial_step", "max_wall_time"});
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
-      if (ss.integrator != "pece" && ss.integrator != "ida" && ss.integrator != "ida-dense")
+      const auto& known = integratorNames();
+      if (std::find(known.begin(), known.end(), ss.integrator) == known.end())
         r.fail(s["integrator"], "simulation: integrator must be pece, ida or ida-dense, got '" + ss.integrator + "'");
       ss.tEnd = r.number(s, "t_end", "simulation", ss.tEnd);
       ss.outputInterval = r.number(s, "output_interval", "simulation", ss.outputInterval);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "odyn/integrators/Scenario.h"  // defaultTolerance()
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -31,7 +32,6 @@ struct SimulationSettings {
 /// which a long conservative run stays within 1e-2 (the A01 pendulum over 2000 s: PECE at
 /// 1e-9 is 1.1e-3 m off on a 1 m link, IDA at 1e-10 2.6e-3 m; at the former common default
 /// 1e-8 they were 3.6e-2 and 0.17 m off; docs/integrators.md).
-inline double defaultTolerance(const std::string& integrator) { return integrator == "pece" ? 1e-9 : 1e-10; }
 
 struct LoadedModel {
   std::string name;

@@ -1,0 +1,41 @@
+#include "odyn/integrators/Scenario.h"
+
+#include "odyn/core/Error.h"
+#include "odyn/integrators/IdaIntegrator.h"
+#include "odyn/integrators/PeceIntegrator.h"
+#include "odyn/system/RollingStart.h"
+
+namespace odyn {
+
+const std::vector<std::string>& integratorNames() {
+  static const std::vector<std::string> names{"pece", "ida", "ida-dense"};
+  return names;
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const IntegratorOptions& options) {
+  if (name == "pece") return std::make_unique<PeceIntegrator>(options);
+  if (name == "ida") return std::make_unique<IdaIntegrator>(options, LinearAlgebra::Sparse);
+  if (name == "ida-dense") return std::make_unique<IdaIntegrator>(options, LinearAlgebra::Dense);
+  throw Error("unknown integrator '" + name + "' (pece, ida, ida-dense)");
+}
+
+double defaultTolerance(const std::string& integrator) { return integrator == "pece" ? 1e-9 : 1e-10; }
+
+StartReport prepareStart(const Model& model, State& state, const StartOptions& options) {
+  StartReport report;
+  if (options.settle) {
+    Workspace ws(model);
+    StaticOptions so;
+    so.allowNeutralDirections = true;
+    report.equilibrium = solveStaticEquilibrium(model, state, ws, so);
+    report.settled = true;
+  }
+  if (options.initialSpeed != 0.0) {
+    Workspace ws(model);
+    rollingStart(model, state, ws, Vec3(options.initialSpeed, 0, 0));
+    report.rolling = true;
+  }
+  return report;
+}
+
+}  // namespace odyn

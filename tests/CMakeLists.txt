@@ -21,6 +21,7 @@ add_executable(odyn_unit_tests
   unit/test_override_sweep.cpp
   unit/test_element_registry.cpp
   unit/test_torque_converter.cpp
+  unit/test_condition_estimate.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -278,3 +279,13 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME source_functions_at_most_80_lines
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py 80)
 set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layering)
+
+# The evaluation path allocates nothing (issues 11, 12): a separate executable that counts
+# every allocation of the process; not under the sanitizers (their allocator is theirs).
+if(NOT ODYN_SANITIZE)
+  add_executable(odyn_alloc_tests alloc/test_no_allocation.cpp)
+  target_link_libraries(odyn_alloc_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(odyn_alloc_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(odyn_alloc_tests PROPERTIES ENABLE_EXPORTS ON)  # -rdynamic: named stacks in ODYN_ALLOC_TRACE
+  gtest_discover_tests(odyn_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()

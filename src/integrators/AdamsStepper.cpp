@@ -113,9 +113,13 @@ AdamsStepper::Estimates AdamsStepper::correct(int kk, double h, double* s, doubl
   for (int i = 0; i < kk; ++i) yc_ += h * W[i] * D_.col(i);
   e_ = h * W[kk] * D_.col(kk);
   est.err = errorNorm(e_, y_, yc_);
-  if (kk >= 2) est.km1 = errorNorm(h * W[kk - 1] * D_.col(kk - 1), y_, yc_);
-  if (kk >= 3) est.km2 = errorNorm(h * W[kk - 2] * D_.col(kk - 2), y_, yc_);
-  if (m >= kk + 2) est.kp1 = errorNorm(h * W[kk + 1] * D_.col(kk + 1), y_, yc_);
+  auto other = [&](int order) {
+    ek_ = h * W[order] * D_.col(order);
+    return errorNorm(ek_, y_, yc_);
+  };
+  if (kk >= 2) est.km1 = other(kk - 1);
+  if (kk >= 3) est.km2 = other(kk - 2);
+  if (m >= kk + 2) est.kp1 = other(kk + 1);
   return est;
 }
 
@@ -203,7 +207,8 @@ AdamsStepper::Status AdamsStepper::step(const Rhs& f, double tStop) {
     bool ok = f(tn1, yp_, fp_);  // E
     Estimates est;
     if (ok) est = correct(kk, h, s, W);
-    Vec fc(n);
+    Vec& fc = fc_;
+    fc.resize(n);
     if (ok && est.err <= 1.0) {
       ++evals_;
       ok = f(tn1, yc_, fc);  // the final E of PECE

@@ -9,6 +9,7 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/integrators/RunScaffold.h"
+#include "odyn/math/ConditionEstimate.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -78,19 +79,20 @@ class Partition {
       for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
       lu_.compute(GD_);
       ++stats_.factorizations;
-      rcond_ = lu_.rcond();
+      rcond_ = cond_.rcond(lu_, GD_);  // Higham's estimate, without Eigen's allocations
       if (!(rcond_ > 1e-13)) return false;
       if (res < PeceIntegrator::kPositionTolerance) break;
       if (it >= 10) return false;
       if (it >= 5 && !probe) needRepartition_ = true;
-      const Vec du = lu_.solve(-g_);
-      for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du[j];
+      g_ = -g_;
+      du_ = lu_.solve(g_);
+      for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du_[j];
     }
     sys_.velocityRhs(t, q, rhs_);
     for (int j = 0; j < n; ++j)
       if (independent_[static_cast<std::size_t>(j)]) rhs_ -= G_.col(j) * qd[j];
-    const Vec ud = lu_.solve(rhs_);
-    for (int j = 0; j < r; ++j) qd[dep_[static_cast<std::size_t>(j)]] = ud[j];
+    du_ = lu_.solve(rhs_);
+    for (int j = 0; j < r; ++j) qd[dep_[static_cast<std::size_t>(j)]] = du_[j];
     return true;
   }
 
@@ -108,11 +110,12 @@ class Partition {
     detMax_ = std::max(detMax_, det);
     if (det > 0.6 * detMax_ && ++stepsSinceCheck_ < 50) return;
     stepsSinceCheck_ = 0;
-    Eigen::FullPivLU<Mat> full(G_);
+    full_.compute(G_);
     const int r = static_cast<int>(dep_.size());
-    Mat fresh(r, r);
-    for (int j = 0; j < r; ++j) fresh.col(j) = G_.col(full.permutationQ().indices()[j]);
-    const double best = std::abs(Eigen::PartialPivLU<Mat>(fresh).determinant());
+    fresh_.resize(r, r);
+    for (int j = 0; j < r; ++j) fresh_.col(j) = G_.col(full_.permutationQ().indices()[j]);
+    freshLu_.compute(fresh_);
+    const double best = std::abs(freshLu_.determinant());
     // Once below 0.6 of its value at the choice, the block is checked every step until the
     // next re-partition (as before the gate); re-basing the threshold on each passing check
     // would let |det G_u| drift down step by step and delay the re-partition (the A01
@@ -134,9 +137,13 @@ class Partition {
   IntegratorStats& stats_;
   std::vector<int> dep_;
   std::vector<char> independent_;
-  Vec g_, rhs_;
+  Vec g_, rhs_, du_;
   Mat G_, GD_;
   Eigen::PartialPivLU<Mat> lu_;
+  ConditionEstimator cond_;
+  Eigen::FullPivLU<Mat> full_;  // scratch of checkConditioning
+  Mat fresh_;
+  Eigen::PartialPivLU<Mat> freshLu_;
   double detMax_ = -1;
   double rcond_ = 1;
   int stepsSinceCheck_ = 0;
@@ -178,7 +185,7 @@ class PeceRun {
   }
   std::string restart();
   std::string stepFailed(AdamsStepper::Status status, bool& goOn);
-  State acceptStep();
+  const State& acceptStep();
   std::string locateEvent(std::size_t e, const State& now, double gNow, double& tEvent);
   int firstEvent(const State& now, double& tEvent, std::string& failed);
   std::string writeOutputsUpTo(double tUpTo, double tn, const State& now, OutputSink* sink);
@@ -196,6 +203,7 @@ class PeceRun {
   AdamsStepper stepper_;
   AdamsStepper::Rhs rhs_;
   Vec q_, qd_, z_, v_, vdot_, lambda_, qdd_, zdot_, lambdaPt_, y_, f_;
+  State now_;  // the state at the end of the last accepted step
   std::string lastFailure_;  // why the last evaluation failed, for the final message
   std::vector<double> gPrev_;
   std::unique_ptr<OutputSchedule> schedule_;
@@ -323,7 +331,7 @@ std::string PeceRun::stepFailed(AdamsStepper::Status status, bool& goOn) {
 
 // The stepper's final E projected the accepted point into q, qd: keep that, check the
 // partition's conditioning there, and return the new state.
-State PeceRun::acceptStep() {
+const State& PeceRun::acceptStep() {
   ++st_.steps;
   const double tn = stepper_.t();
   if (stepper_.checkOverrides() > overridesSeen_) {
@@ -337,7 +345,8 @@ State PeceRun::acceptStep() {
   y_.segment(nq_, nq_) = qd_;
   y_.tail(nz_) = z_;
   stepper_.replaceCurrent(y_);
-  State now = state_;
+  State& now = now_;
+  now = state_;
   now.t = tn;
   now.q = q_;
   now.z = z_;
@@ -468,7 +477,7 @@ RunResult PeceRun::run(double outputInterval, OutputSink* sink) {
       if (!failed.empty()) return run_.finish(failed);
       continue;  // goOn: restarted with the new rows
     }
-    const State now = acceptStep();
+    const State& now = acceptStep();
     double tEvent = now.t;
     std::string failed;
     const int fired = firstEvent(now, tEvent, failed);

@@ -65,7 +65,7 @@ void DaeSystem::residual(double t, const double* y, const double* yp, double* F)
   }
   Fv -= ws.Q;
   tmpv_ = Fv;
-  addJacobianTransposeTimes(m, ws, Vec(lam), tmpv_);
+  addJacobianTransposeTimes(m, ws, lam, tmpv_);
   if (nz_ > 0 && sys_.coupled()) {
     // Coupling rows' reactions R_q^T lambda_pt on the bodies (eq. 9).
     for (std::size_t a = 0; a < ptRows_.size(); ++a)
@@ -76,7 +76,7 @@ void DaeSystem::residual(double t, const double* y, const double* yp, double* F)
   const Eigen::Map<const Vec> mu(y + nq_ + nv_ + nc_, nc_);
   Eigen::Map<Vec> Fp(F + nq_ + nv_ + nc_, nc_);
   tmp_.setZero();
-  sys_.addPositionJacobianTransposeTimes(qv_, Vec(mu), tmp_);
+  sys_.addPositionJacobianTransposeTimes(qv_, mu, tmp_);
   Fq -= tmp_;
   jacobianTimes(m, ws, vv_, Jv_);
   for (int r = 0; r < ws.nu.size(); ++r) {
@@ -312,7 +312,8 @@ void DaeSystem::jacobian(double t, double cj, const double* y, const double* yp,
   std::copy(y, y + n_, yw_.data());
   for (int c = 0; c < ncolors_; ++c) {
     for (int comp = 0; comp < 13; ++comp) {
-      std::vector<std::pair<int, double>> cols;
+      std::vector<std::pair<int, double>>& cols = perturbed_;
+      cols.clear();
       for (int b = 0; b < nb; ++b) {
         if (color_[static_cast<std::size_t>(b)] != c) continue;
         const int col = comp < 7 ? 7 * b + comp : nq_ + 6 * b + (comp - 7);

@@ -52,52 +52,58 @@ void DynamicSystem::rates(double t, const Vec& q, const Vec& v, const Vec& z, Ve
   pt_.linearize(t, z, ws_.modes, nullptr, lin_);
   const Vec& J = pt_.inertia();
   const auto& sp = pt_.speedStates();
-  const int ns = static_cast<int>(sp.size()), nr = pt_.nRows();
-  std::vector<int> internal, coupling;
+  const int ns = static_cast<int>(sp.size()), nr = pt_.nRows(), nv = this->nv(), na = ws_.numActive;
+  CoupledScratch& x = cs_;
+  x.internal.clear();
+  x.coupling.clear();
   for (int r = 0; r < nr; ++r)
-    if (lin_.active[static_cast<std::size_t>(r)]) (lin_.coupled[static_cast<std::size_t>(r)] ? coupling : internal).push_back(r);
-  const int ni = static_cast<int>(internal.size()), nc = static_cast<int>(coupling.size());
-  Mat K;
-  Vec b;
-  pt_.speedSystem(lin_, internal, K, b);
-  Eigen::PartialPivLU<Mat> lu(K);
-  Vec y0 = lu.solve(b);
+    if (lin_.active[static_cast<std::size_t>(r)]) (lin_.coupled[static_cast<std::size_t>(r)] ? x.coupling : x.internal).push_back(r);
+  const int ni = static_cast<int>(x.internal.size()), nc = static_cast<int>(x.coupling.size());
+  pt_.speedSystem(lin_, x.internal, x.K, x.b);
+  x.luK.compute(x.K);
+  x.y0 = x.luK.solve(x.b);
   // Influence of each coupling multiplier on both systems.
-  Mat Xq(nv() + ws_.numActive, nc), Xz(ns + ni, nc);
+  x.Xq.resize(nv + na, nc);
+  x.Xz.resize(ns + ni, nc);
+  x.rq.resize(nv + na);
+  x.rz.resize(ns + ni);
   for (int c = 0; c < nc; ++c) {
-    const int r = coupling[static_cast<std::size_t>(c)];
-    Vec rq = Vec::Zero(nv() + ws_.numActive);
-    rq.head(nv()) = lin_.RQ.row(r).transpose();
-    solver_->solve(rq);
-    Xq.col(c) = rq;
-    Vec rz = Vec::Zero(ns + ni);
-    for (int i = 0; i < ns; ++i) rz[i] = lin_.R(r, sp[static_cast<std::size_t>(i)]);
-    Xz.col(c) = lu.solve(rz);
+    const int r = x.coupling[static_cast<std::size_t>(c)];
+    x.rq.setZero();
+    x.rq.head(nv) = lin_.RQ.row(r).transpose();
+    solver_->solve(x.rq);
+    x.Xq.col(c) = x.rq;
+    x.rz.setZero();
+    for (int i = 0; i < ns; ++i) x.rz[i] = lin_.R(r, sp[static_cast<std::size_t>(i)]);
+    x.tz = x.luK.solve(x.rz);
+    x.Xz.col(c) = x.tz;
   }
-  Mat A(nc, nc);
-  Vec rhs(nc);
+  x.A.resize(nc, nc);
+  x.rhs.resize(nc);
   for (int a = 0; a < nc; ++a) {
-    const int r = coupling[static_cast<std::size_t>(a)];
+    const int r = x.coupling[static_cast<std::size_t>(a)];
     double base = lin_.PsiQ.row(r).dot(vdot) - lin_.gamma[r];
-    for (int i = 0; i < ns; ++i) base += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * y0[i];
-    rhs[a] = base;
+    for (int i = 0; i < ns; ++i) base += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * x.y0[i];
+    x.rhs[a] = base;
     for (int c = 0; c < nc; ++c) {
-      double v1 = lin_.PsiQ.row(r).dot(Xq.col(c).head(nv()));
-      for (int i = 0; i < ns; ++i) v1 += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * Xz(i, c);
-      A(a, c) = v1;
+      double v1 = lin_.PsiQ.row(r).dot(x.Xq.col(c).head(nv));
+      for (int i = 0; i < ns; ++i) v1 += lin_.Psi(r, sp[static_cast<std::size_t>(i)]) * x.Xz(i, c);
+      x.A(a, c) = v1;
     }
   }
-  const Vec lc = Eigen::PartialPivLU<Mat>(A).solve(rhs);
-  vdot -= Xq.topRows(nv()) * lc;
-  lambda -= Xq.bottomRows(ws_.numActive) * lc;
-  const Vec y = y0 - Xz * lc;
+  x.luA.compute(x.A);
+  x.lc = x.luA.solve(x.rhs);
+  vdot.noalias() -= x.Xq.topRows(nv) * x.lc;
+  lambda.noalias() -= x.Xq.bottomRows(na) * x.lc;
+  x.y = x.y0;
+  x.y.noalias() -= x.Xz * x.lc;
   zdot.resize(nz());
   lambdaPt.setZero(nr);
   for (int k = 0; k < nz(); ++k)
     if (!(J[k] > 0)) zdot[k] = lin_.f[k];
-  for (int i = 0; i < ns; ++i) zdot[sp[static_cast<std::size_t>(i)]] = y[i];
-  for (int a = 0; a < ni; ++a) lambdaPt[internal[static_cast<std::size_t>(a)]] = y[ns + a];
-  for (int c = 0; c < nc; ++c) lambdaPt[coupling[static_cast<std::size_t>(c)]] = lc[c];
+  for (int i = 0; i < ns; ++i) zdot[sp[static_cast<std::size_t>(i)]] = x.y[i];
+  for (int a = 0; a < ni; ++a) lambdaPt[x.internal[static_cast<std::size_t>(a)]] = x.y[ns + a];
+  for (int c = 0; c < nc; ++c) lambdaPt[x.coupling[static_cast<std::size_t>(c)]] = x.lc[c];
   const PowertrainContext solved = pt_.context(t, z, ws_.modes, &lambdaPt, &zdot, nullptr);
   for (const auto& e : model_.powertrain())
     for (int k = 0; k < e->numStates(); ++k)
@@ -159,14 +165,15 @@ const DynamicSystem::SolvedState& DynamicSystem::solvedForEvents(const State& s)
                     c.state.q == s.q && c.state.v == s.v && c.state.z == s.z;
   if (same) return c;
   c.valid = false;  // stays invalid if the solve throws
+  // The workspace's modes are restored however the solve ends (scratch kept: no allocation).
+  c.savedModes = ws_.modes;
   struct RestoreModes {
     std::vector<int>& target;
-    std::vector<int> saved;
+    const std::vector<int>& saved;
     ~RestoreModes() { target = saved; }
-  } restore{ws_.modes, ws_.modes};
+  } restore{ws_.modes, c.savedModes};
   ws_.modes = s.modes;
-  Vec vdot, lmb;
-  rates(s.t, s.q, s.v, s.z, vdot, lmb, c.zdot, c.lambdaPt);
+  rates(s.t, s.q, s.v, s.z, c.vdot, c.lambda, c.zdot, c.lambdaPt);
   c.state = s;
   c.valid = true;
   return c;
@@ -183,7 +190,7 @@ std::vector<EventFunction*> DynamicSystem::elementEvents() {
 }
 
 DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
-  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  updateKinematics(model_, q, zeroVelocities(), ws_);
   evaluateConstraints(model_, t, ws_);
   DofReport r = analyzeDof(model_, ws_);
   eventCache_.valid = false;
@@ -201,7 +208,7 @@ bool DynamicSystem::reselectRows(double t, const Vec& q, std::string* dropped) {
   // crank through its dead centre) every choice is ill-conditioned for an instant, and a
   // choice made there can drop a row that is dependent only at that instant.
   auto conditioning = [&]() {
-    updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+    updateKinematics(model_, q, zeroVelocities(), ws_);
     evaluateConstraints(model_, t, ws_);
     try {
       solver_->factorize(model_, ws_);
@@ -287,7 +294,7 @@ void DynamicSystem::accelerations(double t, const Vec& q, const Vec& v, Vec& vdo
 }
 
 void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) {
-  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  updateKinematics(model_, q, zeroVelocities(), ws_);
   evaluateConstraints(model_, t, ws_);
   g.resize(nPositionRows());
   for (int r = 0; r < ws_.phi.size(); ++r) {
@@ -322,7 +329,7 @@ Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Eigen::Ref<
   return row;
 }
 
-void DynamicSystem::addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const {
+void DynamicSystem::addPositionJacobianTransposeTimes(const Vec& q, const Eigen::Ref<const Vec>& mu, Vec& out) const {
   forEachActiveBlock(model_, ws_, [&](int ra, const Body& b, const Row6& J) {
     const int o = b.coordinateOffset();
     out.segment<7>(o) += positionJacobianRow(q, o, J).transpose() * mu[ra];
@@ -330,7 +337,7 @@ void DynamicSystem::addPositionJacobianTransposeTimes(const Vec& q, const Vec& m
 }
 
 void DynamicSystem::velocityRhs(double t, const Vec& q, Vec& rhs) {
-  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  updateKinematics(model_, q, zeroVelocities(), ws_);
   evaluateConstraints(model_, t, ws_);
   rhs.setZero(nPositionRows());
   for (int r = 0; r < ws_.nu.size(); ++r) {
@@ -368,7 +375,7 @@ void DynamicSystem::qddotFromVdot(const Vec& q, const Vec& v, const Vec& vdot, V
 }
 
 std::string DynamicSystem::diagnoseSingularity(double t, const Vec& q) {
-  updateKinematics(model_, q, Vec::Zero(nv()), ws_);
+  updateKinematics(model_, q, zeroVelocities(), ws_);
   evaluateConstraints(model_, t, ws_);
   const WeakestEquation w = weakestActiveEquation(model_, ws_);
   if (w.independence > 1e-2) return "";

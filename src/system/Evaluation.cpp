@@ -105,7 +105,7 @@ void jacobianTimes(const Model& model, const Workspace& ws, const Vec& v, Vec& o
   });
 }
 
-void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Vec& lambda, Vec& out) {
+void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Eigen::Ref<const Vec>& lambda, Vec& out) {
   forEachActiveBlock(model, ws, [&](int ra, const Body& b, const Row6& J) {
     out.segment<6>(b.velocityOffset()) += J.transpose() * lambda[ra];
   });

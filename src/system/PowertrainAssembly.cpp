@@ -181,23 +181,29 @@ void PowertrainAssembly::project(double t, Vec& z, const std::vector<int>& modes
   // The rows are linear in the speeds (for frozen first-order states such as the ratio), so
   // one inertia-weighted least-change step is exact.
   linearize(t, z, modes, external, lin_);
-  std::vector<int> rows;
+  ProjectScratch& x = ps_;
+  x.rows.clear();
   for (int r = 0; r < nRows_; ++r)
-    if (lin_.active[static_cast<std::size_t>(r)]) rows.push_back(r);
-  if (rows.empty()) return;
-  const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(rows.size());
-  Mat P(na, ns);
-  Vec g(na);
+    if (lin_.active[static_cast<std::size_t>(r)]) x.rows.push_back(r);
+  if (x.rows.empty()) return;
+  const int ns = static_cast<int>(speedStates_.size()), na = static_cast<int>(x.rows.size());
+  x.P.resize(na, ns);
+  x.g.resize(na);
   for (int a = 0; a < na; ++a) {
-    for (int i = 0; i < ns; ++i) P(a, i) = lin_.Psi(rows[static_cast<std::size_t>(a)], speedStates_[static_cast<std::size_t>(i)]);
-    g[a] = lin_.g[rows[static_cast<std::size_t>(a)]];
+    for (int i = 0; i < ns; ++i) x.P(a, i) = lin_.Psi(x.rows[static_cast<std::size_t>(a)], speedStates_[static_cast<std::size_t>(i)]);
+    x.g[a] = lin_.g[x.rows[static_cast<std::size_t>(a)]];
   }
-  Vec Minv(ns);
-  for (int i = 0; i < ns; ++i) Minv[i] = 1.0 / inertia_[speedStates_[static_cast<std::size_t>(i)]];
-  const Mat PMP = P * Minv.asDiagonal() * P.transpose();
-  const Vec y = Eigen::PartialPivLU<Mat>(PMP).solve(g);
-  const Vec dz = -(Minv.asDiagonal() * (P.transpose() * y));
-  for (int i = 0; i < ns; ++i) z[speedStates_[static_cast<std::size_t>(i)]] += dz[i];
+  x.Minv.resize(ns);
+  for (int i = 0; i < ns; ++i) x.Minv[i] = 1.0 / inertia_[speedStates_[static_cast<std::size_t>(i)]];
+  x.PM.resize(na, ns);
+  x.PM.noalias() = x.P * x.Minv.asDiagonal();
+  x.PMP.resize(na, na);
+  x.PMP.noalias() = x.PM * x.P.transpose();
+  x.lu.compute(x.PMP);
+  x.y = x.lu.solve(x.g);
+  x.Pty.resize(ns);
+  x.Pty.noalias() = x.P.transpose() * x.y;
+  for (int i = 0; i < ns; ++i) z[speedStates_[static_cast<std::size_t>(i)]] -= x.Minv[i] * x.Pty[i];
 }
 
 }  // namespace odyn

@@ -102,7 +102,7 @@ class AdamsStepper {
   // Work arrays.
   int kLast_ = 1;         // order of the last accepted step (for interpolation)
   mutable Mat F_, D_;
-  Vec yp_, fp_, yc_, e_;
+  Vec yp_, fp_, yc_, e_, ek_, fc_;
 };
 
 }  // namespace odyn

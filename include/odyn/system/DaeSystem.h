@@ -14,6 +14,7 @@
 // mu written analytically; the q and v columns by finite differences over structurally
 // independent column groups (a colouring of the bodies, from the model's topology).
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "odyn/core/Types.h"
@@ -85,6 +86,7 @@ class DaeSystem {
   std::vector<int> color_;
   int ncolors_ = 0;
   Vec Fp_, Fb_, yw_;
+  std::vector<std::pair<int, double>> perturbed_;  // the columns a colour perturbs (column, step)
 };
 
 }  // namespace odyn

@@ -3,6 +3,7 @@
 // functions, and maps between the velocity form (rdot, omega') the elements use and the
 // r-p form (r, p and their time derivatives) in which positions are integrated. The
 // integrators know nothing of element kinds.
+#include <Eigen/LU>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -90,7 +91,7 @@ class DynamicSystem {
   void positionConstraints(double t, const Vec& q, Vec& g, Mat* G);
   /// out += G_c(q)^T mu over the active constraint rows (no normalisation rows), from the
   /// constraint Jacobian blocks evaluated last.
-  void addPositionJacobianTransposeTimes(const Vec& q, const Vec& mu, Vec& out) const;
+  void addPositionJacobianTransposeTimes(const Vec& q, const Eigen::Ref<const Vec>& mu, Vec& out) const;
   /// The r-p Jacobian row of one body (7 entries) from its velocity-form row J (6 entries).
   Eigen::Matrix<double, 1, 7> positionJacobianRow(const Eigen::Ref<const Vec>& q, int coordinateOffset, const Row6& J) const;
   /// Right side of G qdot = rhs: [nu (active); 0 per body].
@@ -131,12 +132,28 @@ class DynamicSystem {
   struct SolvedState {
     State state;
     Vec lambdaPt, zdot;
+    Vec vdot, lambda;             ///< scratch of the solve
+    std::vector<int> savedModes;  ///< scratch: the workspace's modes during the solve
     bool valid = false;
   } eventCache_;
   const SolvedState& solvedForEvents(const State& s);
   std::unique_ptr<AugmentedSolver> solver_;
   long singularSolves_ = 0;
   Vec rhs_, Jv_;
+  // Zero velocities for the position-level evaluations (kept, so they do not allocate).
+  mutable Vec zeroV_;
+  const Vec& zeroVelocities() const {
+    if (zeroV_.size() != nv()) zeroV_.setZero(nv());
+    return zeroV_;
+  }
+  // Scratch of the coupled solve of eq. 9 (rates()): sized once, reused every call, so the
+  // evaluation path does not allocate.
+  struct CoupledScratch {
+    std::vector<int> internal, coupling;  ///< active powertrain rows, without and with bodies
+    Mat K, Xq, Xz, A;
+    Vec b, y0, rq, rz, tz, rhs, lc, y;
+    Eigen::PartialPivLU<Mat> luK, luA;
+  } cs_;
 };
 
 }  // namespace odyn

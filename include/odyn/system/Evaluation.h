@@ -27,7 +27,7 @@ Mat denseConstraintJacobian(const Model& model, const Workspace& ws, bool active
 /// out = Phi_q v over the active rows (numActive entries), from ws.eqs. No allocation.
 void jacobianTimes(const Model& model, const Workspace& ws, const Vec& v, Vec& out);
 /// out += Phi_q^T lambda over the active rows (lambda has numActive entries). No allocation.
-void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Vec& lambda, Vec& out);
+void addJacobianTransposeTimes(const Model& model, const Workspace& ws, const Eigen::Ref<const Vec>& lambda, Vec& out);
 
 /// Block-diagonal mass matrix diag(m I3, J') as a dense matrix (small models, tests).
 Mat denseMassMatrix(const Model& model);

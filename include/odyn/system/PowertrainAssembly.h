@@ -66,6 +66,13 @@ class PowertrainAssembly {
   Vec inertia_;
   std::vector<int> speedStates_;  // indices of states with inertia
   Linearization lin_;
+  // Scratch of project(), reused so the evaluation path does not allocate.
+  struct ProjectScratch {
+    std::vector<int> rows;
+    Mat P, PM, PMP;
+    Vec g, Minv, y, Pty;
+    Eigen::PartialPivLU<Mat> lu;
+  } ps_;
 };
 
 }  // namespace odyn

@@ -282,7 +282,7 @@ set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layerin
 
 # The evaluation path allocates nothing (issues 11, 12): a separate executable that counts
 # every allocation of the process; not under the sanitizers (their allocator is theirs).
-if(NOT ODYN_SANITIZE)
+if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
   add_executable(odyn_alloc_tests alloc/test_no_allocation.cpp)
   target_link_libraries(odyn_alloc_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(odyn_alloc_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -179,10 +179,16 @@ class PeceRun {
     sys_.violations(s.t, s.q, s.v);  // leaves the kinematics of s in the workspace
     return e.value(s, sys_);
   }
-  void resetEventValues() {
+  // Every event's value at s, with the kinematics of s evaluated once for all of them (an
+  // event function leaves the workspace at the same state: issue 12's profile had the
+  // repeated evaluation at 9.6 % of the coupled car's run).
+  void eventValues(const State& s, std::vector<double>& g) {
     const auto& evs = run_.events();
-    for (std::size_t e = 0; e < evs.size(); ++e) gPrev_[e] = eventValue(*evs[e], state_);
+    if (evs.empty()) return;
+    sys_.violations(s.t, s.q, s.v);
+    for (std::size_t e = 0; e < evs.size(); ++e) g[e] = evs[e]->value(s, sys_);
   }
+  void resetEventValues() { eventValues(state_, gPrev_); }
   std::string restart();
   std::string stepFailed(AdamsStepper::Status status, bool& goOn);
   const State& acceptStep();
@@ -205,7 +211,7 @@ class PeceRun {
   Vec q_, qd_, z_, v_, vdot_, lambda_, qdd_, zdot_, lambdaPt_, y_, f_;
   State now_;  // the state at the end of the last accepted step
   std::string lastFailure_;  // why the last evaluation failed, for the final message
-  std::vector<double> gPrev_;
+  std::vector<double> gPrev_, gNow_;
   std::unique_ptr<OutputSchedule> schedule_;
   long rejectedBefore_ = 0, overridesSeen_ = 0;
   double lastSwitchTime_ = -INFINITY;
@@ -388,8 +394,10 @@ int PeceRun::firstEvent(const State& now, double& tEvent, std::string& failed) {
   const auto& evs = run_.events();
   int fired = -1;
   tEvent = now.t;
+  gNow_.resize(evs.size());
+  eventValues(now, gNow_);
   for (std::size_t e = 0; e < evs.size(); ++e) {
-    const double g1 = eventValue(*evs[e], now);
+    const double g1 = gNow_[e];
     if (gPrev_[e] == 0 || (g1 != 0 && (gPrev_[e] < 0) == (g1 < 0))) continue;
     double te = now.t;
     if (failed = locateEvent(e, now, g1, te); !failed.empty()) return -1;

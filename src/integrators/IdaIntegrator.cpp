@@ -184,8 +184,8 @@ class IdaRun {
   bool outputsDueAt(double tret);
   std::string bridge(const std::string& why);
   void absorbPass(const RunResult& r);
-  std::string onTooMuchWork(double tret, bool& goOn);
-  std::string onFailure(int flag, double tret, bool& goOn);
+  std::string onTooMuchWork(double tret);
+  std::string onFailure(int flag, double tret);
   std::string onRoot(double tret);
   long stepsSoFar() const {
     long nst = 0;
@@ -408,30 +408,26 @@ std::string IdaRun::bridge(const std::string& why) {
   return schedule.done() ? "" : restart();
 }
 
-// A chunk of steps done: go on (goOn) unless the run stalls, runs out of time or of steps;
+// A chunk of steps done: go on ("") unless the run stalls, runs out of time or of steps;
 // a stall near a singular configuration is passed. "" or why the run stops.
-std::string IdaRun::onTooMuchWork(double tret, bool& goOn) {
-  goOn = true;
+std::string IdaRun::onTooMuchWork(double tret) {
   dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);
   const long steps = stepsSoFar();
   if (const std::string stalled = run_.watchdog().check(tret, steps + st_.events); !stalled.empty()) {
     const std::string sing = sys_.diagnoseSingularity(state_.t, state_.q);
     if (tret > lastBridgeEnd_ && sys_.freshChoiceIndependence(state_.t, state_.q) < kPassIndependence)
       return bridge("IDA made no progress");
-    goOn = false;
     return atTime(tret) + stalled + (sing.empty() ? "" : "; " + sing);
   }
   if (steps >= opt_.maxSteps) {
-    goOn = false;
     return atTime(tret) + "the step limit was reached";
   }
   return "";
 }
 
 // IDASolve failed with `flag`: choose the rows anew or pass a singular configuration and go
-// on (goOn), or say why the run stops.
-std::string IdaRun::onFailure(int flag, double tret, bool& goOn) {
-  goOn = false;
+// on (""), or say why the run stops.
+std::string IdaRun::onFailure(int flag, double tret) {
   if (!callbacks_.error) {
     // The kept rows may have become dependent while the full Jacobian kept its rank (an
     // overconstrained loop that moves): choose them anew at the last point reached and go
@@ -443,7 +439,6 @@ std::string IdaRun::onFailure(int flag, double tret, bool& goOn) {
       lastSwitchTime_ = tret;
       run_.result().switchedRows(atTime(tret) + "redundant rows chosen anew after " + flagName(flag) + ", dropped: " + dropped);
       state_ = last;
-      goOn = true;
       return restart();
     }
     // IDA fails near the pose (or could not start again right after a pass): pass it.
@@ -452,7 +447,6 @@ std::string IdaRun::onFailure(int flag, double tret, bool& goOn) {
     const bool atResume = lastBridgeEnd_ == written_.back().t && stepsSinceStart == 0;
     if ((atResume || sys_.freshChoiceIndependence(last.t, last.q) < kPassIndependence) && bridgesInARow_ < kMaxBridgesInARow) {
       bridgesInARow_ = atResume ? bridgesInARow_ + 1 : 0;
-      goOn = true;
       return bridge(flagName(flag));
     }
   }
@@ -521,9 +515,8 @@ RunResult IdaRun::run(double outputInterval, OutputSink* sink) {
     double tret = state_.t;
     const int flag = IDASolve(s_.mem, tout, &tret, s_.yy, s_.yp, IDA_NORMAL);
     if (flag == IDA_TOO_MUCH_WORK || flag < 0) {
-      bool goOn = false;
-      const std::string failed = flag == IDA_TOO_MUCH_WORK ? onTooMuchWork(tret, goOn) : onFailure(flag, tret, goOn);
-      if (!failed.empty() || !goOn) return finish(failed.empty() ? "internal: a failure without a reason" : failed);
+      const std::string failed = flag == IDA_TOO_MUCH_WORK ? onTooMuchWork(tret) : onFailure(flag, tret);
+      if (!failed.empty()) return finish(failed);
       continue;
     }
     dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);

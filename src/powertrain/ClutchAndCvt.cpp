@@ -5,8 +5,6 @@
 
 #include "odyn/powertrain/Clutch.h"
 #include "odyn/powertrain/Cvt.h"
-#include "odyn/powertrain/Driver.h"
-#include "odyn/powertrain/Engine.h"
 #include "odyn/elements/ElementRegistry.h"
 #include "odyn/elements/ElementDirectory.h"
 #include "odyn/multibody/Body.h"
@@ -24,8 +22,8 @@ ClutchActuator::ClutchActuator(std::string name, ClutchActuatorParameters p, std
     : PowertrainElement(std::move(name)), p_(p), engineName_(std::move(engine)), clutchName_(std::move(clutch)) {}
 
 void ClutchActuator::resolveReferences(const ElementDirectory& model) {
-  engine_ = &require<Engine>(model, engineName_, "engine");
-  require<WetClutch>(model, clutchName_, "clutch");
+  engineSpeed_ = resolveSpeedState(model, *this, engineName_, "", "engine");
+  require<LockableCoupling>(model, clutchName_, "clutch");
 }
 void ClutchActuator::initialize() {
   if (!(p_.timeConstant > 0)) fail("time constant must be positive");
@@ -34,9 +32,10 @@ void ClutchActuator::initialize() {
 }
 double ClutchActuator::command(const PowertrainContext& ctx) const {
   if (ctx.mode(modeOffset()) == 1) return p_.maxPressure;  // latched after the first lock
-  const double s = (engine_->speedRpm(ctx) - p_.engageStartRpm) / (p_.engageFullRpm - p_.engageStartRpm);
+  const double s = (ctx.state(engineSpeed_) / kRadPerSecPerRpm - p_.engageStartRpm) / (p_.engageFullRpm - p_.engageStartRpm);
   return p_.maxPressure * std::clamp(s, 0.0, 1.0);
 }
+void ClutchActuator::onCouplingLocked(std::vector<int>& modes) const { modes[static_cast<std::size_t>(modeOffset())] = 1; }
 void ClutchActuator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
   f.add(stateIndex(0), (command(ctx) - pressure(ctx)) / p_.timeConstant);
 }
@@ -51,7 +50,7 @@ WetClutch::WetClutch(std::string name, WetClutchParameters p, std::string input,
 void WetClutch::resolveReferences(const ElementDirectory& model) {
   in_ = resolveSpeedState(model, *this, inName_, inPort_);
   out_ = resolveSpeedState(model, *this, outName_, outPort_);
-  if (!p_.actuator.empty()) actuator_ = &require<ClutchActuator>(model, p_.actuator, "clutch actuator");
+  if (!p_.actuator.empty()) actuator_ = &require<PressureSource>(model, p_.actuator, "pressure source");
 }
 
 void WetClutch::initialize() {
@@ -86,7 +85,7 @@ void WetClutch::computeRates(const PowertrainContext& ctx, RateAccumulator& f) c
 }
 
 void WetClutch::onLock(std::vector<int>& modes) const {
-  if (actuator_) modes[static_cast<std::size_t>(actuator_->modeOffset())] = 1;
+  if (actuator_) actuator_->onCouplingLocked(modes);
 }
 
 std::string WetClutch::channelName(int k) const {
@@ -122,7 +121,7 @@ RatioController::RatioController(std::string name, RatioControllerParameters p, 
       clutchName_(std::move(clutch)), variatorName_(std::move(variator)) {}
 
 void RatioController::resolveReferences(const ElementDirectory& model) {
-  driver_ = &require<Driver>(model, driverName_, "driver");
+  driver_ = &require<DriverCommand>(model, driverName_, "driver");
   clutch_ = &require<LockableCoupling>(model, clutchName_, "clutch");
   variator_ = &require<Variator>(model, variatorName_, "variator");
 }

@@ -14,10 +14,10 @@ namespace odyn {
 namespace {
 // The speed state of `element` at `port`, or a ModelError naming `referrer`.
 int resolveSpeed(const ElementDirectory& m, const PowertrainElement& referrer, const std::string& element,
-                 const std::string& port) {
+                 const std::string& port, const char* what = "shaft") {
   const PowertrainElement* e = findPowertrainElement(m, element);
   if (!e)
-    throw ModelError(std::string(referrer.kind()), referrer.name(), "refers to shaft '" + element + "', which does not exist");
+    throw ModelError(std::string(referrer.kind()), referrer.name(), std::string("refers to ") + what + " '" + element + "', which does not exist");
   const auto* src = dynamic_cast<const SpeedSource*>(e);
   if (!src)
     throw ModelError(std::string(referrer.kind()), referrer.name(),
@@ -27,8 +27,8 @@ int resolveSpeed(const ElementDirectory& m, const PowertrainElement& referrer, c
 }  // namespace
 
 int resolveSpeedState(const ElementDirectory& m, const PowertrainElement& referrer, const std::string& element,
-                      const std::string& port) {
-  return resolveSpeed(m, referrer, element, port);
+                      const std::string& port, const char* what) {
+  return resolveSpeed(m, referrer, element, port, what);
 }
 
 Shaft::Shaft(std::string name, double inertia, double viscousLoss, double initialSpeed)

@@ -34,7 +34,7 @@ void Driver::resolveReferences(const ElementDirectory& model) {
     }
     marker_ = &model.resolveMarker(ref, *this);
   } else {
-    vehicle_ = &require<LumpedVehicle>(model, p_.vehicle, "vehicle");
+    vehicle_ = &require<VehicleSpeedSignal>(model, p_.vehicle, "vehicle");
   }
 }
 
@@ -44,7 +44,7 @@ std::vector<const Body*> Driver::bodiesRead() const {
 }
 
 double Driver::vehicleSpeed(const PowertrainContext& ctx) const {
-  if (vehicle_) return vehicle_->speed(ctx);
+  if (vehicle_) return vehicle_->forwardSpeed(ctx);
   if (!ctx.bodies) return 0.0;
   const BodyKinematics& b = ctx.bodies->of(*marker_->body);
   const Vec3 fx = b.A * marker_->axisF();
@@ -92,8 +92,8 @@ ThrottleActuator::ThrottleActuator(std::string name, ThrottleParameters p, std::
     : PowertrainElement(std::move(name)), p_(p), driverName_(std::move(driver)), engineName_(std::move(engine)) {}
 
 void ThrottleActuator::resolveReferences(const ElementDirectory& model) {
-  driver_ = &require<Driver>(model, driverName_, "driver");
-  engine_ = &require<Engine>(model, engineName_, "engine");
+  driver_ = &require<DriverCommand>(model, driverName_, "driver");
+  engineSpeed_ = resolveSpeedState(model, *this, engineName_, "", "engine");
 }
 void ThrottleActuator::initialize() {
   if (!(p_.timeConstant > 0)) fail("time constant must be positive, got " + std::to_string(p_.timeConstant) + " s");
@@ -101,8 +101,8 @@ void ThrottleActuator::initialize() {
 void ThrottleActuator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
   f.add(stateIndex(0), (driver_->pedal(ctx) - ctx.state(stateIndex(0))) / p_.timeConstant);
 }
-double ThrottleActuator::effective(const PowertrainContext& ctx) const {
-  const double governor = std::clamp(p_.idleBase + p_.idleGainPerRpm * (p_.idleSpeedRpm - engine_->speedRpm(ctx)), 0.0,
+double ThrottleActuator::opening(const PowertrainContext& ctx) const {
+  const double governor = std::clamp(p_.idleBase + p_.idleGainPerRpm * (p_.idleSpeedRpm - ctx.state(engineSpeed_) / kRadPerSecPerRpm), 0.0,
                                      p_.idleMaxOpening);
   return std::max(ctx.state(stateIndex(0)), governor);
 }
@@ -142,7 +142,7 @@ Engine::Engine(std::string name, EngineParameters p, std::string throttle)
 }
 
 void Engine::resolveReferences(const ElementDirectory& model) {
-  throttle_ = &require<ThrottleActuator>(model, throttleName_, "throttle");
+  throttle_ = &require<ThrottleSignal>(model, throttleName_, "throttle");
 }
 void Engine::initialize() {
   if (!(p_.inertia > 0)) fail("inertia must be positive, got " + std::to_string(p_.inertia) + " kg m^2");
@@ -167,7 +167,7 @@ void Engine::initialStates(double* z0) const {
 double Engine::speedRpm(const PowertrainContext& ctx) const { return speed(ctx) / kRadPerSecPerRpm; }
 
 double Engine::fuelRate(const PowertrainContext& ctx) const {
-  const double N = speedRpm(ctx), Te = torque(ctx), theta = throttle_->effective(ctx);
+  const double N = speedRpm(ctx), Te = torque(ctx), theta = throttle_->opening(ctx);
   if (theta < 1e-6 && N > p_.fuelCutSpeedRpm) return 0.0;  // overrun fuel cut
   const double bmepBar = 4 * std::numbers::pi * Te / p_.displacement / 1e5;
   const double power = std::max(Te * speed(ctx), 0.0);
@@ -176,7 +176,7 @@ double Engine::fuelRate(const PowertrainContext& ctx) const {
 }
 
 void Engine::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
-  const double target = p_.torqueMap(throttle_->effective(ctx), speedRpm(ctx));
+  const double target = p_.torqueMap(throttle_->opening(ctx), speedRpm(ctx));
   f.add(stateIndex(0), torque(ctx));
   f.add(stateIndex(1), (target - torque(ctx)) / p_.torqueTimeConstant);
   f.add(stateIndex(2), fuelRate(ctx));

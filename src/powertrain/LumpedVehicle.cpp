@@ -14,7 +14,7 @@ LumpedVehicle::LumpedVehicle(std::string name, const LumpedVehicleParameters& p,
     : PowertrainElement(std::move(name)), p_(p), driverName_(std::move(driver)) {}
 
 void LumpedVehicle::resolveReferences(const ElementDirectory& model) {
-  if (!driverName_.empty()) driver_ = &require<Driver>(model, driverName_, "driver");
+  if (!driverName_.empty()) driver_ = &require<DriverCommand>(model, driverName_, "driver");
 }
 
 void LumpedVehicle::initialize() {

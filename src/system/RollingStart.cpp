@@ -2,6 +2,7 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/multibody/Body.h"
+#include "odyn/multibody/RollingContact.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -24,7 +25,9 @@ void rollingStart(const Model& model, State& state, Workspace& ws, const Vec3& v
   updateKinematics(model, state.q, state.v, ws);
   const KinematicsView kin(ws.kin, ws.modes);
   for (const auto& f : model.forces()) {
-    const auto spin = f->rollingSpin(kin, velocity);
+    const auto* rolling = dynamic_cast<const RollingContact*>(f.get());
+    if (!rolling) continue;
+    const auto spin = rolling->rollingSpin(kin, velocity);
     if (!spin) continue;
     const BodyKinematics& w = kin.of(*spin->first);
     state.v.segment<3>(spin->first->velocityOffset() + 3) = w.A.transpose() * spin->second;

@@ -115,6 +115,52 @@ TEST_P(PowertrainIntegrators, SlippingClutchLocksAndBreaksAwayAtTheAnalyticTimes
   }
 }
 
+// A pressure source written here, not a clutch actuator: the wet clutch depends on the
+// PressureSource capability only. Constant 2 bar, latched (its own mode) when told the clutch
+// has locked. J1 at 100 rad/s against J2 at rest: lock at t = 100 / (Tcap (1/J1 + 1/J2)).
+class ConstantPressure final : public PowertrainElement, public PressureSource {
+ public:
+  using PowertrainElement::PowertrainElement;
+  std::string_view kind() const override { return "constant_pressure"; }
+  int numModes() const override { return 1; }
+  double pressure(const PowertrainContext&) const override { return 2e5; }
+  void onCouplingLocked(std::vector<int>& modes) const override { modes[static_cast<std::size_t>(modeOffset())] = 1; }
+};
+
+TEST_P(PowertrainIntegrators, AClutchTakesAnyPressureSourceAndTellsItWhenItLocks) {
+  const double J1 = 0.2, J2 = 0.5;
+  Model m;
+  m.add<Shaft>("in", J1, 0.0, 100.0);
+  m.add<Shaft>("out", J2);
+  const auto& source = m.add<ConstantPressure>("supply");
+  WetClutchParameters cp;
+  cp.actuator = "supply";
+  const auto& clutch = m.add<WetClutch>("clutch", cp, "in", "out");
+  m.finalize();
+  const double Tcap = cp.friction * cp.faces * 2e5 * clutch.area() * clutch.meanRadius();
+  DynamicSystem sys(m, LinearAlgebra::Sparse);
+  State s = m.initialState();
+  EXPECT_EQ(s.modes[static_cast<std::size_t>(source.modeOffset())], 0);
+  const RunResult r = integrator(GetParam(), 1e-10)->run(sys, s, 1.0, 0.1, nullptr, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].name, "clutch#0");
+  EXPECT_NEAR(r.events[0].t, 100 / (Tcap * (1 / J1 + 1 / J2)), 1e-8);
+  EXPECT_EQ(s.modes[static_cast<std::size_t>(source.modeOffset())], 1);
+}
+
+TEST(PowertrainValidation, APeerWithoutTheCapabilityIsNamed) {
+  Model m;
+  m.add<Shaft>("crank", 0.1);
+  m.add<Engine>("engine", EngineParameters{}, "crank");
+  try {
+    m.finalize();
+    FAIL() << "an engine whose throttle is a shaft was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()), "engine 'engine': 'crank' is a shaft, not a throttle");
+  }
+}
+
 std::string powertrainIntegratorName(const ::testing::TestParamInfo<int>& i) {
   static const char* const names[] = {"pece", "ida_dense", "ida_sparse"};
   return names[i.param];

@@ -64,14 +64,6 @@ class Force : public PObject {
   virtual bool couplesAllBodies() const { return true; }
   virtual std::vector<const Body*> coupledBodies() const { return {}; }
 
-  /// For a rolling start: the body and the angular velocity (global) that make this element
-  /// roll without slip when the vehicle translates at `velocity` (a tire's wheel); none for
-  /// other elements.
-  virtual std::optional<std::pair<const Body*, Vec3>> rollingSpin(const KinematicsView& /*kin*/,
-                                                                   const Vec3& /*velocity*/) const {
-    return std::nullopt;
-  }
-
   /// Output channels (the element's own quantities, written to the results).
   virtual int numChannels() const { return 0; }
   virtual std::string channelName(int /*k*/) const { return ""; }

@@ -6,11 +6,6 @@
 
 namespace odyn {
 
-class Driver;
-class Engine;
-class LumpedVehicle;
-class WetClutch;
-
 struct ClutchActuatorParameters {
   double timeConstant = 0.2;    ///< tau_b, s (Table 2)
   double maxPressure = 8e5;     ///< Pa (Table 2)
@@ -20,7 +15,7 @@ struct ClutchActuatorParameters {
 
 /// P' = (P_cmd - P) / tau, P_cmd = P_max sat01((N_e - N_0)/(N_1 - N_0)), latched to P_max
 /// after the clutch first locks.
-class ClutchActuator final : public PowertrainElement {
+class ClutchActuator final : public PowertrainElement, public PressureSource {
  public:
   ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch);
   std::string_view kind() const override { return "clutch_actuator"; }
@@ -31,13 +26,15 @@ class ClutchActuator final : public PowertrainElement {
   std::string stateUnit(int) const override { return "Pa"; }
   int numModes() const override { return 1; }  // 1 once latched
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
-  double pressure(const PowertrainContext& ctx) const { return ctx.state(stateIndex(0)); }
+  double pressure(const PowertrainContext& ctx) const override { return ctx.state(stateIndex(0)); }
+  /// Latches full pressure: the clutch stays applied once it has locked.
+  void onCouplingLocked(std::vector<int>& modes) const override;
   double command(const PowertrainContext& ctx) const;
 
  private:
   ClutchActuatorParameters p_;
   std::string engineName_, clutchName_;
-  const Engine* engine_ = nullptr;
+  int engineSpeed_ = -1;  ///< the engine's speed state (its SpeedSource port)
 };
 
 struct WetClutchParameters {
@@ -77,8 +74,8 @@ class WetClutch final : public FrictionCoupling {
  private:
   WetClutchParameters p_;
   std::string inName_, outName_, inPort_, outPort_;
-  const ClutchActuator* actuator_ = nullptr;
-  void onLock(std::vector<int>& modes) const override;  // latches the actuator's full pressure
+  const PressureSource* actuator_ = nullptr;
+  void onLock(std::vector<int>& modes) const override;  // tells the pressure source
 };
 
 }  // namespace odyn

@@ -3,12 +3,10 @@
 // open differential (B8).
 #include "odyn/math/Tables.h"
 #include "odyn/powertrain/Driveline.h"
-#include "odyn/powertrain/LockableCoupling.h"
+#include "odyn/powertrain/Capabilities.h"
 
 namespace odyn {
 
-class Driver;
-class WetClutch;
 class Variator;
 
 struct RatioControllerParameters {
@@ -37,7 +35,7 @@ class RatioController final : public PowertrainElement {
  private:
   RatioControllerParameters p_;
   std::string driverName_, clutchName_, variatorName_;
-  const Driver* driver_ = nullptr;
+  const DriverCommand* driver_ = nullptr;
   const LockableCoupling* clutch_ = nullptr;  ///< a wet clutch or a torque converter's lock-up
   const Variator* variator_ = nullptr;
 };

@@ -3,22 +3,16 @@
 // efficiency, and a final drive with open differential (straight-line: both driven wheels
 // at one speed).
 #include "odyn/math/TimeFunction.h"
+#include "odyn/powertrain/Capabilities.h"
 #include "odyn/powertrain/LossyTie.h"
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {
 
-/// An element that owns a shaft speed state, so others can tie to it or load it.
-class SpeedSource {
- public:
-  virtual ~SpeedSource() = default;
-  /// Global index of the speed state named `port` ("" for the element's main shaft).
-  virtual int speedIndex(const std::string& port) const = 0;
-};
-
-/// The speed state of `element` at `port` (a SpeedSource), or a ModelError naming `referrer`.
+/// The speed state of `element` at `port` (a SpeedSource), or a ModelError naming `referrer`
+/// that calls the missing element `what` ("refers to engine 'x', which does not exist").
 int resolveSpeedState(const ElementDirectory& model, const PowertrainElement& referrer, const std::string& element,
-                      const std::string& port);
+                      const std::string& port, const char* what = "shaft");
 
 /// A rigid shaft: one speed state (rad/s) with inertia J (kg m^2) and viscous loss c (N m s).
 class Shaft final : public PowertrainElement, public SpeedSource {

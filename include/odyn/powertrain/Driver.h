@@ -4,12 +4,11 @@
 
 #include "odyn/math/Tables.h"
 #include "odyn/math/TimeFunction.h"
+#include "odyn/powertrain/Capabilities.h"
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {
 
-class LumpedVehicle;
-class Engine;
 
 /// Scripted pedal and brake versus time, or speed following with a PI controller
 /// (alpha = sat01(Kp e + Ki xi), xi' = e with conditional integration as anti-windup).
@@ -24,7 +23,7 @@ struct DriverParameters {
   std::string vehicle;
 };
 
-class Driver final : public PowertrainElement {
+class Driver final : public PowertrainElement, public DriverCommand {
  public:
   Driver(std::string name, DriverParameters p);
   std::string_view kind() const override { return "driver"; }
@@ -40,15 +39,15 @@ class Driver final : public PowertrainElement {
   std::string channelUnit(int) const override { return "-"; }
   double channelValue(const PowertrainContext& ctx, int k) const override { return k == 0 ? pedal(ctx) : brake(ctx); }
 
-  double pedal(const PowertrainContext& ctx) const;
-  double brake(const PowertrainContext& ctx) const;
+  double pedal(const PowertrainContext& ctx) const override;
+  double brake(const PowertrainContext& ctx) const override;
   bool followsSpeed() const { return !p_.pedal; }
 
  private:
   double rawPi(const PowertrainContext& ctx) const;
   double vehicleSpeed(const PowertrainContext& ctx) const;
   DriverParameters p_;
-  const LumpedVehicle* vehicle_ = nullptr;
+  const VehicleSpeedSignal* vehicle_ = nullptr;
   const Marker* marker_ = nullptr;
 };
 
@@ -62,7 +61,7 @@ struct ThrottleParameters {
   double idleMaxOpening = 0.1;
 };
 
-class ThrottleActuator final : public PowertrainElement {
+class ThrottleActuator final : public PowertrainElement, public ThrottleSignal {
  public:
   ThrottleActuator(std::string name, ThrottleParameters p, std::string driver, std::string engine);
   std::string_view kind() const override { return "throttle"; }
@@ -75,14 +74,14 @@ class ThrottleActuator final : public PowertrainElement {
   int numChannels() const override { return 1; }
   std::string channelName(int) const override { return "effective_opening"; }
   std::string channelUnit(int) const override { return "-"; }
-  double channelValue(const PowertrainContext& ctx, int) const override { return effective(ctx); }
-  double effective(const PowertrainContext& ctx) const;
+  double channelValue(const PowertrainContext& ctx, int) const override { return opening(ctx); }
+  double opening(const PowertrainContext& ctx) const override;
 
  private:
   ThrottleParameters p_;
   std::string driverName_, engineName_;
-  const Driver* driver_ = nullptr;
-  const Engine* engine_ = nullptr;
+  const DriverCommand* driver_ = nullptr;
+  int engineSpeed_ = -1;  ///< the engine's speed state (its SpeedSource port)
 };
 
 }  // namespace odyn

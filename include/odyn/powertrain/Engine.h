@@ -6,8 +6,6 @@
 
 namespace odyn {
 
-class ThrottleActuator;
-
 struct EngineParameters {
   double inertia = 0.0984;          ///< J_e, kg m^2 (Table 2)
   double torqueTimeConstant = 0.1;  ///< tau_T, s (Table 2)
@@ -54,7 +52,7 @@ class Engine final : public PowertrainElement, public SpeedSource {
  private:
   EngineParameters p_;
   std::string throttleName_;
-  const ThrottleActuator* throttle_ = nullptr;
+  const ThrottleSignal* throttle_ = nullptr;
 };
 
 }  // namespace odyn

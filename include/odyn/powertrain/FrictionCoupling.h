@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "odyn/powertrain/LockableCoupling.h"
+#include "odyn/powertrain/Capabilities.h"
 #include "odyn/powertrain/PowertrainElement.h"
 
 namespace odyn {

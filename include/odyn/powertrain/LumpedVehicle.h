@@ -28,7 +28,7 @@ struct LumpedVehicleParameters {
   double initialSpeed = 0.0;         ///< m/s
 };
 
-class LumpedVehicle final : public PowertrainElement, public SpeedSource {
+class LumpedVehicle final : public PowertrainElement, public SpeedSource, public VehicleSpeedSignal {
  public:
   LumpedVehicle(std::string name, const LumpedVehicleParameters& p, std::string driver = "");
   std::string_view kind() const override { return "lumped_vehicle"; }
@@ -54,6 +54,7 @@ class LumpedVehicle final : public PowertrainElement, public SpeedSource {
 
   /// Vehicle speed (m/s) and the forces at the current state.
   double speed(const PowertrainContext& ctx) const { return ctx.state(stateIndex(0)); }
+  double forwardSpeed(const PowertrainContext& ctx) const override { return speed(ctx); }
   struct Forces { double Fx, slip, Fz, drag, rolling, grade, brake; };
   Forces forces(const PowertrainContext& ctx) const;
   const LumpedVehicleParameters& parameters() const { return p_; }
@@ -61,7 +62,7 @@ class LumpedVehicle final : public PowertrainElement, public SpeedSource {
  private:
   LumpedVehicleParameters p_;
   std::string driverName_;
-  const class Driver* driver_ = nullptr;
+  const DriverCommand* driver_ = nullptr;
 };
 
 }  // namespace odyn

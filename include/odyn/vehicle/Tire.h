@@ -11,6 +11,7 @@
 
 #include "odyn/math/TimeFunction.h"
 #include "odyn/multibody/Force.h"
+#include "odyn/multibody/RollingContact.h"
 #include "odyn/vehicle/MagicFormula.h"
 
 namespace odyn {
@@ -34,7 +35,7 @@ struct TireParameters {
   bool spinAxisRight = false;
 };
 
-class Tire final : public Force {
+class Tire final : public Force, public RollingContact {
  public:
   Tire(std::string name, MarkerRef hub, TireParameters p);
   std::string_view kind() const override { return "tire"; }

@@ -11,7 +11,8 @@ enum class LoadFrame { Global, Marker };
 /// the marker's frame (a follower load): what a point force and a point torque share.
 class MarkerLoad : public Force {
  public:
-  MarkerLoad(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude, LoadFrame frame);
+  MarkerLoad(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
+             LoadFrame frame = LoadFrame::Global);
   void resolveReferences(const ElementDirectory& model) override;
   void initialize() override;
   bool couplesAllBodies() const override { return false; }  // acts on one body
@@ -27,9 +28,7 @@ class MarkerLoad : public Force {
 /// A force f(t) * direction at a marker's origin.
 class PointForce final : public MarkerLoad {
  public:
-  PointForce(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
-             LoadFrame frame = LoadFrame::Global)
-      : MarkerLoad(std::move(name), std::move(marker), direction, std::move(magnitude), frame) {}
+  using MarkerLoad::MarkerLoad;
   std::string_view kind() const override { return "point_force"; }
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
 };
@@ -37,9 +36,7 @@ class PointForce final : public MarkerLoad {
 /// A torque f(t) * direction on a marker's body.
 class PointTorque final : public MarkerLoad {
  public:
-  PointTorque(std::string name, MarkerRef marker, Vec3 direction, TimeFunctionPtr magnitude,
-              LoadFrame frame = LoadFrame::Global)
-      : MarkerLoad(std::move(name), std::move(marker), direction, std::move(magnitude), frame) {}
+  using MarkerLoad::MarkerLoad;
   std::string_view kind() const override { return "point_torque"; }
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
 };

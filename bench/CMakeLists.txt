@@ -6,3 +6,6 @@ target_link_libraries(odyn_work_precision PRIVATE odyn odyn_warnings)
 
 add_executable(odyn_long_pendulum long_pendulum.cpp)
 target_link_libraries(odyn_long_pendulum PRIVATE odyn odyn_warnings)
+
+add_executable(odyn_bench_dof_analysis bench_dof_analysis.cpp)
+target_link_libraries(odyn_bench_dof_analysis PRIVATE odyn odyn_warnings benchmark::benchmark)

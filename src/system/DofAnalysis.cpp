@@ -2,8 +2,11 @@
 
 #include "odyn/core/Error.h"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/QR>
+#include <Eigen/SparseQR>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "odyn/system/Evaluation.h"
@@ -53,24 +56,101 @@ RowBasis gramSchmidt(const Mat& J, double tolerance, bool keepR) {
   return b;
 }
 
-}  // namespace
+using SparseMat = Eigen::SparseMatrix<double>;
 
-DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
+DofReport countsOf(const Model& model) {
   DofReport rep;
   rep.movingBodies = model.numBodies();
   rep.coordinates = model.numCoordinates();
   rep.velocities = model.numVelocities();
   rep.equations = model.numEquations();
   rep.gruebler = rep.velocities - rep.equations;
+  return rep;
+}
 
-  const Mat J = denseConstraintJacobian(model, ws, false);
-  const int m = rep.equations;
-  for (int row = 0; row < m; ++row)
-    if (!J.row(row).allFinite()) {
+void requireFinite(const Model& model, const SparseMat& J) {
+  Vec bad = Vec::Zero(J.rows());
+  for (int col = 0; col < J.outerSize(); ++col)
+    for (SparseMat::InnerIterator it(J, col); it; ++it)
+      if (!std::isfinite(it.value())) bad[it.row()] = 1;
+  for (int row = 0; row < J.rows(); ++row)
+    if (bad[row] != 0) {
       const auto [c, k] = model.rowOwner(row);
       throw NonFiniteError("equation '" + c->equationName(k) + "' of " + std::string(c->kind()) + " '" + c->name() +
                            "' has a non-finite Jacobian (a position or a marker far beyond any scale)");
     }
+}
+
+// A row order for the QR of Phi_q^T (rows: velocity coordinates; columns: equations in model
+// order). Eigen's SparseQR makes row p the diagonal of the p-th pivot column and follows the
+// elimination tree from that row's first column, so a diagonal row far from its column's
+// nonzeros fills R with a long path (a chain of N bodies has 6 coordinates per body and 3 to 5
+// equations per joint: the natural order drifts and costs O(N^3)). Here each column in turn
+// takes one of its own coordinates not yet taken, the one whose last use comes first, as its
+// diagonal; the coordinates no column took follow. A row permutation does not change the
+// distances the rank is decided on (Q is orthogonal), only the fill.
+Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> diagonalRowOrder(const SparseMat& Jt) {
+  const int n = static_cast<int>(Jt.rows()), m = static_cast<int>(Jt.cols());
+  std::vector<int> lastUse(static_cast<std::size_t>(n), -1), position(static_cast<std::size_t>(n), -1);
+  for (int col = 0; col < m; ++col)
+    for (SparseMat::InnerIterator it(Jt, col); it; ++it) lastUse[static_cast<std::size_t>(it.row())] = col;
+  int next = 0;
+  for (int col = 0; col < m; ++col) {
+    int pick = -1;
+    for (SparseMat::InnerIterator it(Jt, col); it; ++it) {
+      const auto r = static_cast<std::size_t>(it.row());
+      if (position[r] < 0 && it.value() != 0 && (pick < 0 || lastUse[r] < lastUse[static_cast<std::size_t>(pick)]))
+        pick = static_cast<int>(it.row());
+    }
+    if (pick >= 0) position[static_cast<std::size_t>(pick)] = next++;
+  }
+  for (auto& p : position)
+    if (p < 0) p = next++;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n);
+  for (int r = 0; r < n; ++r) P.indices()[r] = position[static_cast<std::size_t>(r)];
+  return P;
+}
+
+}  // namespace
+
+int constraintRank(const Model& model, const Workspace& ws, double tolerance) {
+  // Householder QR of Phi_q^T, its columns (the rows of Phi_q scaled to unit norm) in model
+  // order, no pivoting: what is left of column k after the reflectors of the columns accepted
+  // before it is its distance from their span, the quantity Gram-Schmidt measures; Eigen's
+  // SparseQR moves a column whose remainder is under the threshold to the end. The fill of a
+  // model-order factorization stays within the bodies each row couples (a chain: banded).
+  SparseMat J = sparseConstraintJacobian(model, ws, false);
+  requireFinite(model, J);
+  Vec scale = Vec::Zero(J.rows());
+  for (int col = 0; col < J.outerSize(); ++col)
+    for (SparseMat::InnerIterator it(J, col); it; ++it) scale[it.row()] += it.value() * it.value();
+  for (int row = 0; row < J.rows(); ++row) scale[row] = scale[row] > 0 ? 1.0 / std::sqrt(scale[row]) : 0.0;
+  const SparseMat Jt = SparseMat(scale.asDiagonal() * J).transpose();
+  if (Jt.cols() == 0) return 0;
+  Eigen::SparseQR<SparseMat, Eigen::NaturalOrdering<int>> qr;
+  qr.setPivotThreshold(tolerance);
+  qr.compute(diagonalRowOrder(Jt) * Jt);
+  if (qr.info() != Eigen::Success) throw AnalysisError("the sparse QR of the constraint Jacobian failed");
+  return static_cast<int>(qr.rank());
+}
+
+DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
+  // The sparse rank settles the usual case, every row independent, in time linear in the
+  // model's size; redundant rows are chosen by the dense analysis below.
+  if (constraintRank(model, ws, tolerance) < model.numEquations()) return analyzeDofDense(model, ws, tolerance);
+  DofReport rep = countsOf(model);
+  rep.rank = rep.equations;
+  rep.dof = rep.velocities - rep.rank;
+  ws.setActiveRows(std::vector<char>(static_cast<std::size_t>(rep.equations), 1));
+  return rep;
+}
+
+DofReport analyzeDofDense(const Model& model, Workspace& ws, double tolerance) {
+  DofReport rep = countsOf(model);
+  const SparseMat Js = sparseConstraintJacobian(model, ws, false);
+  requireFinite(model, Js);
+  const Mat J(Js);
+  const int m = rep.equations;
   RowBasis basis = gramSchmidt(J, tolerance, false);
   std::vector<char> keep(static_cast<std::size_t>(m), 0);
   for (int r : basis.kept) keep[static_cast<std::size_t>(r)] = 1;

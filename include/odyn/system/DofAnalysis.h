@@ -1,5 +1,6 @@
 #pragma once
-// Degrees of freedom and redundant constraints, by Gram-Schmidt over the rows of Phi_q.
+// Degrees of freedom and redundant constraints: the rank of Phi_q from a sparse QR, the
+// redundant rows (when there are any) by Gram-Schmidt over its rows.
 #include <string>
 #include <vector>
 
@@ -29,11 +30,21 @@ struct DofReport {
 };
 
 /// Analyses Phi_q in ws.eqs (evaluate the constraints first) and makes the independent rows
-/// the active set of ws. The rank comes from Gram-Schmidt in model order (a row counts when
-/// more than tolerance of its norm is independent of the rows before it); from each dependent
-/// group the row with the largest weight in the group's left null vector is dropped, which
-/// leaves the best-conditioned set (near-ties go to the later row).
+/// the active set of ws. The rank is that of greedy elimination in model order (a row counts
+/// when more than tolerance of its norm is independent of the rows before it); from each
+/// dependent group the row with the largest weight in the group's left null vector is
+/// dropped, which leaves the best-conditioned set (near-ties go to the later row). The rank
+/// comes from a sparse QR (linear in the model's size for chains and vehicles); only a model
+/// with redundant rows goes on to the dense analysis that chooses them.
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance = 1e-9);
+
+/// The same analysis, dense throughout (Gram-Schmidt on a dense Phi_q): the reference the
+/// sparse rank is tested and benchmarked against, and the chooser of redundant rows.
+DofReport analyzeDofDense(const Model& model, Workspace& ws, double tolerance = 1e-9);
+
+/// The rank of Phi_q (all rows, from ws.eqs) by greedy elimination in model order, from a
+/// sparse Householder QR of Phi_q^T with its columns scaled to unit norm.
+int constraintRank(const Model& model, const Workspace& ws, double tolerance = 1e-9);
 
 /// Among the active rows, the equation closest to depending on the others: the one whose
 /// component orthogonal to all other active rows is smallest relative to its norm (0 means

@@ -217,7 +217,7 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
   const Model& m = *lm.model;
   std::cout << "model: " << lm.name << "\n" << m.numBodies() << " moving bodies, " << m.constraints().size()
             << " constraints (" << m.numEquations() << " equations), " << m.forces().size() << " forces, "
-            << m.powertrain().size() << " powertrain elements (" << m.numPowertrainStates() << " states)\n";
+            << m.sensors().size() << " sensors, " << m.powertrain().size() << " powertrain elements (" << m.numPowertrainStates() << " states)\n";
   for (const auto& b : m.bodies()) {
     if (b->isGround()) continue;
     std::cout << "  body '" << b->name() << "': mass " << b->mass() << " kg, inertia diag " << b->inertia().diagonal().transpose()
@@ -226,6 +226,7 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
   for (const auto& c : m.constraints())
     std::cout << "  " << c->kind() << " '" << c->name() << "': " << c->markerRefI().str() << " -> " << c->markerRefJ().str() << "\n";
   for (const auto& f : m.forces()) std::cout << "  " << f->kind() << " '" << f->name() << "'\n";
+  for (const auto& x : m.sensors()) std::cout << "  " << x->kind() << " '" << x->name() << "'\n";
   for (const auto& e : m.powertrain()) {
     std::cout << "  " << e->kind() << " '" << e->name() << "':";
     for (int k = 0; k < e->numStates(); ++k) std::cout << " " << e->stateName(k) << " [" << e->stateUnit(k) << "]";

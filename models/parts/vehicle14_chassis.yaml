@@ -123,7 +123,9 @@ forces:
      damping: {rebound: 3000, compression: 1300}, free_length: 0.7044}
   - {name: coilover_r, type: spring_damper, i: chassis.spring_r, j: spindle_r.spring, stiffness: 33500,
      damping: {rebound: 3000, compression: 1300}, free_length: 0.7044}
-  # Vehicle-level channels (speed, ax, ay, yaw rate, pitch, roll, slip angle, position).
-  - {name: vehicle, type: vehicle_sensor, marker: chassis.sensor}
   # Aerodynamic drag of Table 2 (C_d 0.36, A 1.8 m^2, rho 1.166 kg/m^3), at the CG.
   - {name: aero, type: aero_drag, marker: chassis.sensor, drag_coefficient: 0.36, frontal_area: 1.8, air_density: 1.166}
+
+sensors:
+  # Vehicle-level channels (speed, ax, ay, yaw rate, pitch, roll, slip angle, position).
+  - {name: vehicle, type: vehicle_sensor, marker: chassis.sensor}

@@ -39,11 +39,12 @@ namespace {
 constexpr const char* kSourceKey = "__odyn_source_file";
 
 // The model-file sections whose entries are registered element kinds, in build order.
-constexpr const char* kElementSections[] = {"joints", "drivers", "forces", "powertrain"};
+constexpr const char* kElementSections[] = {"joints", "drivers", "forces", "sensors", "powertrain"};
 std::string singularOf(const std::string& section) {
   if (section == "joints") return "joint";
   if (section == "drivers") return "driver";
   if (section == "forces") return "force";
+  if (section == "sensors") return "sensor";
   return "powertrain element";
 }
 
@@ -456,7 +457,7 @@ class Composer {
       YAML::Node part = loadYaml(f.string());
       if (!part.IsMap()) Reader(f.string()).fail(part, "an included part must be a map");
       Reader(f.string()).checkKeys(part, "included part", {"odyn", "name", "ground", "bodies", "external_markers", "urdf",
-                                                          "joints", "drivers", "forces", "powertrain", "include"});
+                                                          "joints", "drivers", "forces", "sensors", "powertrain", "include"});
       if (stack.size() >= kMaxIncludeDepth)
         here.fail(entry, "include entry: parts nested more than " + std::to_string(kMaxIncludeDepth) +
                              " levels deep (from " + std::filesystem::path(stack.front()).filename().string() + ")");
@@ -484,7 +485,7 @@ class Composer {
         transform(part, pl);
         r_ = including;
       }
-      for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "powertrain"}) {
+      for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "sensors", "powertrain"}) {
         if (!part[section]) continue;
         if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
         for (const auto& e : part[section]) {
@@ -547,7 +548,7 @@ class Composer {
     const Mat3 M = pl.mirror ? Vec3(1, -1, 1).asDiagonal().toDenseMatrix() : Mat3::Identity();
     // Strict: a section that is not a list, or an element without a name, is an error here
     // (it used to be dropped, or named after the prefix).
-    for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain", "external_markers", "urdf"}) {
+    for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain", "external_markers", "urdf"}) {
       const YAML::Node sec = part[section];
       if (!sec) continue;
       if (!sec.IsSequence()) r_.fail(sec, std::string("included part: '") + section + "' must be a list");
@@ -663,7 +664,7 @@ std::vector<ModelParameter> listParameters(const std::string& path) {
   std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
   Composer(r).expand(root, path, stack);
   std::vector<ModelParameter> out;
-  for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
+  for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
     const YAML::Node seq = root[section];
     if (!seq || !seq.IsSequence()) continue;
     for (const auto& e : seq) {
@@ -735,7 +736,7 @@ class ModelBuilder {
         root["simulation"][o.key] = YAML::Load(o.value);
         applied = true;
       }
-      for (const char* section : {"bodies", "joints", "drivers", "forces", "powertrain"}) {
+      for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
         YAML::Node seq = root[section];
         if (!seq || !seq.IsSequence()) continue;
         for (YAML::Node e : seq)
@@ -898,8 +899,13 @@ class ModelBuilder {
         const std::string n = named(er, e, section);
         const std::string type = er.text(e, "type", singular + " '" + n + "'");
         const ElementKind* kind = registry.find(section, type);
-        if (!kind)
+        if (!kind) {
+          for (const char* other : kElementSections)
+            if (registry.find(other, type))
+              er.fail(e["type"], singular + " '" + n + "': '" + type + "' is a " + singularOf(other) + ": list it under '" +
+                                     other + "'");
           er.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "' (" + registry.kindList(section) + ")");
+        }
         const std::string who = type + (std::string(section) == "drivers" ? " driver" : "") + " '" + n + "'";
         std::vector<std::string> keys{"name", "type"};
         for (const KeySpec& k : kind->keys) keys.push_back(k.name);
@@ -952,7 +958,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
     Composer(r).expand(root, path, stack);
   }
   r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
-                              "drivers", "forces", "powertrain", "simulation"});
+                              "drivers", "forces", "sensors", "powertrain", "simulation"});
   LoadedModel out;
   out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
   out.model = std::make_unique<Model>();

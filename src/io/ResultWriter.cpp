@@ -29,6 +29,8 @@ ResultWriter::ResultWriter(const std::string& path, const Model& model) : model_
   }
   for (const auto& f : model.forces())
     for (int k = 0; k < f->numChannels(); ++k) channels_.push_back({f->name() + "." + f->channelName(k), f->channelUnit(k)});
+  for (const auto& s : model.sensors())
+    for (int k = 0; k < s->numChannels(); ++k) channels_.push_back({s->name() + "." + s->channelName(k), s->channelUnit(k)});
   for (const auto& e : model.powertrain()) {
     for (int k = 0; k < e->numStates(); ++k) channels_.push_back({e->name() + "." + e->stateName(k), e->stateUnit(k)});
     for (int k = 0; k < e->numChannels(); ++k) channels_.push_back({e->name() + "." + e->channelName(k), e->channelUnit(k)});
@@ -72,6 +74,8 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
     kin.setAccelerations(&vdot_);
     for (const auto& f : model_.forces())
       for (int k = 0; k < f->numChannels(); ++k) row_.push_back(f->channelValue(kin, s.t, k));
+    for (const auto& sensor : model_.sensors())
+      for (int k = 0; k < sensor->numChannels(); ++k) row_.push_back(sensor->channelValue(kin, s.t, k));
   }
   if (model_.numPowertrainStates() > 0) {
     const PowertrainContext ctx = sys.powertrain().context(s.t, s.z, s.modes, &lamPt, &zdot, nullptr);

@@ -23,6 +23,8 @@ void Model::checkName(const std::string& name) const {
     if (clash(*c)) throw ModelError(std::string(c->kind()), name, "duplicate element name");
   for (const auto& f : forces_)
     if (clash(*f)) throw ModelError(std::string(f->kind()), name, "duplicate element name");
+  for (const auto& s : sensors_)
+    if (clash(*s)) throw ModelError(std::string(s->kind()), name, "duplicate element name");
   for (const auto& e : powertrain_)
     if (clash(*e)) throw ModelError(std::string(e->kind()), name, "duplicate element name");
 }
@@ -49,6 +51,12 @@ void Model::adopt(std::unique_ptr<Force> f) {
   forces_.push_back(std::move(f));
 }
 
+void Model::adopt(std::unique_ptr<Sensor> s) {
+  requireOpen();
+  checkName(s->name());
+  sensors_.push_back(std::move(s));
+}
+
 void Model::adopt(std::unique_ptr<PowertrainElement> e) {
   requireOpen();
   checkName(e->name());
@@ -63,8 +71,9 @@ void Model::adoptElement(std::unique_ptr<PObject> element) {
   };
   if (auto* c = dynamic_cast<Constraint*>(raw)) take(c);
   else if (auto* f = dynamic_cast<Force*>(raw)) take(f);
+  else if (auto* s = dynamic_cast<Sensor*>(raw)) take(s);
   else if (auto* e = dynamic_cast<PowertrainElement*>(raw)) take(e);
-  else throw std::logic_error("element '" + raw->name() + "' is neither a constraint, a force nor a powertrain element");
+  else throw std::logic_error("element '" + raw->name() + "' is neither a constraint, a force, a sensor nor a powertrain element");
 }
 
 const PObject* Model::findElement(const std::string& name) const {
@@ -72,6 +81,8 @@ const PObject* Model::findElement(const std::string& name) const {
     if (c->name() == name) return c.get();
   for (const auto& f : forces_)
     if (f->name() == name) return f.get();
+  for (const auto& s : sensors_)
+    if (s->name() == name) return s.get();
   for (const auto& e : powertrain_)
     if (e->name() == name) return e.get();
   return nullptr;
@@ -101,6 +112,7 @@ void Model::finalize() {
   };
   for (const auto& c : constraints_) assignModes(*c);
   for (const auto& f : forces_) assignModes(*f);
+  for (const auto& s : sensors_) assignModes(*s);
   numPtStates_ = numPtRows_ = 0;
   for (const auto& e : powertrain_) {
     assignModes(*e);
@@ -112,10 +124,12 @@ void Model::finalize() {
   // Resolve_Ref, then Initialize, each element in turn.
   for (const auto& c : constraints_) c->resolveReferences(*this);
   for (const auto& f : forces_) f->resolveReferences(*this);
+  for (const auto& s : sensors_) s->resolveReferences(*this);
   for (const auto& e : powertrain_) e->resolveReferences(*this);
   for (const auto& b : bodies_) b->initialize();
   for (const auto& c : constraints_) c->initialize();
   for (const auto& f : forces_) f->initialize();
+  for (const auto& s : sensors_) s->initialize();
   for (const auto& e : powertrain_) e->initialize();
   finalized_ = true;
 }

@@ -31,7 +31,7 @@ constexpr std::array<Channel, 13> kChannels{{{"speed", "m/s"},
 constexpr double kDeg = 180.0 / M_PI;
 }  // namespace
 
-VehicleSensor::VehicleSensor(std::string name, MarkerRef marker) : Force(std::move(name)), ref_(std::move(marker)) {}
+VehicleSensor::VehicleSensor(std::string name, MarkerRef marker) : Sensor(std::move(name)), ref_(std::move(marker)) {}
 
 void VehicleSensor::resolveReferences(const ElementDirectory& model) {
   m_ = &model.resolveMarker(ref_, *this);
@@ -78,7 +78,7 @@ double VehicleSensor::channelValue(const KinematicsView& kin, double, int k) con
 namespace odyn {
 
 void registerVehicleSensorKinds(ElementRegistry& r) {
-  r.add({"forces", "vehicle_sensor", "vehicle-level output channels (ISO 8855) of a chassis marker; no load",
+  r.add({"sensors", "vehicle_sensor", "vehicle-level output channels (ISO 8855) of a chassis marker; no load",
          {{"marker", KeyType::Marker, "", "", "on the chassis, x forward, z up"}},
          [](const ElementInput& in) { return makeElement<VehicleSensor>(in.name(), in.marker("marker")); }});
 }

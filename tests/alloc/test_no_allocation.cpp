@@ -3,6 +3,10 @@
 // Eigen's aligned allocations) around rates(), the IDA residual and whole PECE and IDA
 // runs of the coupled car. A separate executable: the counting replaces glibc's allocator
 // entry points for the whole process, which the sanitizers' own allocator would not allow.
+// SuiteSparse's allocations (KLU) are counted apart, through its allocator hooks: SUNDIALS's
+// KLU module factors afresh, with new pivots, when a refactorization's condition estimate
+// falls below eps^(2/3), and KLU allocates the new factors. That is library code odyn does
+// not drive; the runs report how many such allocations they made.
 #include <gtest/gtest.h>
 
 #include <execinfo.h>
@@ -12,6 +16,8 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <suitesparse/SuiteSparse_config.h>
 
 #include "odyn/integrators/Scenario.h"
 #include "odyn/io/ModelFile.h"
@@ -27,11 +33,17 @@ void* __libc_realloc(void*, std::size_t);
 
 namespace {
 std::atomic<long> allocations{0};
+std::atomic<long> suiteSparseAllocations{0};
+thread_local bool inSuiteSparse = false;
 // ODYN_ALLOC_TRACE=1 prints the stack of every allocation counted inside a measured section
 // (a tool for finding them: symbols need the executable's -rdynamic, which CMake sets).
 bool tracing = false;
 thread_local bool inTrace = false;
 void count() {
+  if (inSuiteSparse) {
+    suiteSparseAllocations.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   allocations.fetch_add(1, std::memory_order_relaxed);
   if (tracing && !inTrace) {
     inTrace = true;
@@ -45,11 +57,36 @@ void count() {
 }
 // Counts (and with ODYN_ALLOC_TRACE traces) the allocations while alive.
 struct Measured {
-  long before = allocations.load();
+  long before = allocations.load(), beforeSuiteSparse = suiteSparseAllocations.load();
   Measured() { tracing = std::getenv("ODYN_ALLOC_TRACE") != nullptr; }
   ~Measured() { tracing = false; }
   long count() const { return allocations.load() - before; }
+  long suiteSparse() const { return suiteSparseAllocations.load() - beforeSuiteSparse; }
 };
+
+// SuiteSparse's allocator hooks: mark its allocations for count().
+struct SuiteSparseScope {
+  SuiteSparseScope() { inSuiteSparse = true; }
+  ~SuiteSparseScope() { inSuiteSparse = false; }
+};
+void* suiteSparseMalloc(std::size_t n) {
+  const SuiteSparseScope s;
+  return std::malloc(n);
+}
+void* suiteSparseCalloc(std::size_t n, std::size_t m) {
+  const SuiteSparseScope s;
+  return std::calloc(n, m);
+}
+void* suiteSparseRealloc(void* p, std::size_t n) {
+  const SuiteSparseScope s;
+  return std::realloc(p, n);
+}
+const bool hooked = [] {
+  SuiteSparse_config.malloc_func = suiteSparseMalloc;
+  SuiteSparse_config.calloc_func = suiteSparseCalloc;
+  SuiteSparse_config.realloc_func = suiteSparseRealloc;
+  return true;
+}();
 }  // namespace
 
 extern "C" {
@@ -130,7 +167,7 @@ TEST(NoAllocation, IdaResidualOfTheCoupledCar) {
 // allocates exactly as much as the shorter one; what both allocate is the set-up.
 void expectStepsAllocateNothing(const char* integrator) {
   LoadedModel lm = car();
-  long counts[2], steps[2];
+  long counts[2], steps[2], suiteSparse[2];
   const double ends[2] = {0.7, 0.9};
   for (int r = 0; r < 2; ++r) {
     DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
@@ -141,11 +178,13 @@ void expectStepsAllocateNothing(const char* integrator) {
     const Measured m;
     const RunResult res = integ->run(sys, s, ends[r], 10.0, nullptr, {});
     counts[r] = m.count();
+    suiteSparse[r] = m.suiteSparse();
     steps[r] = res.stats.steps;
     ASSERT_TRUE(res.completed) << res.message;
   }
-  std::printf("%s: %ld allocations in the run to %g s, %ld in the one to %g s (%ld steps more)\n", integrator, counts[0],
-              ends[0], counts[1], ends[1], steps[1] - steps[0]);
+  std::printf("%s: %ld allocations in the run to %g s, %ld in the one to %g s (%ld steps more); KLU's own: %ld and %ld\n",
+              integrator, counts[0], ends[0], counts[1], ends[1], steps[1] - steps[0], suiteSparse[0], suiteSparse[1]);
+  ASSERT_TRUE(hooked);
   ASSERT_GT(steps[1], steps[0]);
   EXPECT_EQ(counts[1], counts[0]) << "the extra steps allocated";
 }

@@ -33,14 +33,16 @@ struct ChannelRecorder final : OutputSink {
     for (const auto& w : wanted) {
       const auto dot = w.find('.');
       bool found = false;
-      for (const auto& f : sys.model().forces()) {
-        if (f->name() != w.substr(0, dot)) continue;
-        for (int k = 0; k < f->numChannels(); ++k)
-          if (f->channelName(k) == w.substr(dot + 1)) {
-            values[w].push_back(f->channelValue(kin, s.t, k));
+      auto read = [&](const auto& element) {
+        if (element.name() != w.substr(0, dot)) return;
+        for (int k = 0; k < element.numChannels(); ++k)
+          if (element.channelName(k) == w.substr(dot + 1)) {
+            values[w].push_back(element.channelValue(kin, s.t, k));
             found = true;
           }
-      }
+      };
+      for (const auto& f : sys.model().forces()) read(*f);
+      for (const auto& sensor : sys.model().sensors()) read(*sensor);
       if (!found) ADD_FAILURE() << "no channel " << w;
     }
   }

@@ -11,6 +11,7 @@
 #include "odyn/multibody/Body.h"
 #include "odyn/multibody/Constraint.h"
 #include "odyn/multibody/Force.h"
+#include "odyn/multibody/Sensor.h"
 #include "odyn/powertrain/PowertrainElement.h"
 #include "odyn/system/State.h"
 
@@ -37,7 +38,8 @@ class Model final : public ElementDirectory {
   void adopt(std::unique_ptr<Constraint> c);
   void adopt(std::unique_ptr<Force> f);
   void adopt(std::unique_ptr<PowertrainElement> e);
-  /// An element a registry factory made: a constraint, force or powertrain element.
+  void adopt(std::unique_ptr<Sensor> s);
+  /// An element a registry factory made: a constraint, force, sensor or powertrain element.
   void adoptElement(std::unique_ptr<PObject> element);
 
   /// Runs the lifecycle: Index_initialize (bodies and constraint rows get offsets),
@@ -69,6 +71,7 @@ class Model final : public ElementDirectory {
   const std::vector<std::unique_ptr<Body>>& bodies() const override { return bodies_; }
   const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<Force>>& forces() const override { return forces_; }
+  const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
   /// First global row of constraint c's equations.
   int rowOffset(std::size_t c) const { return rowOffsets_[c]; }
   /// The constraint and local equation owning global row r.
@@ -94,6 +97,7 @@ class Model final : public ElementDirectory {
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<Force>> forces_;
+  std::vector<std::unique_ptr<Sensor>> sensors_;
   std::vector<std::unique_ptr<PowertrainElement>> powertrain_;
   int numPtStates_ = 0, numPtRows_ = 0;
   std::vector<int> rowOffsets_;

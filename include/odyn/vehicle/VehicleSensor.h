@@ -4,18 +4,16 @@
 // projected on the road plane, z up): speed, lateral velocity, longitudinal and lateral
 // acceleration, yaw rate, yaw, pitch, roll, body slip angle and position. It applies no load.
 // The accelerations need the body accelerations in the view (result output supplies them).
-#include "odyn/multibody/Force.h"
+// It is a Sensor: it applies no load and is not among the model's forces.
+#include "odyn/multibody/Sensor.h"
 
 namespace odyn {
 
-class VehicleSensor final : public Force {
+class VehicleSensor final : public Sensor {
  public:
   VehicleSensor(std::string name, MarkerRef marker);
   std::string_view kind() const override { return "vehicle_sensor"; }
   void resolveReferences(const ElementDirectory& model) override;
-  void addForces(const KinematicsView&, double, ForceAccumulator&) const override {}
-  bool couplesAllBodies() const override { return false; }
-  std::vector<const Body*> coupledBodies() const override { return {}; }
   int numChannels() const override;
   std::string channelName(int k) const override;
   std::string channelUnit(int k) const override;

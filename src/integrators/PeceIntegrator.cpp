@@ -51,6 +51,7 @@ class Partition {
     independent_.assign(static_cast<std::size_t>(n), 1);
     for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
     GD_.resize(r, r);
+    step_.valid = probe_.valid = false;
     needRepartition_ = false;
     detMax_ = -1;  // set by the first check
     stepsSinceCheck_ = 0;
@@ -66,32 +67,40 @@ class Partition {
 
   // Projects y = [q; qdot] onto the constraints: u by Newton with w fixed, udot from the
   // velocity equations. Returns false when Newton fails or the dependent block is singular.
-  // A probe (an output or event point) leaves the partition's decisions alone: output must
-  // never change the integration.
+  // A probe (an output or event point) leaves the partition's decisions alone and factors
+  // into its own scratch: output must never change the integration.
+  //
+  // Modified Newton: the dependent block is factored once per time (the first iterate of the
+  // predictor's projection at t_{n+1}; the corrector's at the same t reuses it) and again only
+  // when Newton contracts by less than 4x per iteration. The velocity solve with that factor
+  // is refined against the block at the converged q, so udot is exact to rounding as before.
+  // Issue 12's profile had a fresh dense LU and a condition estimate at every iteration.
   bool project(double t, const Vec& y, Vec& q, Vec& qd, bool probe = false) {
     const int n = static_cast<int>(independent_.size()), r = static_cast<int>(dep_.size());
     q = y.head(n);
     qd = y.segment(n, n);
     if (n == 0) return true;
+    Factor& f = probe ? probe_ : step_;
+    double previous = std::numeric_limits<double>::infinity();
     for (int it = 0;; ++it) {
       sys_.positionConstraints(t, q, g_, &G_);
       const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
       for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
-      lu_.compute(GD_);
-      ++stats_.factorizations;
-      rcond_ = cond_.rcond(lu_, GD_);  // Higham's estimate, without Eigen's allocations
-      if (!(rcond_ > 1e-13)) return false;
+      if (!f.valid || f.t != t || res > 0.25 * previous) {
+        if (!factor(f, t)) return false;
+      }
       if (res < PeceIntegrator::kPositionTolerance) break;
       if (it >= 10) return false;
       if (it >= 5 && !probe) needRepartition_ = true;
+      previous = res;
       g_ = -g_;
-      du_ = lu_.solve(g_);
+      du_ = f.lu.solve(g_);
       for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du_[j];
     }
     sys_.velocityRhs(t, q, rhs_);
     for (int j = 0; j < n; ++j)
       if (independent_[static_cast<std::size_t>(j)]) rhs_ -= G_.col(j) * qd[j];
-    du_ = lu_.solve(rhs_);
+    if (!solveVelocities(f, t)) return false;
     for (int j = 0; j < r; ++j) qd[dep_[static_cast<std::size_t>(j)]] = du_[j];
     return true;
   }
@@ -106,7 +115,7 @@ class Partition {
   // while the independent coordinate ran through its turning point (issue 10).
   void checkConditioning() {
     if (dep_.empty()) return;
-    const double det = std::abs(lu_.determinant());
+    const double det = std::abs(step_.lu.determinant());
     detMax_ = std::max(detMax_, det);
     if (det > 0.6 * detMax_ && ++stepsSinceCheck_ < 50) return;
     stepsSinceCheck_ = 0;
@@ -133,13 +142,48 @@ class Partition {
   }
 
  private:
+  // A factorization of the dependent block, the time it was made at and its condition.
+  struct Factor {
+    Eigen::PartialPivLU<Mat> lu;
+    double t = 0;
+    double rcond = 1;
+    bool valid = false;
+  };
+
+  // Factors GD_ (the block at the current iterate) into f; false when it is singular.
+  bool factor(Factor& f, double t) {
+    f.lu.compute(GD_);
+    ++stats_.factorizations;
+    f.rcond = cond_.rcond(f.lu, GD_);  // Higham's estimate, without Eigen's allocations
+    f.t = t;
+    f.valid = f.rcond > 1e-13;
+    if (&f == &step_) rcond_ = f.rcond;
+    return f.valid;
+  }
+
+  // du_ = GD_^-1 rhs_ with f's factors and iterative refinement against GD_; refactors
+  // when the refinement does not settle in three passes (a factor from far away).
+  bool solveVelocities(Factor& f, double t) {
+    du_ = f.lu.solve(rhs_);
+    for (int pass = 0; pass < 3; ++pass) {
+      res_ = rhs_;
+      res_.noalias() -= GD_ * du_;
+      corr_ = f.lu.solve(res_);
+      du_ += corr_;
+      if (corr_.cwiseAbs().maxCoeff() <= 4 * kEps * du_.cwiseAbs().maxCoeff()) return true;
+    }
+    if (!factor(f, t)) return false;
+    du_ = f.lu.solve(rhs_);
+    return true;
+  }
+
   DynamicSystem& sys_;
   IntegratorStats& stats_;
   std::vector<int> dep_;
   std::vector<char> independent_;
-  Vec g_, rhs_, du_;
+  Vec g_, rhs_, du_, res_, corr_;
   Mat G_, GD_;
-  Eigen::PartialPivLU<Mat> lu_;
+  Factor step_, probe_;
   ConditionEstimator cond_;
   Eigen::FullPivLU<Mat> full_;  // scratch of checkConditioning
   Mat fresh_;

@@ -47,11 +47,11 @@ set(ODYN_SOURCES_powertrain powertrain/PowertrainElement.cpp powertrain/Friction
     powertrain/ClutchAndCvt.cpp powertrain/WorkMeter.cpp powertrain/WheelDrive.cpp)
 set(ODYN_SOURCES_vehicle vehicle/MagicFormula.cpp vehicle/Tire.cpp vehicle/VehicleSensor.cpp vehicle/AeroDrag.cpp
     vehicle/Brake.cpp vehicle/TirFile.cpp)
-set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.cpp system/DofAnalysis.cpp
+set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.cpp system/DofAnalysis.cpp system/Channels.cpp
     system/AugmentedSystem.cpp system/KinematicAnalysis.cpp system/StaticEquilibrium.cpp system/DynamicSystem.cpp
     system/DaeSystem.cpp system/BuiltinElements.cpp system/SingularAccelerations.cpp system/PowertrainAssembly.cpp
     system/RollingStart.cpp)
-set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
+set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/Simulator.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
     integrators/IdaIntegrator.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
 set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp)

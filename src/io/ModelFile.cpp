@@ -70,6 +70,7 @@ class Reader {
   Reader inFile(std::string file) const {
     Reader r(std::move(file));
     r.features_ = features_;
+    r.inputs_ = inputs_;
     return r;
   }
 
@@ -195,6 +196,7 @@ class Reader {
     return parseFunction(n, key, who, nullptr);
   }
   const std::vector<TimeFeature>& features() const { return *features_; }
+  const std::map<std::string, std::shared_ptr<ExternalInput>>& inputs() const { return *inputs_; }
   const std::string& file() const { return file_; }
 
   TimeFunctionPtr parseFunction(const YAML::Node& n, const std::string& key, const std::string& who,
@@ -206,7 +208,7 @@ class Reader {
     }
     const std::string what = who + ": '" + key + "'";
     if (v.IsScalar()) return constant(number(n, key, who));
-    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step, bump, lookup");
+    if (!v.IsMap() || v.size() != 1) fail(v, what + " must be a number or one of constant, linear, polynomial, table, step, bump, lookup, input");
     const std::string kind = v.begin()->first.as<std::string>();
     const YAML::Node a = v.begin()->second;
     try {
@@ -221,6 +223,7 @@ class Reader {
         return linear(c[0], c[1]);
       }
       if (kind == "polynomial") return std::make_shared<Polynomial>(numbers(a, what + " polynomial"));
+      if (kind == "input") return externalInput(a, what);
       if (kind == "step") {
         const auto c = numbers(a, what + " step");
         if (c.size() != 4) fail(a, what + ": step needs [t0, value0, t1, value1]");
@@ -245,12 +248,37 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(a, what + ": malformed " + kind);
     }
-    fail(v.begin()->first, what + ": unknown function '" + kind + "' (constant, linear, polynomial, table, step)");
+    fail(v.begin()->first, what + ": unknown function '" + kind + "' (constant, linear, polynomial, table, step, bump, lookup, input)");
   }
 
  private:
   std::string file_;
   std::shared_ptr<std::vector<TimeFeature>> features_ = std::make_shared<std::vector<TimeFeature>>();
+  std::shared_ptr<std::map<std::string, std::shared_ptr<ExternalInput>>> inputs_ =
+      std::make_shared<std::map<std::string, std::shared_ptr<ExternalInput>>>();
+
+  // {input: name} or {input: {name: n, initial: v}}: one object per name, shared by every
+  // element that names it.
+  TimeFunctionPtr externalInput(const YAML::Node& a, const std::string& what) const {
+    std::string name;
+    double initial = 0.0;
+    if (a.IsScalar()) {
+      name = a.Scalar();
+    } else {
+      checkKeys(a, what + " input", {"name", "initial"});
+      name = text(a, "name", what + " input");
+      if (a["initial"]) initial = number(a, "initial", what + " input");
+    }
+    if (name.empty() || name.find_first_of(" .,[]{}") != std::string::npos)
+      fail(a, what + ": an input name must be a single word, got '" + name + "'");
+    auto [it, fresh] = inputs_->try_emplace(name, nullptr);
+    if (fresh) {
+      it->second = std::make_shared<ExternalInput>(initial);
+    } else if (a.IsMap() && a["initial"] && it->second->initial() != initial) {
+      fail(a, what + ": input '" + name + "' is declared elsewhere with another initial value");
+    }
+    return it->second;
+  }
 };
 
 Mat3 frameOf(const Reader& r, const YAML::Node& n, const std::string& who) {
@@ -965,6 +993,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
   ModelBuilder builder(r, root, path, *out.model);
   builder.applyOverrides(overrides);
   builder.build(out.simulation);
+  out.inputs = r.inputs();
   return out;
 }
 }  // namespace

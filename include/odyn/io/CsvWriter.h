@@ -4,12 +4,9 @@
 #include <string>
 #include <vector>
 
-namespace odyn {
+#include "odyn/system/Channels.h"  // Channel
 
-struct Channel {
-  std::string name;  ///< e.g. "slider.x"
-  std::string unit;  ///< e.g. "m"
-};
+namespace odyn {
 
 class CsvWriter {
  public:

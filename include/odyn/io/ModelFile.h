@@ -2,6 +2,7 @@
 // Reading YAML model files (docs/model-format.md) into a finalized Model. This header does
 // not expose yaml-cpp; the reader lives in its own library target (odyn_modelfile).
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct LoadedModel {
   std::string name;
   std::unique_ptr<Model> model;
   SimulationSettings simulation;
+  /// The inputs the file declares ({input: name} in place of a function of time), by name;
+  /// one input may drive several elements.
+  std::map<std::string, std::shared_ptr<ExternalInput>> inputs;
 };
 
 /// A "element.key=value" override applied to the file before it is read.

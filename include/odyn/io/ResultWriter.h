@@ -1,8 +1,7 @@
 #pragma once
-// ResultWriter: an OutputSink that writes the standard channels of a model to CSV as the
-// run goes (every row flushed, so a run that fails keeps its rows): per body position,
-// Euler parameters, velocity, angular velocity (body frame), acceleration; per joint the
-// reaction force and torque on marker I (global); the constraint violations.
+// ResultWriter: an OutputSink that writes the standard channels of a model
+// (system/Channels.h) to CSV as the run goes (every row flushed, so a run that fails keeps
+// its rows).
 #include <functional>
 #include <memory>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include "odyn/integrators/Integrator.h"
 #include "odyn/io/CsvWriter.h"
+#include "odyn/system/Channels.h"
 
 namespace odyn {
 
@@ -18,16 +18,14 @@ class ResultWriter final : public OutputSink {
   ResultWriter(const std::string& path, const Model& model);
   void output(const State& state, DynamicSystem& system) override;
   std::size_t rows() const { return csv_->rows(); }
-  const std::vector<Channel>& channels() const { return channels_; }
+  const std::vector<Channel>& channels() const { return channels_.channels(); }
   /// Called with (t, fraction done) after each row, for progress displays.
   std::function<void(double)> onRow;
 
  private:
-  const Model& model_;
-  std::vector<Channel> channels_;
+  ChannelSet channels_;
   std::unique_ptr<CsvWriter> csv_;
   std::vector<double> row_;
-  Vec vdot_, lambda_;
 };
 
 /// Writes the run summary as JSON: model, integrator, settings, statistics, wall time,

@@ -26,6 +26,22 @@ class TimeFunction {
 };
 using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;
 
+/// A value set from outside between steps: an input of the stepping API or of an FMU
+/// (model file: {input: name}). It is held constant over each step (zero-order hold), so
+/// its derivatives are zero; the stepping API restarts the integrator wherever it changes.
+class ExternalInput final : public TimeFunction {
+ public:
+  explicit ExternalInput(double initial = 0.0) : value_(initial), initial_(initial) {}
+  double value(double) const override { return value_; }
+  double derivative(double) const override { return 0.0; }
+  double secondDerivative(double) const override { return 0.0; }
+  void set(double v) { value_ = v; }
+  double initial() const { return initial_; }
+
+ private:
+  double value_, initial_;
+};
+
 /// f(t) = c0 + c1 t + c2 t^2 + ... (a constant, a constant rate, a constant acceleration).
 class Polynomial final : public TimeFunction {
  public:

@@ -198,7 +198,7 @@ int schema(const std::string& kind, bool extra) {
   if (extra) throw UsageError("info --schema takes at most one kind");
   const ElementRegistry& registry = ElementRegistry::builtin();
   if (kind.empty()) {
-    for (const char* section : {"joints", "drivers", "forces", "powertrain"})
+    for (const char* section : {"joints", "drivers", "forces", "sensors", "powertrain"})
       std::cout << section << ": " << registry.kindList(section) << "\n";
     return 0;
   }

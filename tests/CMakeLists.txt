@@ -286,9 +286,7 @@ set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layerin
 # every allocation of the process; not under the sanitizers (their allocator is theirs).
 if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
   add_executable(odyn_alloc_tests alloc/test_no_allocation.cpp)
-  find_library(ODYN_SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-  target_link_libraries(odyn_alloc_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main
-                                                 ${ODYN_SUITESPARSECONFIG_LIBRARY})
+  target_link_libraries(odyn_alloc_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main KLU::KLU)
   target_compile_definitions(odyn_alloc_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(odyn_alloc_tests PROPERTIES ENABLE_EXPORTS ON)  # -rdynamic: named stacks in ODYN_ALLOC_TRACE
   gtest_discover_tests(odyn_alloc_tests DISCOVERY_TIMEOUT 60)

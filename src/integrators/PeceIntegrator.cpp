@@ -51,6 +51,8 @@ class Partition {
     independent_.assign(static_cast<std::size_t>(n), 1);
     for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
     GD_.resize(r, r);
+    step_.lu = Eigen::PartialPivLU<Mat>(r);  // sized here, so that no projection allocates
+    probe_.lu = Eigen::PartialPivLU<Mat>(r);
     step_.valid = probe_.valid = false;
     needRepartition_ = false;
     detMax_ = -1;  // set by the first check
@@ -82,16 +84,18 @@ class Partition {
     if (n == 0) return true;
     Factor& f = probe ? probe_ : step_;
     double previous = std::numeric_limits<double>::infinity();
-    for (int it = 0;; ++it) {
+    int sinceFactor = 0;  // iterations with the current factor: the re-partition trigger counts full-Newton ones
+    for (int it = 0;; ++it, ++sinceFactor) {
       sys_.positionConstraints(t, q, g_, &G_);
       const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
       for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
-      if (!f.valid || f.t != t || res > 0.25 * previous) {
+      if (!f.valid || f.t != t || (res >= PeceIntegrator::kPositionTolerance && (res > 0.1 * previous || it >= 2))) {
         if (!factor(f, t)) return false;
+        sinceFactor = 0;
       }
       if (res < PeceIntegrator::kPositionTolerance) break;
       if (it >= 10) return false;
-      if (it >= 5 && !probe) needRepartition_ = true;
+      if (sinceFactor == 0 && it >= 5 && !probe) needRepartition_ = true;
       previous = res;
       g_ = -g_;
       du_ = f.lu.solve(g_);
@@ -161,16 +165,25 @@ class Partition {
     return f.valid;
   }
 
-  // du_ = GD_^-1 rhs_ with f's factors and iterative refinement against GD_; refactors
-  // when the refinement does not settle in three passes (a factor from far away).
+  // du_ = GD_^-1 rhs_ with f's factors and iterative refinement against GD_. It stops when a
+  // correction is at rounding, or when corrections stop shrinking below 1e-10 of du (the
+  // rounding floor of an ill-conditioned block, cond * eps); it refactors when they stall
+  // above that or do not settle in three passes (a factor from far away).
   bool solveVelocities(Factor& f, double t) {
     du_ = f.lu.solve(rhs_);
+    double previous = std::numeric_limits<double>::infinity();
     for (int pass = 0; pass < 3; ++pass) {
       res_ = rhs_;
       res_.noalias() -= GD_ * du_;
       corr_ = f.lu.solve(res_);
       du_ += corr_;
-      if (corr_.cwiseAbs().maxCoeff() <= 4 * kEps * du_.cwiseAbs().maxCoeff()) return true;
+      const double c = corr_.cwiseAbs().maxCoeff(), size = du_.cwiseAbs().maxCoeff();
+      if (c <= 4 * kEps * size) return true;
+      if (c > 0.5 * previous) {
+        if (c <= 1e-10 * size) return true;
+        break;
+      }
+      previous = c;
     }
     if (!factor(f, t)) return false;
     du_ = f.lu.solve(rhs_);

@@ -23,12 +23,15 @@ ClutchActuator::ClutchActuator(std::string name, ClutchActuatorParameters p, std
 
 void ClutchActuator::resolveReferences(const ElementDirectory& model) {
   engineSpeed_ = resolveSpeedState(model, *this, engineName_, "", "engine");
-  require<LockableCoupling>(model, clutchName_, "clutch");
+  clutch_ = &require<LockableCoupling>(model, clutchName_, "clutch");
 }
 void ClutchActuator::initialize() {
   if (!(p_.timeConstant > 0)) fail("time constant must be positive");
   if (!(p_.maxPressure > 0)) fail("maximum pressure must be positive, got " + std::to_string(p_.maxPressure) + " Pa");
   if (!(p_.engageFullRpm > p_.engageStartRpm)) fail("full-engagement speed must exceed the start speed");
+  // Every element has resolved its references by now: the clutch must read this pressure.
+  if (clutch_->pressureSource() != this)
+    fail("clutch '" + clutchName_ + "' does not take its pressure from this actuator (give it actuator: " + name() + ")");
 }
 double ClutchActuator::command(const PowertrainContext& ctx) const {
   if (ctx.mode(modeOffset()) == 1) return p_.maxPressure;  // latched after the first lock

@@ -16,7 +16,11 @@ void WorkMeter::resolveReferences(const ElementDirectory& model) {
     const Force* found = nullptr;
     for (const auto& f : model.forces())
       if (f->name() == n) found = f.get();
-    if (!found) fail("refers to force element '" + n + "', which does not exist");
+    if (!found) {
+      const PObject* other = model.findElement(n);
+      if (other) fail("meters '" + n + "', which is a " + std::string(other->kind()) + ", not a force element");
+      fail("refers to force element '" + n + "', which does not exist");
+    }
     forces_.push_back(found);
   }
   nv_ = model.numVelocities();

@@ -113,7 +113,14 @@ Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> diagonalRowOrder(c
 
 }  // namespace
 
-int constraintRank(const Model& model, const Workspace& ws, double tolerance) {
+namespace {
+
+struct SparseRank {
+  int rank = 0;
+  double smallestPivot = 1.0;  ///< the smallest distance of an accepted row (rows of unit norm)
+};
+
+SparseRank sparseRank(const Model& model, const Workspace& ws, double tolerance) {
   // Householder QR of Phi_q^T, its columns (the rows of Phi_q scaled to unit norm) in model
   // order, no pivoting: what is left of column k after the reflectors of the columns accepted
   // before it is its distance from their span, the quantity Gram-Schmidt measures; Eigen's
@@ -126,18 +133,32 @@ int constraintRank(const Model& model, const Workspace& ws, double tolerance) {
     for (SparseMat::InnerIterator it(J, col); it; ++it) scale[it.row()] += it.value() * it.value();
   for (int row = 0; row < J.rows(); ++row) scale[row] = scale[row] > 0 ? 1.0 / std::sqrt(scale[row]) : 0.0;
   const SparseMat Jt = SparseMat(scale.asDiagonal() * J).transpose();
-  if (Jt.cols() == 0) return 0;
+  SparseRank out;
+  if (Jt.cols() == 0) return out;
   Eigen::SparseQR<SparseMat, Eigen::NaturalOrdering<int>> qr;
-  qr.setPivotThreshold(tolerance);
+  // Eigen accepts a pivot >= the threshold, Gram-Schmidt one > tolerance: never accept 0.
+  qr.setPivotThreshold(std::max(tolerance, 1e-300));
   qr.compute(diagonalRowOrder(Jt) * Jt);
   if (qr.info() != Eigen::Success) throw AnalysisError("the sparse QR of the constraint Jacobian failed");
-  return static_cast<int>(qr.rank());
+  out.rank = static_cast<int>(qr.rank());
+  const SparseMat R = qr.matrixR();
+  for (int k = 0; k < out.rank; ++k) out.smallestPivot = std::min(out.smallestPivot, std::abs(R.coeff(k, k)));
+  return out;
+}
+
+}  // namespace
+
+int constraintRank(const Model& model, const Workspace& ws, double tolerance) {
+  return sparseRank(model, ws, tolerance).rank;
 }
 
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance) {
-  // The sparse rank settles the usual case, every row independent, in time linear in the
-  // model's size; redundant rows are chosen by the dense analysis below.
-  if (constraintRank(model, ws, tolerance) < model.numEquations()) return analyzeDofDense(model, ws, tolerance);
+  // The sparse rank settles the usual case, every row clearly independent (by 1000 times the
+  // tolerance, so that rounding cannot make the two analyses disagree); redundant rows, and
+  // rows near the threshold, go to the dense analysis below.
+  const SparseRank sparse = sparseRank(model, ws, tolerance);
+  if (sparse.rank < model.numEquations() || sparse.smallestPivot < 1e3 * tolerance)
+    return analyzeDofDense(model, ws, tolerance);
   DofReport rep = countsOf(model);
   rep.rank = rep.equations;
   rep.dof = rep.velocities - rep.rank;

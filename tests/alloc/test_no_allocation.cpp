@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include <suitesparse/SuiteSparse_config.h>
+#include <SuiteSparse_config.h>
 
 #include "odyn/integrators/Scenario.h"
 #include "odyn/io/ModelFile.h"
@@ -82,9 +82,15 @@ void* suiteSparseRealloc(void* p, std::size_t n) {
   return std::realloc(p, n);
 }
 const bool hooked = [] {
+#if SUITESPARSE_MAIN_VERSION >= 7
+  SuiteSparse_config_malloc_func_set(suiteSparseMalloc);
+  SuiteSparse_config_calloc_func_set(suiteSparseCalloc);
+  SuiteSparse_config_realloc_func_set(suiteSparseRealloc);
+#else
   SuiteSparse_config.malloc_func = suiteSparseMalloc;
   SuiteSparse_config.calloc_func = suiteSparseCalloc;
   SuiteSparse_config.realloc_func = suiteSparseRealloc;
+#endif
   return true;
 }();
 }  // namespace
@@ -138,6 +144,7 @@ TEST(NoAllocation, RatesOfTheCoupledCar) {
     const Measured m;
     for (int k = 0; k < 10; ++k) sys.rates(s.t + 1e-6 * k, s.q, s.v, s.z, vdot, lambda, zdot, lambdaPt);
     per = m.count() / 10;
+    EXPECT_EQ(m.suiteSparse(), 0) << "KLU allocated (a fresh analysis or factorization per call)";
   }
   std::printf("rates(): %ld allocations per call\n", per);
   EXPECT_EQ(per, 0);
@@ -158,6 +165,7 @@ TEST(NoAllocation, IdaResidualOfTheCoupledCar) {
     const Measured m;
     for (int k = 0; k < 10; ++k) dae.residual(s.t, y.data(), yp.data(), F.data());
     per = m.count() / 10;
+    EXPECT_EQ(m.suiteSparse(), 0) << "KLU allocated (a fresh analysis or factorization per call)";
   }
   std::printf("IDA residual: %ld allocations per call\n", per);
   EXPECT_EQ(per, 0);
@@ -187,6 +195,11 @@ void expectStepsAllocateNothing(const char* integrator) {
   ASSERT_TRUE(hooked);
   ASSERT_GT(steps[1], steps[0]);
   EXPECT_EQ(counts[1], counts[0]) << "the extra steps allocated";
+  // odyn's own KLU (PECE's eq. 9) must not factor afresh in steps either; SUNDIALS's KLU
+  // module (IDA) does when its pivots turn bad, which odyn does not control.
+  if (std::string(integrator) == "pece") {
+    EXPECT_EQ(suiteSparse[1], suiteSparse[0]) << "KLU allocated in the extra steps";
+  }
 }
 
 TEST(NoAllocation, PeceStepsOfTheCoupledCar) { expectStepsAllocateNothing("pece"); }

@@ -1,7 +1,7 @@
 // The sparse rank of the DOF analysis against the dense Gram-Schmidt it replaces on the hot
 // path: the same rank, the same degrees of freedom and the same redundant equations on every
-// model shipped, on the reference mechanisms and on chains up to 200 bodies, and in
-// configurations where the rank drops (a four-bar's dead centre, duplicated joints).
+// model shipped, on the reference mechanisms and on chains up to 200 bodies, and on a chain
+// whose doubled joints make rows redundant.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -25,7 +25,7 @@ class ElementDirectory {
   /// bodies()[0] is ground.
   virtual const std::vector<std::unique_ptr<Body>>& bodies() const = 0;
   virtual const std::vector<std::unique_ptr<Force>>& forces() const = 0;
-  /// Any element (constraint, force, powertrain element) by name; null if absent.
+  /// Any element (constraint, force, sensor, powertrain element) by name; null if absent.
   virtual const PObject* findElement(const std::string& name) const = 0;
   virtual int numVelocities() const = 0;
 };

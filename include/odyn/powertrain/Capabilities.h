@@ -21,10 +21,14 @@ class SpeedSource {
 };
 
 /// Joins two speeds and can lock them together (a wet clutch, a lock-up clutch).
+class PressureSource;
+
 class LockableCoupling {
  public:
   virtual ~LockableCoupling() = default;
   virtual bool locked(const PowertrainContext& ctx) const = 0;
+  /// The source of the apply pressure, for a coupling that takes one (null otherwise).
+  virtual const PressureSource* pressureSource() const { return nullptr; }
 };
 
 /// The driver's commands, each 0..1: accelerator pedal and brake.

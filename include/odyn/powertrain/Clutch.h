@@ -35,6 +35,7 @@ class ClutchActuator final : public PowertrainElement, public PressureSource {
   ClutchActuatorParameters p_;
   std::string engineName_, clutchName_;
   int engineSpeed_ = -1;  ///< the engine's speed state (its SpeedSource port)
+  const LockableCoupling* clutch_ = nullptr;
 };
 
 struct WetClutchParameters {
@@ -64,6 +65,7 @@ class WetClutch final : public FrictionCoupling {
   double channelValue(const PowertrainContext& ctx, int k) const override;
 
   double capacity(const PowertrainContext& ctx) const;
+  const PressureSource* pressureSource() const override { return actuator_; }
   double lockCapacity(const PowertrainContext& ctx) const override { return capacity(ctx); }
   /// Torque transmitted from input to output (the multiplier when locked).
   double torque(const PowertrainContext& ctx) const;

@@ -362,12 +362,7 @@ bool IdaRun::outputsDueAt(double tret) {
 
 void IdaRun::absorbPass(const RunResult& r) {
   run_.absorb(r);
-  bridged_.steps += r.stats.steps;
-  bridged_.functionEvaluations += r.stats.functionEvaluations;
-  bridged_.jacobianEvaluations += r.stats.jacobianEvaluations;
-  bridged_.factorizations += r.stats.factorizations;
-  bridged_.rejectedSteps += r.stats.rejectedSteps;
-  bridged_.repartitions += r.stats.repartitions;
+  bridged_.addWork(r.stats);
 }
 
 // A dead-centre position, where the full constraint Jacobian loses rank for an instant,

@@ -43,10 +43,7 @@ void RunScaffold::absorb(const RunResult& nested) {
   for (const auto& e : nested.events) result_.events.push_back(e);
   for (const auto& w : nested.warnings) result_.warn(w);
   for (const auto& w : nested.rowSwitches) result_.switchedRows(w);
-  IntegratorStats& st = result_.stats;
-  st.events += nested.stats.events;
-  st.maxPositionViolation = std::max(st.maxPositionViolation, nested.stats.maxPositionViolation);
-  st.maxVelocityViolation = std::max(st.maxVelocityViolation, nested.stats.maxVelocityViolation);
+  result_.stats.addOutcome(nested.stats);
 }
 
 RunResult RunScaffold::finish(const std::string& message) {

@@ -65,16 +65,9 @@ void Simulator::doStep(double h) {
   valuesFresh_ = false;
   const double tEnd = state_.t + h;
   const RunResult r = integrator_->run(*system_, state_, tEnd, h, nullptr, {});
-  stats_.steps += r.stats.steps;
-  stats_.rejectedSteps += r.stats.rejectedSteps;
-  stats_.functionEvaluations += r.stats.functionEvaluations;
-  stats_.jacobianEvaluations += r.stats.jacobianEvaluations;
-  stats_.factorizations += r.stats.factorizations;
-  stats_.repartitions += r.stats.repartitions;
-  stats_.events += r.stats.events;
+  stats_.addWork(r.stats);
+  stats_.addOutcome(r.stats);
   stats_.singularSolves += r.stats.singularSolves;
-  stats_.maxPositionViolation = std::max(stats_.maxPositionViolation, r.stats.maxPositionViolation);
-  stats_.maxVelocityViolation = std::max(stats_.maxVelocityViolation, r.stats.maxVelocityViolation);
   if (!r.completed) throw AnalysisError("step from t = " + std::to_string(tEnd - h) + " s failed: " + r.message);
 }
 

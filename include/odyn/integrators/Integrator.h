@@ -81,6 +81,23 @@ struct IntegratorStats {
   long singularSolves = 0;        ///< eq. 7 solves at a singular configuration (minimum norm)
   double maxPositionViolation = 0.0;  ///< largest |Phi| over every output and step
   double maxVelocityViolation = 0.0;  ///< largest |Phi_q v - nu|
+
+  /// Adds another run's work: steps, rejections, evaluations, Jacobians, factorizations,
+  /// re-partitions.
+  void addWork(const IntegratorStats& o) {
+    steps += o.steps;
+    rejectedSteps += o.rejectedSteps;
+    functionEvaluations += o.functionEvaluations;
+    jacobianEvaluations += o.jacobianEvaluations;
+    factorizations += o.factorizations;
+    repartitions += o.repartitions;
+  }
+  /// Adds another run's events and takes the larger violations.
+  void addOutcome(const IntegratorStats& o) {
+    events += o.events;
+    maxPositionViolation = std::max(maxPositionViolation, o.maxPositionViolation);
+    maxVelocityViolation = std::max(maxVelocityViolation, o.maxVelocityViolation);
+  }
 };
 
 /// Receives the state at each output time. It may evaluate the system (accelerations,

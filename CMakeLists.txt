@@ -60,6 +60,7 @@ install(TARGETS odyn odyn_modelfile EXPORT odynTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS odyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS odyn_fmu2 LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odyn)
 install(EXPORT odynTargets NAMESPACE odyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
 install(FILES cmake/FindKLU.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
 configure_package_config_file(cmake/odynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/odynConfig.cmake

@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,14 @@
 #include "odyn/core/Error.h"
 #include "odyn/integrators/Scenario.h"
 #include "odyn/io/CsvWriter.h"
+#include "odyn/io/InputSignal.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/io/ResultWriter.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/models/CvtPowertrain.h"
 #include "odyn/models/ReferenceModels.h"
 #include "odyn/elements/ElementRegistry.h"
+#include "odyn/fmi/FmuExport.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 #include "odyn/version.h"
@@ -119,7 +122,13 @@ void usage(std::ostream& os) {
         "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R  --atol A (the file's, else 1e-9 pece, 1e-10 ida)\n"
         "      --max-step H  --initial-step H0 (s)  --max-wall-time S (stop after S s of wall time)\n"
         "      --quiet        no progress display\n"
+        "      --inputs FILE.csv   the model's inputs over time (time,name,...), each row held\n"
+        "                          until the next, the run restarted there (as an FMU is stepped)\n"
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
+        "  export-fmu MODEL -o F.fmu   an FMI 2.0 co-simulation FMU of MODEL (docs/hil.md): its\n"
+        "                              inputs, every result channel as an output, its parameters\n"
+        "      --integrator pece|ida|ida-dense  --rtol R  --atol A   (the file's)\n"
+        "      --fmu-binary PATH       the FMU binary to pack (odyn_fmu2.so beside odyn)\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
@@ -129,6 +138,45 @@ void usage(std::ostream& os) {
         "built-in models:";
   for (const auto& [k, v] : builtins()) os << " " << k;
   os << "\nexit codes: 0 success, 2 usage error, 3 bad model input, 4 analysis failed, 5 results could not be written\n";
+}
+
+// The FMU binary beside the executable (build tree), else in the installed library folder.
+std::string defaultFmuBinary() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const std::filesystem::path beside = exe.parent_path() / "odyn_fmu2.so";
+  if (std::filesystem::exists(beside)) return beside.string();
+  return (exe.parent_path().parent_path() / ODYN_INSTALLED_FMU_BINARY).string();
+}
+
+int exportFmuCommand(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
+  FmuExportOptions o;
+  o.overrides = overrides;
+  o.binary = defaultFmuBinary();
+  std::string out;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "-o" && hasValue) out = args[++i];
+    else if (args[i] == "--integrator" && hasValue) o.integrator = args[++i];
+    else if (args[i] == "--rtol" && hasValue) o.rtol = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--atol" && hasValue) o.atol = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--fmu-binary" && hasValue) o.binary = args[++i];
+    else throw UsageError("unknown option '" + args[i] + "'");
+  }
+  if (out.empty()) throw UsageError("export-fmu needs -o FILE.fmu");
+  if (!o.integrator.empty() && o.integrator != "pece" && o.integrator != "ida" && o.integrator != "ida-dense")
+    throw UsageError("--integrator must be pece, ida or ida-dense, got '" + o.integrator + "'");
+  if (o.rtol < 0 || o.atol < 0) throw UsageError("--rtol and --atol must be > 0");
+  const FmuExportReport r = exportFmu(args[1], out, o);
+  int counts[3] = {0, 0, 0};
+  for (const FmuVariable& v : r.manifest.variables) ++counts[static_cast<int>(v.kind)];
+  std::cout << "wrote " << out << " (FMI 2.0 co-simulation, model identifier " << r.manifest.modelIdentifier << ")\n"
+            << "  " << counts[0] << " inputs, " << counts[1] << " outputs, " << counts[2] << " parameters; integrator "
+            << r.manifest.integrator << "\n  resources:";
+  for (const std::string& f : r.resources) std::cout << " " << f;
+  std::cout << "\n";
+  return kExitOk;
 }
 
 int check(const std::string& name, const std::vector<ParameterOverride>& overrides) {
@@ -242,9 +290,55 @@ int info(const std::string& name, const std::vector<ParameterOverride>& override
   return kExitOk;
 }
 
+// Passes rows on, but the first one of a later segment: it repeats the last of the one
+// before (same state, same time).
+class SegmentSink final : public OutputSink {
+ public:
+  explicit SegmentSink(OutputSink& out) : out_(out) {}
+  void output(const State& s, DynamicSystem& sys) override {
+    if (skipAt_ == s.t) {
+      skipAt_ = NAN;
+      return;
+    }
+    out_.output(s, sys);
+  }
+  void skipNextRowAt(double t) { skipAt_ = t; }
+
+ private:
+  OutputSink& out_;
+  double skipAt_ = NAN;
+};
+
+// A run driven by an input signal: one integrator run per row, the row's values held.
+RunResult runWithSignal(Integrator& integ, DynamicSystem& sys, State& s, double tEnd, double dt, OutputSink& writer,
+                        const InputSignal& sig, const LoadedModel::Inputs& inputs) {
+  SegmentSink sink(writer);
+  RunResult total;
+  for (std::size_t k = 0; k < sig.times.size(); ++k) {
+    for (std::size_t j = 0; j < sig.names.size(); ++j) inputs.at(sig.names[j])->set(sig.rows[k][j]);
+    const double until = k + 1 < sig.times.size() ? std::min(tEnd, sig.times[k + 1]) : tEnd;
+    const RunResult r = integ.run(sys, s, until, dt, &sink, {});
+    if (k == 0) total = r;
+    else total.append(r);
+    if (!r.completed || until >= tEnd) break;
+    sink.skipNextRowAt(s.t);
+  }
+  return total;
+}
+
+// Every input of the signal must be one the model declares.
+void checkSignal(const InputSignal& sig, const std::string& path, const LoadedModel::Inputs& inputs) {
+  std::string known;
+  for (const auto& entry : inputs) known += (known.empty() ? "" : ", ") + entry.first;
+  for (const std::string& n : sig.names)
+    if (!inputs.count(n))
+      throw InputError(path, 0, 0, "input '" + n + "' is not an input of the model (its inputs: " +
+                                       (known.empty() ? "none; declare one with {input: name}" : known) + ")");
+}
+
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
         double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
-        std::unique_ptr<Model> model) {
+        std::unique_ptr<Model> model, const InputSignal* signal = nullptr, const LoadedModel::Inputs& inputs = {}) {
   std::filesystem::create_directories(outDir);
   const std::unique_ptr<Integrator> integ = makeIntegrator(integrator, opt);
   DynamicSystem sys(*model, LinearAlgebra::Sparse);
@@ -268,7 +362,8 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
                    wall > 0 ? t / wall : 0.0, left);
     };
   }
-  const RunResult r = integ->run(sys, s, tEnd, dt, &writer, {});
+  const RunResult r =
+      signal ? runWithSignal(*integ, sys, s, tEnd, dt, writer, *signal, inputs) : integ->run(sys, s, tEnd, dt, &writer, {});
   if (tty) std::fprintf(stderr, "\n");
   const std::string summary = outDir + "/" + stem + "_summary.json";
   writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r);
@@ -308,6 +403,7 @@ int main(int argc, char** argv) {
         ++i;
       }
     }
+    if (cmd == "export-fmu" && args.size() >= 2) return exportFmuCommand(args, overrides);
     if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
     if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
     if (cmd == "info" && args.size() == 2) return info(args[1], overrides);
@@ -316,6 +412,7 @@ int main(int argc, char** argv) {
       std::string out = "out", integrator = lm.simulation.integrator;
       double tEnd = lm.simulation.tEnd, dt = lm.simulation.outputInterval;
       bool quiet = false, settle = lm.simulation.settle;
+      std::string signalPath;
       IntegratorOptions opt;
       opt.rtol = lm.simulation.rtol;
       opt.atol = lm.simulation.atol;
@@ -333,6 +430,7 @@ int main(int argc, char** argv) {
         else if (args[i] == "--max-step" && hasValue) opt.maxStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--inputs" && hasValue) signalPath = args[++i];
         else if (args[i] == "--quiet") quiet = true;
         else if (args[i] == "--settle") settle = true;
         else if (args[i] == "--no-settle") settle = false;
@@ -354,7 +452,13 @@ int main(int argc, char** argv) {
         std::cerr << "odyn: --t-end / --dt asks for more than 1e8 output rows\n";
         return kExitUsage;
       }
-      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model));
+      std::optional<InputSignal> signal;
+      if (!signalPath.empty()) {
+        signal = InputSignal::readCsv(signalPath);
+        checkSignal(*signal, signalPath, lm.inputs);
+      }
+      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model),
+                 signal ? &*signal : nullptr, lm.inputs);
     }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";

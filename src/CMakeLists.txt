@@ -54,7 +54,7 @@ set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.
 set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/Simulator.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
     integrators/IdaIntegrator.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
-set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp)
+set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp)
 
 set(ODYN_LAYER_OBJECTS "")
 foreach(layer IN LISTS ODYN_LAYERS)
@@ -92,3 +92,20 @@ add_library(odyn::modelfile ALIAS odyn_modelfile)
 target_include_directories(odyn_modelfile PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp urdfdom::urdfdom_model $<BUILD_INTERFACE:odyn_warnings>)
 set_target_properties(odyn_modelfile PROPERTIES EXPORT_NAME modelfile)
+set_target_properties(odyn_modelfile PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# FMI 2.0 co-simulation export (docs/hil.md): the exporter (linked into the CLI) and the
+# FMU binary every exported FMU carries. The binary exports the fmi2 functions only; the
+# static odyn code inside it stays hidden (--exclude-libs), so it cannot clash with a host
+# that links another odyn.
+add_library(odyn_fmi STATIC fmi/FmuManifest.cpp fmi/ZipWriter.cpp fmi/FmuExport.cpp)
+target_link_libraries(odyn_fmi PUBLIC odyn_modelfile PRIVATE odyn_warnings)
+set_target_properties(odyn_fmi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(odyn_fmu2 MODULE fmi/FmuInstance.cpp fmi/Fmi2Functions.cpp)
+target_link_libraries(odyn_fmu2 PRIVATE odyn_fmi odyn_warnings)
+set_target_properties(odyn_fmu2 PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)
+target_link_options(odyn_fmu2 PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)  # a sanitizer's runtime comes from the host program
+  target_link_options(odyn_fmu2 PRIVATE -Wl,--no-undefined)
+endif()

@@ -24,9 +24,12 @@ add_executable(odyn_unit_tests
   unit/test_condition_estimate.cpp
   unit/test_dof_analysis.cpp
   unit/test_simulator.cpp
+  unit/test_fmu_export.cpp
 )
-target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_warnings GTest::gtest GTest::gtest_main)
-target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_fmi odyn_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ODYN_FMU_BINARY="$<TARGET_FILE:odyn_fmu2>")
+add_dependencies(odyn_unit_tests odyn_fmu2)
 if(ODYN_SANITIZE)
   target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SANITIZED)
 endif()
@@ -214,6 +217,18 @@ if(NOT ODYN_SANITIZE)  # 20 s in release, many minutes under ASan
               $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_speed_follow.yaml -o out --integrator ida --quiet)
   set_tests_properties(cli_speed_follow_ida_runs_to_the_end PROPERTIES TIMEOUT 900)
 endif()
+# Input signals and FMU export (issue 13).
+odyn_expect(cli_run_with_input_signal 0 "completed: completed"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end 0.4 --set "driver.pedal={input: pedal}"
+            --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/pedal_signal.csv --quiet)
+odyn_expect(cli_input_signal_names_unknown_input 3 "brake_signal.csv: input 'brake' is not an input of the model \\(its inputs: pedal\\)"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --set "driver.pedal={input: pedal}"
+            --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/brake_signal.csv --quiet)
+odyn_expect(cli_export_fmu_needs_output 2 "export-fmu needs -o FILE.fmu" $<TARGET_FILE:odyn_cli> export-fmu ${_cvt})
+odyn_expect(cli_export_fmu_bad_model 3 "no_such_model.yaml: cannot open the model file"
+            $<TARGET_FILE:odyn_cli> export-fmu no_such_model.yaml -o x.fmu)
+odyn_expect(cli_export_fmu_writes 0 "wrote cvt.fmu \\(FMI 2.0 co-simulation, model identifier cvt_powertrain\\).*1 inputs"
+            $<TARGET_FILE:odyn_cli> export-fmu ${_cvt} --set "driver.pedal={input: pedal}" -o cvt.fmu)
 odyn_expect(cli_stalling_model_stopped 4 "no progress"
             $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/stalling_stiff_oscillator.yaml -o out --quiet)
 # The model's name holds "../../", a tab, a comma and a newline: the CSV and summary land in
@@ -281,6 +296,26 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME source_functions_at_most_80_lines
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py 80)
 set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layering)
+
+# Exported FMUs checked by a real importer, FMPy from PyPI in a virtual environment of the
+# build tree (issue 13): validation, a pedal signal and a parameter against `odyn run`,
+# FMU states. Not under the sanitizers: the FMU binary is loaded into Python.
+if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
+  set(_fmpy_venv ${CMAKE_BINARY_DIR}/fmpy-venv)
+  add_test(NAME fmu_fmpy_environment COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fmu/make_venv.sh ${_fmpy_venv})
+  set_tests_properties(fmu_fmpy_environment PROPERTIES FIXTURES_SETUP fmpy LABELS fmu TIMEOUT 600)
+  foreach(_case cvt_powertrain:10:vehicle.mass=2000 vehicle14_cvt:2:chassis.mass=1500)
+    string(REPLACE ":" ";" _parts ${_case})
+    list(GET _parts 0 _model)
+    list(GET _parts 1 _t_end)
+    list(GET _parts 2 _parameter)
+    add_test(NAME fmu_fmpy_${_model}
+             COMMAND ${_fmpy_venv}/bin/python ${PROJECT_SOURCE_DIR}/tests/fmu/fmpy_check.py --odyn $<TARGET_FILE:odyn_cli>
+                     --model ${PROJECT_SOURCE_DIR}/models/${_model}.yaml --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_${_model}
+                     --t-end ${_t_end} --parameter ${_parameter})
+    set_tests_properties(fmu_fmpy_${_model} PROPERTIES FIXTURES_REQUIRED fmpy LABELS fmu)
+  endforeach()
+endif()
 
 # The evaluation path allocates nothing (issues 11, 12): a separate executable that counts
 # every allocation of the process; not under the sanitizers (their allocator is theirs).

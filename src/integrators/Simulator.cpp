@@ -84,13 +84,22 @@ void Simulator::restore(const Snapshot& snapshot) {
     throw Error("restore: the snapshot is of another model (its state has other sizes)");
   for (const auto& [name, value] : snapshot.inputs) setInput(name, value);
   state_ = snapshot.state;
+  selectRowsAtState();
   valuesFresh_ = false;
+}
+
+// The system's modes and independent rows for the current state, as an integrator sets
+// them when it starts: outputs read before the first step (or after a restore) need them.
+void Simulator::selectRowsAtState() {
+  system_->setModes(state_.modes);
+  system_->selectIndependentRows(state_.t, state_.q);
 }
 
 void Simulator::reset() {
   for (auto& entry : inputs_) entry.second->set(entry.second->initial());
   state_ = model_.initialState();
   prepareStart(model_, state_, options_.start);
+  selectRowsAtState();
   stats_ = IntegratorStats{};
   valuesFresh_ = false;
 }

@@ -685,12 +685,38 @@ class Composer {
 
 }  // namespace
 
-std::vector<ModelParameter> listParameters(const std::string& path) {
+namespace {
+// element.key=value applied to a composed model tree (simulation.key for the settings).
+void applyOverrides(YAML::Node root, const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  for (const auto& o : overrides) {
+    bool applied = false;
+    if (o.element == "simulation") {
+      root["simulation"][o.key] = YAML::Load(o.value);
+      applied = true;
+    }
+    for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
+      YAML::Node seq = root[section];
+      if (!seq || !seq.IsSequence()) continue;
+      for (YAML::Node e : seq)
+        if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
+          if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
+                                          "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
+          e[o.key] = YAML::Load(o.value);
+          applied = true;
+        }
+    }
+    if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
+  }
+}
+}  // namespace
+
+std::vector<ModelParameter> listParameters(const std::string& path, const std::vector<ParameterOverride>& overrides) {
   YAML::Node root = loadYaml(path);
   Reader r(path);
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
   std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
   Composer(r).expand(root, path, stack);
+  applyOverrides(root, path, overrides);
   std::vector<ModelParameter> out;
   for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
     const YAML::Node seq = root[section];
@@ -755,29 +781,6 @@ class ModelBuilder {
  public:
   ModelBuilder(const Reader& r, YAML::Node root, std::string path, Model& m)
       : r(r), root(std::move(root)), path(std::move(path)), m(m) {}
-
-  // element.key=value applied to the tree (simulation.key for the settings).
-  void applyOverrides(const std::vector<ParameterOverride>& overrides) {
-    for (const auto& o : overrides) {
-      bool applied = false;
-      if (o.element == "simulation") {
-        root["simulation"][o.key] = YAML::Load(o.value);
-        applied = true;
-      }
-      for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
-        YAML::Node seq = root[section];
-        if (!seq || !seq.IsSequence()) continue;
-        for (YAML::Node e : seq)
-          if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
-            if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
-                                            "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
-            e[o.key] = YAML::Load(o.value);
-            applied = true;
-          }
-      }
-      if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
-    }
-  }
 
   void build(SimulationSettings& settings) {
     try {
@@ -991,7 +994,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
   out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
   out.model = std::make_unique<Model>();
   ModelBuilder builder(r, root, path, *out.model);
-  builder.applyOverrides(overrides);
+  applyOverrides(root, path, overrides);
   builder.build(out.simulation);
   out.inputs = r.inputs();
   return out;

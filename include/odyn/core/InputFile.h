@@ -4,6 +4,7 @@
 // file, never an unbounded read.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace odyn {
 
@@ -13,5 +14,24 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = 64u << 20;
 /// Throws InputError(path, 0, 0, "<what>: ...") unless path is a regular file of at most
 /// kMaxInputFileBytes.
 void checkInputFile(const std::string& path, const std::string& what);
+
+/// While one lives, every file checkInputFile accepts on this thread is recorded in it (and
+/// in the recorders around it), in the order read: the FMU exporter packs a model file's
+/// parts, URDF and TIR files this way, whatever element read them.
+class InputFileRecorder {
+ public:
+  InputFileRecorder();
+  ~InputFileRecorder();
+  InputFileRecorder(const InputFileRecorder&) = delete;
+  InputFileRecorder& operator=(const InputFileRecorder&) = delete;
+  /// Absolute, normalized paths, each once.
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  friend void checkInputFile(const std::string&, const std::string&);
+  void record(const std::string& path);
+  std::vector<std::string> files_;
+  InputFileRecorder* outer_;
+};
 
 }  // namespace odyn

@@ -137,6 +137,22 @@ struct RunResult {
     if (rowSwitches.size() < kMaxWarnings) rowSwitches.push_back(what);
   }
   double wallSeconds = 0.0;
+  /// This run continued by `next` (a run in segments, the inputs changed between them):
+  /// the work and outcomes added, the end (completed, t, message) next's.
+  void append(const RunResult& next) {
+    for (const auto& e : next.events) events.push_back(e);
+    for (const auto& w : next.warnings) warn(w);
+    warningCount += next.warningCount - static_cast<long>(next.warnings.size());
+    for (const auto& w : next.rowSwitches) switchedRows(w);
+    rowSwitchCount += next.rowSwitchCount - static_cast<long>(next.rowSwitches.size());
+    stats.addWork(next.stats);
+    stats.addOutcome(next.stats);
+    stats.singularSolves += next.stats.singularSolves;
+    completed = next.completed;
+    t = next.t;
+    message = next.message;
+    wallSeconds += next.wallSeconds;
+  }
 };
 
 /// "at t = <t> s: ", the prefix of every integrator failure message.

@@ -42,7 +42,7 @@ class Simulator {
   double input(const std::string& name) const;
 
   const std::vector<Channel>& outputs() const { return channels_.channels(); }
-  /// The index of an output channel; throws ModelError naming the nearest ones if absent.
+  /// The index of an output channel; throws ModelError if there is none of that name.
   int outputIndex(const std::string& name) const;
   /// The value of output k (or named) at the current time.
   double output(int k);
@@ -68,6 +68,7 @@ class Simulator {
 
  private:
   const ExternalInput& inputNamed(const std::string& name) const;
+  void selectRowsAtState();
   const Model& model_;
   Inputs inputs_;
   SimulatorOptions options_;

@@ -40,7 +40,8 @@ struct LoadedModel {
   SimulationSettings simulation;
   /// The inputs the file declares ({input: name} in place of a function of time), by name;
   /// one input may drive several elements.
-  std::map<std::string, std::shared_ptr<ExternalInput>> inputs;
+  using Inputs = std::map<std::string, std::shared_ptr<ExternalInput>>;
+  Inputs inputs;
 };
 
 /// A "element.key=value" override applied to the file before it is read.
@@ -56,7 +57,7 @@ struct ModelParameter {
   std::string element, key, value;
 };
 /// Every numeric parameter of the file's named elements and of its simulation settings.
-std::vector<ModelParameter> listParameters(const std::string& path);
+std::vector<ModelParameter> listParameters(const std::string& path, const std::vector<ParameterOverride>& overrides = {});
 
 /// Reads, validates and builds a model. Throws InputError (file, line, column, element and
 /// what is wrong) for anything malformed, including element data the model rejects.

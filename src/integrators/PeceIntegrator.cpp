@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "CoordinatePartition.h"
+#include "PartitionedOde.h"
 #include "odyn/integrators/RunScaffold.h"
 #include "odyn/math/ConditionEstimate.h"
 #include "odyn/system/Evaluation.h"
@@ -25,188 +27,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // catches the 1e2-1e5 amplification near a singular pose.
 constexpr double kDependentAllowance = 10.0;
 
-// Generalized coordinate partitioning. The Adams history is kept for all of y = [q; qdot],
-// but only the independent components w, wdot are error-controlled and taken as
-// integrated; the dependent ones are recomputed from the constraints at every evaluation,
-// the integrated values serving as Newton's starting guess. A re-partition then only
-// changes the error mask and the projection, so the integrator keeps its order and step
-// (DADS restarts at order 1 instead).
-class Partition {
- public:
-  Partition(DynamicSystem& sys, IntegratorStats& stats) : sys_(sys), stats_(stats) {}
-
-  // Splits q at (t, q) by full-pivot LU of the r-p Jacobian.
-  void choose(double t, const Vec& q) {
-    if (q.size() == 0) {  // a powertrain-only model: nothing to partition
-      dep_.clear();
-      independent_.clear();
-      return;
-    }
-    sys_.positionConstraints(t, q, g_, &G_);
-    Eigen::FullPivLU<Mat> lu(G_);
-    const int r = static_cast<int>(G_.rows()), n = static_cast<int>(G_.cols());
-    if (lu.rank() < r) throw AnalysisError(diagnose(t, q, "the constraint Jacobian is rank deficient"));
-    const auto& P = lu.permutationQ().indices();
-    dep_.assign(P.data(), P.data() + r);
-    independent_.assign(static_cast<std::size_t>(n), 1);
-    for (int j : dep_) independent_[static_cast<std::size_t>(j)] = 0;
-    GD_.resize(r, r);
-    step_.lu = Eigen::PartialPivLU<Mat>(r);  // sized here, so that no projection allocates
-    probe_.lu = Eigen::PartialPivLU<Mat>(r);
-    step_.valid = probe_.valid = false;
-    needRepartition_ = false;
-    detMax_ = -1;  // set by the first check
-    stepsSinceCheck_ = 0;
-  }
-
-  // Error mask over y = [q; qdot; z]: the independent coordinates and every powertrain state.
-  std::vector<char> errorMask(int nz) const {
-    std::vector<char> m(independent_);
-    m.insert(m.end(), independent_.begin(), independent_.end());
-    m.insert(m.end(), static_cast<std::size_t>(nz), 1);
-    return m;
-  }
-
-  // Projects y = [q; qdot] onto the constraints: u by Newton with w fixed, udot from the
-  // velocity equations. Returns false when Newton fails or the dependent block is singular.
-  // A probe (an output or event point) leaves the partition's decisions alone and factors
-  // into its own scratch: output must never change the integration.
-  //
-  // Modified Newton: the dependent block is factored once per time (the first iterate of the
-  // predictor's projection at t_{n+1}; the corrector's at the same t reuses it) and again only
-  // when Newton contracts by less than 4x per iteration. The velocity solve with that factor
-  // is refined against the block at the converged q, so udot is exact to rounding as before.
-  // Issue 12's profile had a fresh dense LU and a condition estimate at every iteration.
-  bool project(double t, const Vec& y, Vec& q, Vec& qd, bool probe = false) {
-    const int n = static_cast<int>(independent_.size()), r = static_cast<int>(dep_.size());
-    q = y.head(n);
-    qd = y.segment(n, n);
-    if (n == 0) return true;
-    Factor& f = probe ? probe_ : step_;
-    double previous = std::numeric_limits<double>::infinity();
-    int sinceFactor = 0;  // iterations with the current factor: the re-partition trigger counts full-Newton ones
-    for (int it = 0;; ++it, ++sinceFactor) {
-      sys_.positionConstraints(t, q, g_, &G_);
-      const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
-      for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
-      if (!f.valid || f.t != t || (res >= PeceIntegrator::kPositionTolerance && (res > 0.1 * previous || it >= 2))) {
-        if (!factor(f, t)) return false;
-        sinceFactor = 0;
-      }
-      if (res < PeceIntegrator::kPositionTolerance) break;
-      if (it >= 10) return false;
-      if (sinceFactor == 0 && it >= 5 && !probe) needRepartition_ = true;
-      previous = res;
-      g_ = -g_;
-      du_ = f.lu.solve(g_);
-      for (int j = 0; j < r; ++j) q[dep_[static_cast<std::size_t>(j)]] += du_[j];
-    }
-    sys_.velocityRhs(t, q, rhs_);
-    for (int j = 0; j < n; ++j)
-      if (independent_[static_cast<std::size_t>(j)]) rhs_ -= G_.col(j) * qd[j];
-    if (!solveVelocities(f, t)) return false;
-    for (int j = 0; j < r; ++j) qd[dep_[static_cast<std::size_t>(j)]] = du_[j];
-    return true;
-  }
-
-  // After a projection: is the dependent block still well conditioned? Compares |det G_u|
-  // with that of the block a fresh full-pivot LU would choose (row scaling cancels in the
-  // ratio); below 0.3 the integration error in w would be amplified more than threefold.
-  // The full-pivot LU costs more than the step, so it runs only when |det G_u| has fallen
-  // below 0.6 of its running maximum since the last choice, or every 50 steps. The running
-  // maximum, not the value at the choice, is the scale-free baseline: a choice made near a
-  // singular pose has a tiny |det G_u| there, and a gate against that value never fired
-  // while the independent coordinate ran through its turning point (issue 10).
-  void checkConditioning() {
-    if (dep_.empty()) return;
-    const double det = std::abs(step_.lu.determinant());
-    detMax_ = std::max(detMax_, det);
-    if (det > 0.6 * detMax_ && ++stepsSinceCheck_ < 50) return;
-    stepsSinceCheck_ = 0;
-    full_.compute(G_);
-    const int r = static_cast<int>(dep_.size());
-    fresh_.resize(r, r);
-    for (int j = 0; j < r; ++j) fresh_.col(j) = G_.col(full_.permutationQ().indices()[j]);
-    freshLu_.compute(fresh_);
-    const double best = std::abs(freshLu_.determinant());
-    // Once below 0.6 of its value at the choice, the block is checked every step until the
-    // next re-partition (as before the gate); re-basing the threshold on each passing check
-    // would let |det G_u| drift down step by step and delay the re-partition (the A01
-    // pendulum's error then grows from 1.7e-8 to 1.4e-7).
-    if (det < 0.3 * best) needRepartition_ = true;
-  }
-  bool needRepartition() const { return needRepartition_; }
-  /// Reciprocal condition estimate of the dependent block at the last projection.
-  double lastRcond() const { return rcond_; }
-
-  // The failure message: what happened, and the equation behind a singular Jacobian.
-  std::string diagnose(double t, const Vec& q, const std::string& what) {
-    const std::string sing = sys_.diagnoseSingularity(t, q);
-    return atTime(t) + what + (sing.empty() ? "" : "; " + sing);
-  }
-
- private:
-  // A factorization of the dependent block, the time it was made at and its condition.
-  struct Factor {
-    Eigen::PartialPivLU<Mat> lu;
-    double t = 0;
-    double rcond = 1;
-    bool valid = false;
-  };
-
-  // Factors GD_ (the block at the current iterate) into f; false when it is singular.
-  bool factor(Factor& f, double t) {
-    f.lu.compute(GD_);
-    ++stats_.factorizations;
-    f.rcond = cond_.rcond(f.lu, GD_);  // Higham's estimate, without Eigen's allocations
-    f.t = t;
-    f.valid = f.rcond > 1e-13;
-    if (&f == &step_) rcond_ = f.rcond;
-    return f.valid;
-  }
-
-  // du_ = GD_^-1 rhs_ with f's factors and iterative refinement against GD_. It stops when a
-  // correction is at rounding, or when corrections stop shrinking below 1e-10 of du (the
-  // rounding floor of an ill-conditioned block, cond * eps); it refactors when they stall
-  // above that or do not settle in three passes (a factor from far away).
-  bool solveVelocities(Factor& f, double t) {
-    du_ = f.lu.solve(rhs_);
-    double previous = std::numeric_limits<double>::infinity();
-    for (int pass = 0; pass < 3; ++pass) {
-      res_ = rhs_;
-      res_.noalias() -= GD_ * du_;
-      corr_ = f.lu.solve(res_);
-      du_ += corr_;
-      const double c = corr_.cwiseAbs().maxCoeff(), size = du_.cwiseAbs().maxCoeff();
-      if (c <= 4 * kEps * size) return true;
-      if (c > 0.5 * previous) {
-        if (c <= 1e-10 * size) return true;
-        break;
-      }
-      previous = c;
-    }
-    if (!factor(f, t)) return false;
-    du_ = f.lu.solve(rhs_);
-    return true;
-  }
-
-  DynamicSystem& sys_;
-  IntegratorStats& stats_;
-  std::vector<int> dep_;
-  std::vector<char> independent_;
-  Vec g_, rhs_, du_, res_, corr_;
-  Mat G_, GD_;
-  Factor step_, probe_;
-  ConditionEstimator cond_;
-  Eigen::FullPivLU<Mat> full_;  // scratch of checkConditioning
-  Mat fresh_;
-  Eigen::PartialPivLU<Mat> freshLu_;
-  double detMax_ = -1;
-  double rcond_ = 1;
-  int stepsSinceCheck_ = 0;
-  bool needRepartition_ = false;
-};
-
 // One PECE run: the partition, the Adams stepper over y = [q; qdot; z], events located on
 // the dense output, outputs by interpolation. The shared parts (result, violations,
 // outputs, events list, watchdog) are the scaffold's.
@@ -216,10 +36,8 @@ class PeceRun {
           const std::vector<EventFunction*>& events)
       : opt_(opt), sys_(sys), model_(sys.model()), state_(state), tEnd_(tEnd), run_(sys, state, tEnd, opt, events),
         st_(run_.stats()), nq_(model_.numCoordinates()), nz_(sys.nz()), part_(sys, st_),
-        stepper_(AdamsStepper::Options{opt.rtol, opt.atol, opt.maxStep, AdamsStepper::kMaxOrder}) {
-    q_.resize(nq_);
-    qd_.resize(nq_);
-    z_.resize(nz_);
+        stepper_(AdamsStepper::Options{opt.rtol, opt.atol, opt.maxStep, AdamsStepper::kMaxOrder}),
+        ode_(sys, part_, st_), q_(ode_.q), qd_(ode_.qd), z_(ode_.z), lastFailure_(ode_.lastFailure) {
     y_.resize(2 * nq_ + nz_);
     rhs_ = [this](double t, const Vec& y, Vec& f) { return evaluate(t, y, f); };
     stepper_.setAcceptanceCheck([this](const Vec& yc) { return dependentError(yc); });
@@ -262,50 +80,22 @@ class PeceRun {
   RunScaffold run_;
   IntegratorStats& st_;
   const int nq_, nz_;
-  Partition part_;
+  CoordinatePartition part_;
   AdamsStepper stepper_;
   AdamsStepper::Rhs rhs_;
-  Vec q_, qd_, z_, v_, vdot_, lambda_, qdd_, zdot_, lambdaPt_, y_, f_;
+  PartitionedOde ode_;
+  Vec &q_, &qd_, &z_;  // ode_'s projected state
+  Vec y_, f_;
   State now_;  // the state at the end of the last accepted step
-  std::string lastFailure_;  // why the last evaluation failed, for the final message
+  std::string& lastFailure_;  // why the last evaluation failed (ode_'s), for the final message
   std::vector<double> gPrev_, gNow_;
   std::unique_ptr<OutputSchedule> schedule_;
   long rejectedBefore_ = 0, overridesSeen_ = 0;
   double lastSwitchTime_ = -INFINITY;
 };
 
-// f(t, y) for y = [q; qdot; z]: project onto the constraints, solve eq. 7 and eq. 8, map
-// to r-p accelerations.
-bool PeceRun::evaluate(double t, const Vec& y, Vec& f) {
-  ++st_.functionEvaluations;
-  if (!y.allFinite()) {
-    lastFailure_ = "the integrated state is not finite";
-    return false;
-  }
-  if (!part_.project(t, y, q_, qd_)) {
-    lastFailure_ = "the dependent coordinates could not be recovered";
-    return false;
-  }
-  z_ = y.tail(nz_);
-  try {
-    sys_.vFromQdot(q_, qd_, v_);
-    if (nz_ > 0) sys_.projectPowertrain(t, q_, v_, z_);
-    sys_.rates(t, q_, v_, z_, vdot_, lambda_, zdot_, lambdaPt_);
-  } catch (const NonFiniteError&) {
-    throw;  // bad data: no smaller step helps
-  } catch (const AnalysisError& e) {
-    lastFailure_ = e.what();
-    return false;
-  }
-  f.resize(2 * nq_ + nz_);
-  if (nq_ > 0) {
-    sys_.qddotFromVdot(q_, v_, vdot_, qdd_);
-    f.head(nq_) = qd_;
-    f.segment(nq_, nq_) = qdd_;
-  }
-  if (nz_ > 0) f.tail(nz_) = zdot_;
-  return true;
-}
+// f(t, y) for y = [q; qdot; z]: the partitioned ODE's.
+bool PeceRun::evaluate(double t, const Vec& y, Vec& f) { return ode_.evaluate(t, y, f); }
 
 // The error estimate covers the independent coordinates only. The final projection of a
 // step shows the dependent ones' error: how far it moved them from their integrated

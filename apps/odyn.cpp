@@ -118,7 +118,10 @@ void usage(std::ostream& os) {
         "                              units and defaults\n"
         "  run MODEL -o DIR            dynamic simulation; writes DIR/MODEL.csv and\n"
         "                              DIR/MODEL_summary.json\n"
-        "      --integrator pece|ida|ida-dense   (pece)\n"
+        "      --integrator pece|ida|ida-dense|fixed   (pece)\n"
+        "      --fixed-step H  the fixed-step real-time integrator with steps of H s (1e-3);\n"
+        "                      the summary gives the wall time per step\n"
+        "      --jacobian-refresh N   fixed step: the Jacobian refreshed over N steps (10)\n"
         "      --t-end T (1)  --dt DT output interval (0.01)  --rtol R  --atol A (the file's, else 1e-9 pece, 1e-10 ida)\n"
         "      --max-step H  --initial-step H0 (s)  --max-wall-time S (stop after S s of wall time)\n"
         "      --quiet        no progress display\n"
@@ -373,6 +376,12 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
             << r.wallSeconds << " s, max |Phi| " << r.stats.maxPositionViolation << "\n";
   if (r.stats.singularSolves > 0)
     std::cout << "  " << r.stats.singularSolves << " accelerations solved at a singular configuration (minimum norm)\n";
+  if (!r.stepWallSeconds.empty()) {
+    const StepTiming st = stepTiming(r.stepWallSeconds, opt.fixedStep);
+    std::cout << "  real time: " << st.steps << " steps of " << opt.fixedStep * 1e3 << " ms, wall per step mean "
+              << st.mean * 1e6 << " us, 99th percentile " << st.p99 * 1e6 << " us, max " << st.max * 1e6 << " us; "
+              << st.overDeadline << " over the " << opt.fixedStep * 1e3 << " ms deadline\n";
+  }
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   if (r.warningCount > static_cast<long>(r.warnings.size()))
     std::cout << "  (" << r.warningCount - static_cast<long>(r.warnings.size()) << " more warnings)\n";
@@ -419,6 +428,7 @@ int main(int argc, char** argv) {
       opt.maxStep = lm.simulation.maxStep;
       opt.initialStep = lm.simulation.initialStep;
       opt.maxWallSeconds = lm.simulation.maxWallTime;
+      opt.fixedStep = lm.simulation.fixedStep;
       for (std::size_t i = 2; i < args.size(); ++i) {
         const bool hasValue = i + 1 < args.size();
         if (args[i] == "-o" && hasValue) out = args[++i];
@@ -427,6 +437,9 @@ int main(int argc, char** argv) {
         else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--rtol" && hasValue) opt.rtol = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--atol" && hasValue) opt.atol = optionNumber(args[i], args[i + 1]), ++i;
+        else if (args[i] == "--fixed-step" && hasValue) opt.fixedStep = optionNumber(args[i], args[i + 1]), integrator = "fixed", ++i;
+        else if (args[i] == "--jacobian-refresh" && hasValue)
+          opt.fixedStepRefresh = static_cast<int>(optionNumber(args[i], args[i + 1])), ++i;
         else if (args[i] == "--max-step" && hasValue) opt.maxStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;
@@ -442,9 +455,9 @@ int main(int argc, char** argv) {
       // Tolerances the file and the command line leave open: the integrator's default.
       if (opt.rtol == 0) opt.rtol = defaultTolerance(integrator);
       if (opt.atol == 0) opt.atol = defaultTolerance(integrator);
-      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) ||
+      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) || !(opt.fixedStep > 0) || opt.fixedStepRefresh < 1 ||
           !(opt.initialStep >= 0) || !(opt.maxWallSeconds >= 0)) {
-        std::cerr << "odyn: --dt, --rtol, --atol and --max-step must be > 0, --t-end, --initial-step and "
+        std::cerr << "odyn: --dt, --rtol, --atol and --max-step, --fixed-step must be > 0, --t-end, --initial-step and "
                      "--max-wall-time >= 0\n";
         return kExitUsage;
       }

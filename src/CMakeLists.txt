@@ -52,7 +52,7 @@ set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.
     system/DaeSystem.cpp system/BuiltinElements.cpp system/SingularAccelerations.cpp system/PowertrainAssembly.cpp
     system/RollingStart.cpp)
 set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/Simulator.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
-    integrators/IdaIntegrator.cpp)
+    integrators/IdaIntegrator.cpp integrators/FixedStepIntegrator.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
 set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp)
 

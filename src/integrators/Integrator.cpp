@@ -79,4 +79,23 @@ std::string ProgressWatchdog::check(double t, long steps) {
   return "";
 }
 
+StepTiming stepTiming(const std::vector<double>& times, double deadline) {
+  StepTiming r;
+  r.steps = static_cast<long>(times.size());
+  if (times.empty()) return r;
+  std::vector<double> sorted(times);
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0;
+  for (const double x : sorted) {
+    sum += x;
+    if (x > deadline) ++r.overDeadline;
+  }
+  r.mean = sum / static_cast<double>(sorted.size());
+  // The nearest-rank 99th percentile.
+  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(sorted.size())));
+  r.p99 = sorted[std::max<std::size_t>(rank, 1) - 1];
+  r.max = sorted.back();
+  return r;
+}
+
 }  // namespace odyn

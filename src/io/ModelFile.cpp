@@ -948,11 +948,11 @@ class ModelBuilder {
   void readSimulation(SimulationSettings& ss) {
     if (const YAML::Node s = root["simulation"]) {
       r.checkKeys(s, "simulation", {"integrator", "t_end", "output_interval", "rtol", "atol", "settle", "initial_speed",
-                                    "max_step", "initial_step", "max_wall_time"});
+                                    "max_step", "initial_step", "max_wall_time", "fixed_step"});
       ss.integrator = r.text(s, "integrator", "simulation", ss.integrator);
       const auto& known = integratorNames();
       if (std::find(known.begin(), known.end(), ss.integrator) == known.end())
-        r.fail(s["integrator"], "simulation: integrator must be pece, ida or ida-dense, got '" + ss.integrator + "'");
+        r.fail(s["integrator"], "simulation: integrator must be pece, ida, ida-dense or fixed, got '" + ss.integrator + "'");
       ss.tEnd = r.number(s, "t_end", "simulation", ss.tEnd);
       ss.outputInterval = r.number(s, "output_interval", "simulation", ss.outputInterval);
       ss.rtol = r.number(s, "rtol", "simulation", ss.rtol);
@@ -965,6 +965,8 @@ class ModelBuilder {
       }
       ss.initialStep = r.number(s, "initial_step", "simulation", ss.initialStep);
       if (!(ss.initialStep >= 0)) r.fail(s["initial_step"], "simulation: initial_step must be >= 0");
+      ss.fixedStep = r.number(s, "fixed_step", "simulation", ss.fixedStep);
+      if (!(ss.fixedStep > 0)) r.fail(s["fixed_step"], "simulation: fixed_step must be > 0");
       ss.maxWallTime = r.number(s, "max_wall_time", "simulation", ss.maxWallTime);
       if (!(ss.maxWallTime >= 0)) r.fail(s["max_wall_time"], "simulation: max_wall_time must be >= 0 (0: no limit)");
       if (!(ss.tEnd >= 0) || !(ss.outputInterval > 0) || (s["rtol"] && !(ss.rtol > 0)) || (s["atol"] && !(ss.atol > 0)))

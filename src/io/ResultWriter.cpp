@@ -59,7 +59,15 @@ void writeRunSummary(const std::string& path, const std::string& modelName,
     << ",\n  \"max_velocity_violation\": " << r.stats.maxVelocityViolation << ",\n  \"events\": [";
   for (std::size_t i = 0; i < r.events.size(); ++i)
     f << (i ? ", " : "") << "{\"name\": " << str(r.events[i].name) << ", \"t\": " << r.events[i].t << "}";
-  f << "],\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
+  f << "]";
+  if (!r.stepWallSeconds.empty()) {
+    // The real-time figures: the deadline of a step is the fixed step itself.
+    const StepTiming st = stepTiming(r.stepWallSeconds, o.fixedStep);
+    f << ",\n  \"step_timing\": {\"steps\": " << st.steps << ", \"deadline_seconds\": " << o.fixedStep
+      << ", \"mean_seconds\": " << st.mean << ", \"p99_seconds\": " << st.p99 << ", \"max_seconds\": " << st.max
+      << ", \"over_deadline\": " << st.overDeadline << "}";
+  }
+  f << ",\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
   for (std::size_t i = 0; i < r.warnings.size(); ++i) f << (i ? ", " : "") << str(r.warnings[i]);
   f << "],\n  \"redundant_row_switch_count\": " << r.rowSwitchCount << ",\n  \"redundant_row_switches\": [";
   for (std::size_t i = 0; i < r.rowSwitches.size(); ++i) f << (i ? ", " : "") << str(r.rowSwitches[i]);

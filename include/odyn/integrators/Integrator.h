@@ -20,6 +20,8 @@ struct IntegratorOptions {
   double initialStep = 0.0;   ///< s; 0 lets the integrator choose
   double maxStep = INFINITY;  ///< s
   long maxSteps = 10'000'000;
+  double fixedStep = 1e-3;    ///< s, the fixed-step integrator's step (the others ignore it)
+  int fixedStepRefresh = 10;  ///< steps over which the fixed-step integrator refreshes its whole Jacobian
   double eventTolerance = 1e-12;  ///< s, width of the bracket an event time is located in
   /// IDA: absolute weight of the algebraic variables (multipliers) in the corrector's
   /// convergence test; they are never in the error test.
@@ -137,6 +139,9 @@ struct RunResult {
     if (rowSwitches.size() < kMaxWarnings) rowSwitches.push_back(what);
   }
   double wallSeconds = 0.0;
+  /// The wall-clock time of every step, s: filled by the fixed-step integrator, for the
+  /// real-time figures (stepTiming), empty for the others.
+  std::vector<double> stepWallSeconds;
   /// This run continued by `next` (a run in segments, the inputs changed between them):
   /// the work and outcomes added, the end (completed, t, message) next's.
   void append(const RunResult& next) {
@@ -152,8 +157,17 @@ struct RunResult {
     t = next.t;
     message = next.message;
     wallSeconds += next.wallSeconds;
+    stepWallSeconds.insert(stepWallSeconds.end(), next.stepWallSeconds.begin(), next.stepWallSeconds.end());
   }
 };
+
+/// The real-time figures of a fixed-step run: wall time per step against a deadline.
+struct StepTiming {
+  long steps = 0;
+  double mean = 0, p99 = 0, max = 0;  ///< s
+  long overDeadline = 0;              ///< steps that took longer than the deadline
+};
+StepTiming stepTiming(const std::vector<double>& stepWallSeconds, double deadline);
 
 /// "at t = <t> s: ", the prefix of every integrator failure message.
 std::string atTime(double t);

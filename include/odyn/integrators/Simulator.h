@@ -20,7 +20,7 @@
 namespace odyn {
 
 struct SimulatorOptions {
-  std::string integrator = "pece";  ///< pece, ida, ida-dense
+  std::string integrator = "pece";  ///< pece, ida, ida-dense, fixed (integration.fixedStep)
   IntegratorOptions integration;    ///< rtol, atol, step limits (rtol = atol = 0: the integrator's default)
   StartOptions start;               ///< settle, rolling start before t = 0
 };

@@ -14,7 +14,8 @@ namespace odyn {
 
 /// The run settings a model file may carry (the command line overrides them).
 struct SimulationSettings {
-  std::string integrator = "pece";  ///< pece, ida, ida-dense
+  std::string integrator = "pece";  ///< pece, ida, ida-dense, fixed
+  double fixedStep = 1e-3;          ///< s, the fixed-step integrator's step
   double tEnd = 1.0;                ///< s
   double outputInterval = 0.01;     ///< s
   /// 0 when the file does not say: each integrator's default then (defaultTolerance()).

@@ -1,4 +1,5 @@
 // odyn: the command-line front end.
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -130,7 +131,7 @@ void usage(std::ostream& os) {
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
         "  export-fmu MODEL -o F.fmu   an FMI 2.0 co-simulation FMU of MODEL (docs/hil.md): its\n"
         "                              inputs, every result channel as an output, its parameters\n"
-        "      --integrator pece|ida|ida-dense  --rtol R  --atol A   (the file's)\n"
+        "      --integrator pece|ida|ida-dense|fixed  --rtol R  --atol A  --fixed-step H (the file's)\n"
         "      --fmu-binary PATH       the FMU binary to pack (odyn_fmu2.so beside odyn)\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
@@ -165,12 +166,14 @@ int exportFmuCommand(const std::vector<std::string>& args, const std::vector<Par
     else if (args[i] == "--rtol" && hasValue) o.rtol = optionNumber(args[i], args[i + 1]), ++i;
     else if (args[i] == "--atol" && hasValue) o.atol = optionNumber(args[i], args[i + 1]), ++i;
     else if (args[i] == "--fmu-binary" && hasValue) o.binary = args[++i];
+    else if (args[i] == "--fixed-step" && hasValue) o.fixedStep = optionNumber(args[i], args[i + 1]), o.integrator = "fixed", ++i;
     else throw UsageError("unknown option '" + args[i] + "'");
   }
   if (out.empty()) throw UsageError("export-fmu needs -o FILE.fmu");
-  if (!o.integrator.empty() && o.integrator != "pece" && o.integrator != "ida" && o.integrator != "ida-dense")
-    throw UsageError("--integrator must be pece, ida or ida-dense, got '" + o.integrator + "'");
-  if (o.rtol < 0 || o.atol < 0) throw UsageError("--rtol and --atol must be > 0");
+  const auto& known = integratorNames();
+  if (!o.integrator.empty() && std::find(known.begin(), known.end(), o.integrator) == known.end())
+    throw UsageError("--integrator must be pece, ida, ida-dense or fixed, got '" + o.integrator + "'");
+  if (o.rtol < 0 || o.atol < 0 || o.fixedStep < 0) throw UsageError("--rtol, --atol and --fixed-step must be > 0");
   const FmuExportReport r = exportFmu(args[1], out, o);
   int counts[3] = {0, 0, 0};
   for (const FmuVariable& v : r.manifest.variables) ++counts[static_cast<int>(v.kind)];

@@ -181,6 +181,7 @@ FmuExportReport exportFmu(const std::string& modelPath, const std::string& fmuPa
   m.rtol = o.rtol > 0 ? o.rtol : lm.simulation.rtol;
   m.atol = o.atol > 0 ? o.atol : lm.simulation.atol;
   m.maxStep = std::isfinite(lm.simulation.maxStep) ? lm.simulation.maxStep : 0.0;
+  m.fixedStep = o.fixedStep > 0 ? o.fixedStep : lm.simulation.fixedStep;
   m.settle = lm.simulation.settle;
   m.initialSpeed = lm.simulation.initialSpeed;
   m.stopTime = lm.simulation.tEnd;

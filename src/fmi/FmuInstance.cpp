@@ -136,6 +136,7 @@ Simulator& FmuInstance::simulator() {
   o.integration.rtol = rtol_;
   o.integration.atol = manifest_.atol > 0 ? manifest_.atol : rtol_;
   if (manifest_.maxStep > 0) o.integration.maxStep = manifest_.maxStep;
+  o.integration.fixedStep = manifest_.fixedStep;
   o.start = StartOptions{manifest_.settle, manifest_.initialSpeed};
   simulator_ = std::make_unique<Simulator>(*model_.model, model_.inputs, o);
   channel_.assign(manifest_.variables.size(), -1);

@@ -38,7 +38,7 @@ std::string FmuManifest::toText() const {
   o << "model_file " << modelFile << "\n";
   for (const ParameterOverride& p : overrides) o << "override " << p.element << "." << p.key << "=" << p.value << "\n";
   o << "integrator " << integrator << "\n";
-  o << "rtol " << exact(rtol) << "\natol " << exact(atol) << "\nmax_step " << exact(maxStep) << "\n";
+  o << "rtol " << exact(rtol) << "\natol " << exact(atol) << "\nmax_step " << exact(maxStep) << "\nfixed_step " << exact(fixedStep) << "\n";
   o << "settle " << (settle ? 1 : 0) << "\ninitial_speed " << exact(initialSpeed) << "\n";
   o << "stop_time " << exact(stopTime) << "\nstep_size " << exact(stepSize) << "\n";
   // variable KIND<tab>START<tab>UNIT<tab>NAME: tabs, as units ("N m") hold spaces.
@@ -89,6 +89,7 @@ FmuManifest FmuManifest::fromText(const std::string& text, const std::string& pa
     else if (key == "rtol") m.rtol = number(rest);
     else if (key == "atol") m.atol = number(rest);
     else if (key == "max_step") m.maxStep = number(rest);
+    else if (key == "fixed_step") m.fixedStep = number(rest);
     else if (key == "stop_time") m.stopTime = number(rest);
     else if (key == "step_size") m.stepSize = number(rest);
     else if (key == "variable") {

@@ -16,6 +16,7 @@ struct FmuExportOptions {
   std::vector<ParameterOverride> overrides;  ///< applied to the file, baked into the FMU
   std::string integrator;                    ///< "" : the file's
   double rtol = 0, atol = 0;                 ///< 0: the file's, else the integrator's default
+  double fixedStep = 0;                      ///< s, the fixed-step integrator's step (0: the file's)
   std::string binary;                        ///< odyn's FMU binary (odyn_fmu2.so)
 };
 

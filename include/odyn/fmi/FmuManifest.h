@@ -27,6 +27,7 @@ struct FmuManifest {
   std::string integrator = "pece";
   double rtol = 0, atol = 0;  ///< 0: the integrator's default
   double maxStep = 0;         ///< 0: none
+  double fixedStep = 1e-3;    ///< s, the fixed-step integrator's step
   bool settle = false;        ///< static equilibrium before t = 0 (the file's setting)
   double initialSpeed = 0;    ///< m/s, a rolling start (the file's setting)
   double stopTime = 1, stepSize = 0.01;

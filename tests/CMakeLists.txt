@@ -305,15 +305,16 @@ if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
   set(_fmpy_venv ${CMAKE_BINARY_DIR}/fmpy-venv)
   add_test(NAME fmu_fmpy_environment COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fmu/make_venv.sh ${_fmpy_venv})
   set_tests_properties(fmu_fmpy_environment PROPERTIES FIXTURES_SETUP fmpy LABELS fmu TIMEOUT 600)
-  foreach(_case cvt_powertrain:10:vehicle.mass=2000 vehicle14_cvt:2:chassis.mass=1500)
+  foreach(_case cvt_powertrain:10:vehicle.mass=2000:0.001 vehicle14_cvt:2:chassis.mass=1500:0)
     string(REPLACE ":" ";" _parts ${_case})
     list(GET _parts 0 _model)
     list(GET _parts 1 _t_end)
     list(GET _parts 2 _parameter)
+    list(GET _parts 3 _fixed_step)
     add_test(NAME fmu_fmpy_${_model}
              COMMAND ${_fmpy_venv}/bin/python ${PROJECT_SOURCE_DIR}/tests/fmu/fmpy_check.py --odyn $<TARGET_FILE:odyn_cli>
                      --model ${PROJECT_SOURCE_DIR}/models/${_model}.yaml --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_${_model}
-                     --t-end ${_t_end} --parameter ${_parameter})
+                     --t-end ${_t_end} --parameter ${_parameter} --fixed-step ${_fixed_step})
     set_tests_properties(fmu_fmpy_${_model} PROPERTIES FIXTURES_REQUIRED fmpy LABELS fmu)
   endforeach()
 endif()

@@ -171,7 +171,6 @@ FmuExportReport exportFmu(const std::string& modelPath, const std::string& fmuPa
   {
     InputFileRecorder recorder;
     lm = loadModelFile(modelPath, o.overrides);
-    (void)listParameters(modelPath, o.overrides);
     files = recorder.files();
   }
   m.modelName = lm.name;

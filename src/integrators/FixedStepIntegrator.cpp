@@ -201,10 +201,14 @@ class FixedStepRun {
     sys_.violations(state_.t, state_.q, state_.v);
     for (std::size_t k = 0; k < evs.size(); ++k) g[k] = evs[k]->value(state_, sys_);
   }
+  // A full step, or the next output time, input feature or the end if it comes first; one
+  // a rounding error past the full step is landed on too (outputs every 10 steps would
+  // otherwise leave a step of 1e-16 s before each).
   double nextStepEnd(const OutputSchedule& schedule) const {
-    double t = std::min({state_.t + opt_.fixedStep, tEnd_, run_.inputs().nextStop(state_.t)});
-    if (!schedule.done()) t = std::min(t, schedule.next());
-    return t;
+    const double full = state_.t + opt_.fixedStep;
+    double target = std::min(tEnd_, run_.inputs().nextStop(state_.t));
+    if (!schedule.done()) target = std::min(target, schedule.next());
+    return target <= full + 1e-6 * opt_.fixedStep ? target : full;
   }
 
   const IntegratorOptions& opt_;

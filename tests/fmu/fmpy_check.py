@@ -7,7 +7,10 @@ Exports MODEL with its pedal an input, then:
      match `odyn run --inputs` of the same signal to 1e-6 relative at every output time;
   3. a parameter set through FMPy (--parameter NAME=VALUE, e.g. a mass) changes the run as
      `odyn run --set` does, to the same 1e-6;
-  4. fmi2GetFMUstate / fmi2SetFMUstate and the serialized state reproduce the steps after
+  4. (--fixed-step H) the FMU exported with the fixed-step integrator, stepped by FMPy at H,
+     continues one run as `odyn run --fixed-step H` does (the warm start), to 1e-10 (a cold
+     start at every step is 6e-7 off);
+  5. fmi2GetFMUstate / fmi2SetFMUstate and the serialized state reproduce the steps after
      the saved point bitwise; setting an output or a parameter after initialisation fails
      with fmi2Error, not a crash.
 Exits non-zero with the reason on any failure.
@@ -123,6 +126,26 @@ def check_states(fmu_path, channels, h):
     shutil.rmtree(unzipped, ignore_errors=True)
 
 
+def held_signal(t_drop, step, t_end):
+    """The pedal for FMPy: 1, then 0.3 from t_drop. FMPy interpolates an input linearly between
+    its rows, so the ramp is put inside the last communication step before t_drop, where it
+    is never sampled: the FMU sees exactly 1, then 0.3."""
+    return np.array([(0.0, 1.0), (t_drop - 0.8 * step, 1.0), (t_drop - 0.2 * step, 0.3), (t_end, 0.3)],
+                    dtype=[("time", float), ("pedal", float)])
+
+
+def check_fixed_step(opt, signal, t_drop, channels):
+    h = opt.fixed_step
+    fmu_path = os.path.join(opt.work, "fixed.fmu")
+    odyn([opt.odyn, "export-fmu", opt.model, "--set", PEDAL, "--fixed-step", str(h), "-o", fmu_path], opt.work)
+    fine = argparse.Namespace(**vars(opt))
+    fine.dt = h
+    names, ref = reference(fine, opt.work, "fixed", signal, ("--fixed-step", str(h)))
+    res = fmpy.simulate_fmu(fmu_path, stop_time=opt.t_end, output_interval=h, input=held_signal(t_drop, h, opt.t_end),
+                            output=channels)
+    compare("fixed step %g s" % h, res, names, ref, channels, 1e-10)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--odyn", required=True)
@@ -132,6 +155,7 @@ def main():
     ap.add_argument("--dt", type=float, default=0.01)
     ap.add_argument("--channels", default="vehicle.speed,engine.speed")
     ap.add_argument("--parameter", required=True, help="NAME=VALUE, a parameter to set through FMPy")
+    ap.add_argument("--fixed-step", type=float, default=0.0, help="also check the fixed-step FMU at this step")
     opt = ap.parse_args()
     opt.model = os.path.abspath(opt.model)
     channels = opt.channels.split(",")
@@ -151,10 +175,7 @@ def main():
     with open(signal, "w") as f:
         f.write("time,pedal\n0,1\n%.17g,0.3\n" % t_drop)
     names, ref = reference(opt, opt.work, "signal", signal)
-    # FMPy interpolates an input linearly between its rows: the ramp between two rows inside
-    # the last step before t_drop is never sampled, so the FMU sees exactly 1, then 0.3.
-    fmpy_signal = np.array([(0.0, 1.0), (t_drop - 0.8 * opt.dt, 1.0), (t_drop - 0.2 * opt.dt, 0.3),
-                            (opt.t_end, 0.3)], dtype=[("time", float), ("pedal", float)])
+    fmpy_signal = held_signal(t_drop, opt.dt, opt.t_end)
     res = fmpy.simulate_fmu(fmu_path, stop_time=opt.t_end, output_interval=opt.dt, input=fmpy_signal,
                             output=channels)
     compare("pedal signal", res, names, ref, channels, 1e-6)
@@ -168,6 +189,8 @@ def main():
                             output=channels, start_values={pname: float(pvalue)})
     compare(opt.parameter, res, names, ref, channels, 1e-6)
 
+    if opt.fixed_step > 0:
+        check_fixed_step(opt, signal, t_drop, channels)
     check_states(fmu_path, channels, opt.dt)
     print("PASS")
 

@@ -441,8 +441,12 @@ int main(int argc, char** argv) {
         else if (args[i] == "--rtol" && hasValue) opt.rtol = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--atol" && hasValue) opt.atol = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--fixed-step" && hasValue) opt.fixedStep = optionNumber(args[i], args[i + 1]), integrator = "fixed", ++i;
-        else if (args[i] == "--jacobian-refresh" && hasValue)
-          opt.fixedStepRefresh = static_cast<int>(optionNumber(args[i], args[i + 1])), ++i;
+        else if (args[i] == "--jacobian-refresh" && hasValue) {
+          const double n = optionNumber(args[i], args[i + 1]);
+          if (!(n >= 1 && n <= 1e6) || n != std::floor(n)) throw UsageError("--jacobian-refresh needs a whole number from 1 to 1e6");
+          opt.fixedStepRefresh = static_cast<int>(n);
+          ++i;
+        }
         else if (args[i] == "--max-step" && hasValue) opt.maxStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;

@@ -131,10 +131,12 @@ std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelNa
   std::set<std::string> units;
   for (const FmuVariable& v : m.variables)
     if (!v.unit.empty() && v.unit != "-") units.insert(v.unit);
-  x << "  <UnitDefinitions>\n";
-  for (const std::string& u : units) x << "    <Unit name=\"" << xmlEscaped(u) << "\"/>\n";
-  x << "  </UnitDefinitions>\n"
-    << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"a call failed\"/>\n"
+  if (!units.empty()) {  // the schema wants at least one Unit in UnitDefinitions
+    x << "  <UnitDefinitions>\n";
+    for (const std::string& u : units) x << "    <Unit name=\"" << xmlEscaped(u) << "\"/>\n";
+    x << "  </UnitDefinitions>\n";
+  }
+  x << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"a call failed\"/>\n"
     << "    <Category name=\"logStatusWarning\" description=\"a warning of the integrator\"/>\n  </LogCategories>\n"
     << "  <DefaultExperiment startTime=\"0\" stopTime=\"" << exact(m.stopTime) << "\" stepSize=\"" << exact(m.stepSize)
     << "\"/>\n  <ModelVariables>\n";

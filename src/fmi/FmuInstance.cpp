@@ -92,6 +92,7 @@ void FmuInstance::setupExperiment(bool toleranceDefined, double tolerance, doubl
     throw Error("the start time must be 0 (the model's time functions start there), got " + exact(startTime));
   if (toleranceDefined) {
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw Error("the tolerance must be positive, got " + exact(tolerance));
+    parametersChanged_ = parametersChanged_ || tolerance != rtol_;  // a simulator built for outputs is rebuilt
     rtol_ = tolerance;
   }
 }
@@ -134,16 +135,18 @@ Simulator& FmuInstance::simulator() {
   SimulatorOptions o;
   o.integrator = manifest_.integrator;
   o.integration.rtol = rtol_;
-  o.integration.atol = manifest_.atol > 0 ? manifest_.atol : rtol_;
+  o.integration.atol = manifest_.atol;  // 0: the integrator's default, as `odyn run` has it
   if (manifest_.maxStep > 0) o.integration.maxStep = manifest_.maxStep;
   o.integration.fixedStep = manifest_.fixedStep;
   o.start = StartOptions{manifest_.settle, manifest_.initialSpeed};
+  // The start (a static equilibrium) is prepared with the inputs the importer has set.
+  for (std::size_t k = 0; k < manifest_.variables.size(); ++k)
+    if (manifest_.variables[k].kind == FmuVariable::Kind::Input) o.initialInputs[manifest_.variables[k].name] = values_[k];
   simulator_ = std::make_unique<Simulator>(*model_.model, model_.inputs, o);
   channel_.assign(manifest_.variables.size(), -1);
   for (std::size_t k = 0; k < manifest_.variables.size(); ++k) {
     const FmuVariable& v = manifest_.variables[k];
     if (v.kind == FmuVariable::Kind::Output) channel_[k] = simulator_->outputIndex(v.name);
-    if (v.kind == FmuVariable::Kind::Input) simulator_->setInput(v.name, values_[k]);
   }
   parametersChanged_ = false;
   return *simulator_;
@@ -168,7 +171,11 @@ void FmuInstance::setReal(const fmi2ValueReference vr[], std::size_t n, const do
         parametersChanged_ = parametersChanged_ || values[i] != values_[vr[i]];
         break;
       case FmuVariable::Kind::Input:
-        if (simulator_) simulator_->setInput(v.name, values[i]);
+        // Before the end of initialisation an input is part of the start: rebuilt with it.
+        if (phase_ == Phase::Instantiated || phase_ == Phase::Initialization)
+          parametersChanged_ = parametersChanged_ || values[i] != values_[vr[i]];
+        else if (simulator_)
+          simulator_->setInput(v.name, values[i]);
         break;
     }
     values_[vr[i]] = values[i];
@@ -184,12 +191,15 @@ void FmuInstance::doStep(double t, double h) {
 }
 
 Simulator::Snapshot FmuInstance::save() {
-  if (phase_ != Phase::Stepping) throw Error("fmi2GetFMUstate is supported after initialization");
+  if (phase_ == Phase::Instantiated) throw Error("fmi2GetFMUstate needs initialization mode or later");
   return simulator().save();
 }
 
 void FmuInstance::restore(const Simulator::Snapshot& s) {
-  if (phase_ != Phase::Stepping) throw Error("fmi2SetFMUstate is supported after initialization");
+  if (phase_ == Phase::Instantiated) throw Error("fmi2SetFMUstate needs initialization mode or later");
+  for (std::size_t k = 0; k < manifest_.variables.size(); ++k)
+    if (manifest_.variables[k].kind == FmuVariable::Kind::Input && !s.inputs.count(manifest_.variables[k].name))
+      throw Error("the FMU state has no value for input '" + manifest_.variables[k].name + "': it is of another FMU");
   simulator().restore(s);
   for (std::size_t k = 0; k < manifest_.variables.size(); ++k)
     if (manifest_.variables[k].kind == FmuVariable::Kind::Input) values_[k] = s.inputs.at(manifest_.variables[k].name);

@@ -22,6 +22,14 @@ void le32(std::string& s, std::uint32_t x) {
 constexpr std::uint32_t kDosTime = 0, kDosDate = (0u << 9) | (1u << 5) | 1u;
 constexpr std::uint64_t kZip32Limit = 0xffffffffu;
 
+// Bit 11: the name is UTF-8 (APPNOTE 4.4.4), set for any byte past ASCII, so that readers
+// (Python's zipfile among them) do not take it for code page 437.
+std::uint32_t flagsOf(const std::string& name) {
+  for (const char c : name)
+    if (static_cast<unsigned char>(c) >= 0x80) return 1u << 11;
+  return 0;
+}
+
 }  // namespace
 
 std::uint32_t ZipWriter::crc32(const std::string& bytes) {
@@ -52,14 +60,15 @@ void ZipWriter::put(const std::string& bytes) {
 
 void ZipWriter::add(const std::string& name, const std::string& bytes) {
   if (finished_) throw Error("ZipWriter: add after finish");
-  if (name.empty() || name.front() == '/' || name.find("..") != std::string::npos || name.size() > 0xffff)
+  const std::string padded = "/" + name + "/";
+  if (name.empty() || name.front() == '/' || padded.find("/../") != std::string::npos || name.size() > 0xffff)
     throw Error("ZipWriter: bad entry name '" + name + "'");
   if (bytes.size() > kZip32Limit) throw OutputError("'" + name + "' is larger than a ZIP entry without ZIP64 holds");
-  Entry e{name, crc32(bytes), static_cast<std::uint32_t>(bytes.size()), static_cast<std::uint32_t>(offset_)};
+  Entry e{name, crc32(bytes), static_cast<std::uint32_t>(bytes.size()), static_cast<std::uint32_t>(offset_), flagsOf(name)};
   std::string h;
   le32(h, 0x04034b50u);  // local file header
   le16(h, 20);           // version needed: 2.0
-  le16(h, 0);            // flags
+  le16(h, e.flags);      // general purpose flags
   le16(h, 0);            // method: stored
   le16(h, kDosTime);
   le16(h, kDosDate);
@@ -83,8 +92,8 @@ void ZipWriter::finish() {
     le32(d, 0x02014b50u);  // central directory header
     le16(d, (3u << 8) | 20u);  // made by: Unix, 2.0
     le16(d, 20);
-    le16(d, 0);
-    le16(d, 0);
+    le16(d, e.flags);
+    le16(d, 0);  // method: stored
     le16(d, kDosTime);
     le16(d, kDosDate);
     le32(d, e.crc);

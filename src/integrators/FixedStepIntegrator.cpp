@@ -194,7 +194,7 @@ class FixedStepRun {
  private:
   std::string begin(bool warm);
   std::string afterStep();
-  std::string handleEvent(std::size_t e);
+  std::string handleEvents(const std::vector<std::size_t>& fired);
   void eventValues(std::vector<double>& g) {
     const auto& evs = run_.events();
     if (evs.empty()) return;
@@ -218,6 +218,7 @@ class FixedStepRun {
   double tEnd_;
   RunScaffold run_;
   std::vector<double> gPrev_, gNow_;
+  std::vector<std::size_t> fired_;
 };
 
 // Consistent initial conditions and a cold start, or a warm one: "" or why not.
@@ -239,12 +240,15 @@ std::string FixedStepRun::begin(bool warm) {
   return "";
 }
 
-// Handles event e at the current state (the step's end) and restarts there.
-std::string FixedStepRun::handleEvent(std::size_t e) {
-  EventFunction& event = *run_.events()[e];
-  ++run_.stats().events;
-  run_.result().events.push_back({event.name(), state_.t});
-  event.handle(state_);
+// Handles the events that fired over the last step, in index order, at the current state
+// (the step's end), and restarts there once.
+std::string FixedStepRun::handleEvents(const std::vector<std::size_t>& fired) {
+  for (const std::size_t e : fired) {
+    EventFunction& event = *run_.events()[e];
+    ++run_.stats().events;
+    run_.result().events.push_back({event.name(), state_.t});
+    event.handle(state_);
+  }
   sys_.setModes(state_.modes);
   try {
     solveVelocities(sys_.model(), state_, sys_.workspace());
@@ -270,10 +274,12 @@ std::string FixedStepRun::afterStep() {
     }
   }
   eventValues(gNow_);
+  fired_.clear();
   for (std::size_t k = 0; k < gNow_.size(); ++k) {
     const double g0 = gPrev_[k], g1 = gNow_[k];
-    if (g0 != 0 && (g1 == 0 || (g0 < 0) != (g1 < 0))) return handleEvent(k);
+    if (g0 != 0 && (g1 == 0 || (g0 < 0) != (g1 < 0))) fired_.push_back(k);
   }
+  if (!fired_.empty()) return handleEvents(fired_);
   gPrev_ = gNow_;
   return "";
 }

@@ -11,6 +11,10 @@ Simulator::Simulator(const Model& model, Inputs inputs, SimulatorOptions options
   if (!model_.finalized()) throw Error("the simulator needs a finalized model");
   for (const auto& [name, in] : inputs_)
     if (!in) throw ModelError("input", name, "is not connected to the model");
+  for (const auto& [name, value] : options_.initialInputs) {
+    inputNamed(name);
+    if (!std::isfinite(value)) throw ModelError("input", name, "initial value must be finite, got " + std::to_string(value));
+  }
   IntegratorOptions& o = options_.integration;
   if (o.rtol == 0) o.rtol = defaultTolerance(options_.integrator);
   if (o.atol == 0) o.atol = defaultTolerance(options_.integrator);
@@ -82,6 +86,10 @@ void Simulator::restore(const Snapshot& snapshot) {
   if (x.q.size() != model_.numCoordinates() || x.v.size() != model_.numVelocities() ||
       x.z.size() != model_.numPowertrainStates() || static_cast<int>(x.modes.size()) != model_.numModes())
     throw Error("restore: the snapshot is of another model (its state has other sizes)");
+  for (const auto& [name, value] : snapshot.inputs) {  // all checked before anything changes
+    inputNamed(name);
+    if (!std::isfinite(value)) throw ModelError("input", name, "value must be finite, got " + std::to_string(value));
+  }
   for (const auto& [name, value] : snapshot.inputs) setInput(name, value);
   state_ = snapshot.state;
   selectRowsAtState();
@@ -96,7 +104,10 @@ void Simulator::selectRowsAtState() {
 }
 
 void Simulator::reset() {
-  for (auto& entry : inputs_) entry.second->set(entry.second->initial());
+  for (auto& [name, in] : inputs_) {
+    const auto given = options_.initialInputs.find(name);
+    in->set(given != options_.initialInputs.end() ? given->second : in->initial());
+  }
   state_ = model_.initialState();
   prepareStart(model_, state_, options_.start);
   selectRowsAtState();

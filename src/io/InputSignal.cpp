@@ -1,5 +1,6 @@
 #include "odyn/io/InputSignal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -52,6 +53,8 @@ InputSignal InputSignal::readCsv(const std::string& path) {
       for (std::size_t j = 1; j < fields.size(); ++j) {
         const std::string n = nameOf(fields[j]);
         if (n.empty()) throw InputError(path, lineNo, 1, "column " + std::to_string(j + 1) + " has no name");
+        if (std::find(sig.names.begin(), sig.names.end(), n) != sig.names.end())
+          throw InputError(path, lineNo, 1, "input '" + n + "' has two columns");
         sig.names.push_back(n);
       }
       header = true;

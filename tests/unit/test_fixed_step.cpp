@@ -12,6 +12,7 @@
 #include "odyn/integrators/Scenario.h"
 #include "odyn/integrators/Simulator.h"
 #include "odyn/io/ModelFile.h"
+#include "odyn/system/EventFunction.h"
 
 using namespace odyn;
 
@@ -156,4 +157,36 @@ TEST(FixedStep, SteppedByTheSimulatorContinuesOneRun) {
   EXPECT_LT((sim.state().v - s.v).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((sim.state().z - s.z).cwiseAbs().maxCoeff() / s.z.cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(sim.statistics().steps, r.stats.steps);
+}
+
+namespace {
+// Fires when t passes `at`; counts its calls.
+struct TimeEvent final : EventFunction {
+  explicit TimeEvent(double at) : at(at) {}
+  std::string name() const override { return "t > " + std::to_string(at); }
+  double value(const State& s, const DynamicSystem&) const override { return s.t - at; }
+  bool handle(State&) override {
+    ++handled;
+    return false;
+  }
+  double at;
+  int handled = 0;
+};
+}  // namespace
+
+// Two events that fire in the same step are both handled at its end.
+TEST(FixedStep, HandlesEveryEventThatFiresInAStep) {
+  LoadedModel lm = loadModelFile(modelPath("cvt_powertrain.yaml"));
+  IntegratorOptions o;
+  o.fixedStep = 1e-3;
+  DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+  State s = lm.model->initialState();
+  TimeEvent a(0.0104), b(0.0106);
+  const RunResult r = makeIntegrator("fixed", o)->run(sys, s, 0.02, 0.01, nullptr, {&a, &b});
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(a.handled, 1);
+  EXPECT_EQ(b.handled, 1);
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_NEAR(r.events[0].t, 0.011, 1e-12);
+  EXPECT_NEAR(r.events[1].t, 0.011, 1e-12);
 }

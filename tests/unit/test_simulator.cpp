@@ -144,3 +144,20 @@ TEST(Simulator, UnknownNamesAndBadValuesAreNamed) {
   EXPECT_EQ(message([&] { sim.output("box.speed"); }), "output 'box.speed': is not a channel of the model (see `odyn info MODEL`)");
   EXPECT_EQ(message([&] { sim.doStep(0.0); }), "doStep: the step must be positive and finite, got 0.000000");
 }
+
+// The start is prepared with the inputs' given initial values (an FMU's importer sets them
+// before initialisation ends), and reset() returns to them.
+TEST(Simulator, StartsWithTheGivenInitialInputs) {
+  LoadedModel lm = loadModelFile(pushedBoxFile());
+  SimulatorOptions o;
+  o.initialInputs["force"] = 5.0;
+  Simulator sim(*lm.model, lm.inputs, o);
+  EXPECT_EQ(sim.input("force"), 5.0);
+  sim.setInput("force", 1.0);
+  sim.doStep(0.1);
+  sim.reset();
+  EXPECT_EQ(sim.input("force"), 5.0);
+  EXPECT_EQ(sim.time(), 0.0);
+  o.initialInputs = {{"forse", 1.0}};
+  EXPECT_THROW(Simulator(*lm.model, lm.inputs, o), ModelError);
+}

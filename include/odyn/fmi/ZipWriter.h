@@ -15,7 +15,7 @@ class ZipWriter {
  public:
   /// Throws OutputError when the file cannot be created.
   explicit ZipWriter(const std::string& path);
-  /// Adds an entry (name with '/' separators, relative, no "..").
+  /// Adds an entry (name with '/' separators, relative, no ".." component; UTF-8).
   void add(const std::string& name, const std::string& bytes);
   /// Writes the central directory; throws OutputError on a write failure or an archive
   /// past the 4 GiB the format without ZIP64 can address.
@@ -28,6 +28,7 @@ class ZipWriter {
   struct Entry {
     std::string name;
     std::uint32_t crc = 0, size = 0, offset = 0;
+    std::uint32_t flags = 0;
   };
   std::string path_;
   std::ofstream out_;

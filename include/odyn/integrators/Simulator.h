@@ -7,7 +7,9 @@
 // Each communication step is one integrator run from the current state, so a change of an
 // input is a restart, never a discontinuity inside a step; PECE and IDA both work. A state
 // and the inputs determine everything after them: restoring a snapshot and stepping again
-// reproduces the steps after it bitwise.
+// reproduces the steps after it bitwise with PECE and IDA. The fixed-step integrator also
+// carries its Jacobian from one step to the next (a warm start); after a restore it starts
+// cold, and the steps agree to about 1e-7, not bitwise.
 #include <map>
 #include <memory>
 #include <string>
@@ -23,6 +25,9 @@ struct SimulatorOptions {
   std::string integrator = "pece";  ///< pece, ida, ida-dense, fixed (integration.fixedStep)
   IntegratorOptions integration;    ///< rtol, atol, step limits (rtol = atol = 0: the integrator's default)
   StartOptions start;               ///< settle, rolling start before t = 0
+  /// Inputs' values at the start, where not their declared initial ones: the start (a
+  /// static equilibrium) is prepared with them, and reset() returns to them.
+  std::map<std::string, double> initialInputs;
 };
 
 class Simulator {
@@ -60,7 +65,7 @@ class Simulator {
   Snapshot save() const;
   void restore(const Snapshot& snapshot);
   /// Back to the start: the model's initial state prepared as the options ask, inputs at
-  /// their initial values.
+  /// their initial values (the options' initialInputs where given).
   void reset();
 
   /// Statistics summed over all steps since the start or the last reset.

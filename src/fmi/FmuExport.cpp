@@ -12,6 +12,7 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/core/InputFile.h"
+#include "FmiText.h"
 #include "odyn/fmi/ZipWriter.h"
 #include "odyn/system/Channels.h"
 #include "odyn/version.h"
@@ -21,14 +22,6 @@ namespace odyn {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string xmlEscaped(const std::string& s) {
   std::string o;
@@ -43,12 +36,6 @@ std::string xmlEscaped(const std::string& s) {
     }
   }
   return o;
-}
-
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 // A C identifier from the model's name (the FMU binary's file name and modelIdentifier).
@@ -138,7 +125,7 @@ std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelNa
   }
   x << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"a call failed\"/>\n"
     << "    <Category name=\"logStatusWarning\" description=\"a warning of the integrator\"/>\n  </LogCategories>\n"
-    << "  <DefaultExperiment startTime=\"0\" stopTime=\"" << exact(m.stopTime) << "\" stepSize=\"" << exact(m.stepSize)
+    << "  <DefaultExperiment startTime=\"0\" stopTime=\"" << exactText(m.stopTime) << "\" stepSize=\"" << exactText(m.stepSize)
     << "\"/>\n  <ModelVariables>\n";
   std::vector<std::size_t> outputs;
   for (std::size_t k = 0; k < m.variables.size(); ++k) {
@@ -147,10 +134,10 @@ std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelNa
     x << "    <ScalarVariable name=\"" << xmlEscaped(v.name) << "\" valueReference=\"" << k << "\"";
     if (v.kind == FmuVariable::Kind::Input)
       x << " causality=\"input\" variability=\"continuous\" description=\"input of the model file\">\n      <Real start=\""
-        << exact(v.start) << "\"" << unit << "/>\n";
+        << exactText(v.start) << "\"" << unit << "/>\n";
     else if (v.kind == FmuVariable::Kind::Parameter)
       x << " causality=\"parameter\" variability=\"fixed\" initial=\"exact\" description=\"model-file parameter\">\n"
-        << "      <Real start=\"" << exact(v.start) << "\"" << unit << "/>\n";
+        << "      <Real start=\"" << exactText(v.start) << "\"" << unit << "/>\n";
     else {
       x << " causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real" << unit << "/>\n";
       outputs.push_back(k + 1);
@@ -193,14 +180,14 @@ FmuExportReport exportFmu(const std::string& modelPath, const std::string& fmuPa
   std::vector<std::pair<std::string, std::string>> resources;
   for (const std::string& f : files) {
     const std::string rel = fs::path(f).lexically_relative(root).generic_string();
-    resources.emplace_back(rel, readBytes(f));
+    resources.emplace_back(rel, fileBytes(f, "the file"));
     digest += rel + '\n' + resources.back().second;
     if (fs::path(f) == fs::absolute(modelPath).lexically_normal()) m.modelFile = rel;
   }
   if (m.modelFile.empty()) throw Error("export-fmu: the model file was not among the files read");
   if (o.binary.empty() || !fs::is_regular_file(o.binary))
     throw OutputError("the FMU binary '" + o.binary + "' does not exist (build the target odyn_fmu2, or give --fmu-binary)");
-  const std::string binary = readBytes(o.binary);
+  const std::string binary = fileBytes(o.binary, "the FMU binary");
   m.guid = guidOf(m.toText() + digest + binary);
   ZipWriter zip(fmuPath);
   zip.add("modelDescription.xml", modelDescriptionXml(m, lm.name));

@@ -1,5 +1,7 @@
 #include "FmuInstance.h"
 
+#include "FmiText.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -41,20 +43,6 @@ std::string pathOfUri(const std::string& uri) {
   return out;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot read the FMU's manifest (is the resource location right?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 }  // namespace
 
 FmuInstance::FmuInstance(std::string instanceName, const std::string& guid, const std::string& resourceLocation,
@@ -65,7 +53,7 @@ FmuInstance::FmuInstance(std::string instanceName, const std::string& guid, cons
     environment_ = callbacks->componentEnvironment;
   }
   const std::string path = resources_ + "/" + kManifestName;
-  manifest_ = FmuManifest::fromText(readText(path), path);
+  manifest_ = FmuManifest::fromText(fileBytes(path, "the FMU's manifest (is the resource location right?)"), path);
   if (guid != manifest_.guid)
     throw Error("the GUID '" + guid + "' is not this FMU's ('" + manifest_.guid + "'): modelDescription.xml and binary differ");
   rtol_ = manifest_.rtol;
@@ -89,9 +77,9 @@ const FmuVariable& FmuInstance::variable(fmi2ValueReference vr) const {
 void FmuInstance::setupExperiment(bool toleranceDefined, double tolerance, double startTime) {
   if (phase_ != Phase::Instantiated) throw Error("fmi2SetupExperiment is allowed only after fmi2Instantiate");
   if (startTime != 0.0)
-    throw Error("the start time must be 0 (the model's time functions start there), got " + exact(startTime));
+    throw Error("the start time must be 0 (the model's time functions start there), got " + exactText(startTime));
   if (toleranceDefined) {
-    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw Error("the tolerance must be positive, got " + exact(tolerance));
+    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw Error("the tolerance must be positive, got " + exactText(tolerance));
     parametersChanged_ = parametersChanged_ || tolerance != rtol_;  // a simulator built for outputs is rebuilt
     rtol_ = tolerance;
   }
@@ -129,7 +117,7 @@ Simulator& FmuInstance::simulator() {
     const FmuVariable& v = manifest_.variables[k];
     if (v.kind != FmuVariable::Kind::Parameter || values_[k] == v.start) continue;
     const auto dot = v.name.find('.');
-    overrides.push_back({v.name.substr(0, dot), v.name.substr(dot + 1), exact(values_[k])});
+    overrides.push_back({v.name.substr(0, dot), v.name.substr(dot + 1), exactText(values_[k])});
   }
   model_ = loadModelFile(resources_ + "/" + manifest_.modelFile, overrides);
   SimulatorOptions o;
@@ -162,7 +150,7 @@ void FmuInstance::getReal(const fmi2ValueReference vr[], std::size_t n, double v
 void FmuInstance::setReal(const fmi2ValueReference vr[], std::size_t n, const double values[]) {
   for (std::size_t i = 0; i < n; ++i) {
     const FmuVariable& v = variable(vr[i]);
-    if (!std::isfinite(values[i])) throw Error("'" + v.name + "': the value must be finite, got " + exact(values[i]));
+    if (!std::isfinite(values[i])) throw Error("'" + v.name + "': the value must be finite, got " + exactText(values[i]));
     switch (v.kind) {
       case FmuVariable::Kind::Output: throw Error("'" + v.name + "' is an output: it cannot be set");
       case FmuVariable::Kind::Parameter:
@@ -186,7 +174,7 @@ void FmuInstance::doStep(double t, double h) {
   if (phase_ != Phase::Stepping) throw Error("fmi2DoStep before fmi2ExitInitializationMode or after fmi2Terminate");
   Simulator& sim = simulator();
   if (std::abs(t - sim.time()) > 1e-9 * std::max(1.0, std::abs(t)))
-    throw Error("the communication point " + exact(t) + " s is not the FMU's time " + exact(sim.time()) + " s");
+    throw Error("the communication point " + exactText(t) + " s is not the FMU's time " + exactText(sim.time()) + " s");
   sim.doStep(h);
 }
 

@@ -4,17 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "FmiText.h"
 #include "odyn/core/Error.h"
 
 namespace odyn {
 
 namespace {
-
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 const char* kindName(FmuVariable::Kind k) {
   switch (k) {
@@ -38,12 +33,12 @@ std::string FmuManifest::toText() const {
   o << "model_file " << modelFile << "\n";
   for (const ParameterOverride& p : overrides) o << "override " << p.element << "." << p.key << "=" << p.value << "\n";
   o << "integrator " << integrator << "\n";
-  o << "rtol " << exact(rtol) << "\natol " << exact(atol) << "\nmax_step " << exact(maxStep) << "\nfixed_step " << exact(fixedStep) << "\n";
-  o << "settle " << (settle ? 1 : 0) << "\ninitial_speed " << exact(initialSpeed) << "\n";
-  o << "stop_time " << exact(stopTime) << "\nstep_size " << exact(stepSize) << "\n";
+  o << "rtol " << exactText(rtol) << "\natol " << exactText(atol) << "\nmax_step " << exactText(maxStep) << "\nfixed_step " << exactText(fixedStep) << "\n";
+  o << "settle " << (settle ? 1 : 0) << "\ninitial_speed " << exactText(initialSpeed) << "\n";
+  o << "stop_time " << exactText(stopTime) << "\nstep_size " << exactText(stepSize) << "\n";
   // variable KIND<tab>START<tab>UNIT<tab>NAME: tabs, as units ("N m") hold spaces.
   for (const FmuVariable& v : variables)
-    o << "variable " << kindName(v.kind) << "\t" << exact(v.start) << "\t" << v.unit << "\t" << v.name << "\n";
+    o << "variable " << kindName(v.kind) << "\t" << exactText(v.start) << "\t" << v.unit << "\t" << v.name << "\n";
   return o.str();
 }
 

@@ -122,7 +122,9 @@ class FixedStepEngine {
   std::string step(double t, double h) {
     const auto m = static_cast<Eigen::Index>(independent_.size());
     if (hW_ != h && m > 0) {
-      W_.compute(Mat::Identity(m, m) - kGamma * h * J_);
+      Wm_.noalias() = -kGamma * h * J_;  // W = I - gamma h J, in a member: no allocation a step
+      Wm_.diagonal().array() += 1.0;
+      W_.compute(Wm_);
       ++stats.factorizations;
       hW_ = h;
     }
@@ -171,7 +173,7 @@ class FixedStepEngine {
   CoordinatePartition part_;
   PartitionedOde ode_;
   std::vector<int> independent_;  ///< the components of y the method integrates
-  Mat J_;
+  Mat J_, Wm_;
   Eigen::PartialPivLU<Mat> W_;
   double hW_ = 0;  ///< the step W was factored for (0: stale)
   int next_ = 0;   ///< the next Jacobian column to refresh in turn

@@ -2,7 +2,7 @@
 # and those of the layers below it: an include of a higher layer's header does not
 # compile (tests/layering checks that it fails). The layers, bottom up:
 #   core -> math -> elements -> multibody -> powertrain -> vehicle -> system
-#        -> integrators -> models -> io (results) ; odyn_modelfile (model files) on top.
+#        -> integrators -> linear -> models -> io (results) ; odyn_modelfile (model files) on top.
 # Each layer's headers are staged in its own include root (a link to include/odyn/<layer>).
 set(ODYN_LAYER_ROOT ${PROJECT_BINARY_DIR}/layers)
 configure_file(${PROJECT_SOURCE_DIR}/include/odyn/version.h.in ${PROJECT_BINARY_DIR}/include/odyn/version.h @ONLY)
@@ -21,7 +21,7 @@ function(odyn_layer_includes target)
   endforeach()
 endfunction()
 
-set(ODYN_LAYERS core math elements multibody powertrain vehicle system integrators models io)
+set(ODYN_LAYERS core math elements multibody powertrain vehicle system integrators linear models io)
 foreach(layer IN LISTS ODYN_LAYERS)
   odyn_stage_layer(${layer})
 endforeach()
@@ -33,8 +33,9 @@ set(ODYN_BELOW_powertrain core math elements multibody)
 set(ODYN_BELOW_vehicle core math elements multibody powertrain)
 set(ODYN_BELOW_system core math elements multibody powertrain vehicle)
 set(ODYN_BELOW_integrators core math elements multibody powertrain vehicle system)
+set(ODYN_BELOW_linear core math elements multibody powertrain vehicle system integrators)
 set(ODYN_BELOW_models core math elements multibody powertrain vehicle system)
-set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators)
+set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators linear)
 set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
 
 set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp)
@@ -53,6 +54,7 @@ set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.
     system/RollingStart.cpp)
 set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.cpp integrators/Scenario.cpp integrators/Simulator.cpp integrators/AdamsStepper.cpp integrators/PeceIntegrator.cpp
     integrators/IdaIntegrator.cpp integrators/FixedStepIntegrator.cpp)
+set(ODYN_SOURCES_linear linear/Linearize.cpp linear/Modes.cpp linear/FrequencyResponse.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
 set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp)
 

@@ -78,11 +78,11 @@ class CoordinatePartition {
       sys_.positionConstraints(t, q, g_, &G_);
       const double res = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
       for (int j = 0; j < r; ++j) GD_.col(j) = G_.col(dep_[static_cast<std::size_t>(j)]);
-      if (!f.valid || f.t != t || (res >= PeceIntegrator::kPositionTolerance && (res > 0.1 * previous || it >= 2))) {
+      if (!f.valid || f.t != t || (res >= tolerance_ && (res > 0.1 * previous || it >= 2))) {
         if (!factor(f, t)) return false;
         sinceFactor = 0;
       }
-      if (res < PeceIntegrator::kPositionTolerance) break;
+      if (res < tolerance_) break;
       if (it >= 10) return false;
       if (sinceFactor == 0 && it >= 5 && !probe) needRepartition_ = true;
       previous = res;
@@ -125,6 +125,11 @@ class CoordinatePartition {
     if (det < 0.3 * best) needRepartition_ = true;
   }
   bool needRepartition() const { return needRepartition_; }
+  /// Which coordinates of q are independent (1) and which are recovered from them (0).
+  const std::vector<char>& independent() const { return independent_; }
+  /// The largest |g| a projection leaves (PeceIntegrator::kPositionTolerance; the
+  /// linearization's differences ask for less).
+  void setPositionTolerance(double tolerance) { tolerance_ = tolerance; }
   /// Reciprocal condition estimate of the dependent block at the last projection.
   double lastRcond() const { return rcond_; }
 
@@ -192,6 +197,7 @@ class CoordinatePartition {
   Eigen::PartialPivLU<Mat> freshLu_;
   double detMax_ = -1;
   double rcond_ = 1;
+  double tolerance_ = PeceIntegrator::kPositionTolerance;
   int stepsSinceCheck_ = 0;
   bool needRepartition_ = false;
 };

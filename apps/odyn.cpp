@@ -17,8 +17,13 @@
 
 #include "odyn/core/Error.h"
 #include "odyn/integrators/Scenario.h"
+#include "odyn/integrators/Simulator.h"
+#include "odyn/linear/FrequencyResponse.h"
+#include "odyn/linear/Linearize.h"
+#include "odyn/linear/Modes.h"
 #include "odyn/io/CsvWriter.h"
 #include "odyn/io/InputSignal.h"
+#include "odyn/io/LinearWriter.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/io/ResultWriter.h"
 #include "odyn/math/Rotation.h"
@@ -133,6 +138,14 @@ void usage(std::ostream& os) {
         "                              inputs, every result channel as an output, its parameters\n"
         "      --integrator pece|ida|ida-dense|fixed  --rtol R  --atol A  --fixed-step H (the file's)\n"
         "      --fmu-binary PATH       the FMU binary to pack (odyn_fmu2.so beside odyn)\n"
+        "  linearize MODEL -o DIR      A, B, C, D in the independent coordinates, the modes and the\n"
+        "                              frequency responses (docs/linear.md)\n"
+        "      --settle | --no-settle   at the static equilibrium (the file's simulation.settle)\n"
+        "      --at T         at time T of a run from the start  --speed V  rolling start (m/s)\n"
+        "      --integrator I  --rtol R  --atol A   of that run\n"
+        "      --inputs a,b   model inputs for B, D (all)  --outputs c,d  result channels for C, D\n"
+        "      --step H       central-difference step relative to max(1, |value|) (1e-5)\n"
+        "      --bode FMIN,FMAX,N   frequency grid of bode.csv in Hz (0.1,100,200)\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
@@ -391,6 +404,109 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   return r.completed ? kExitOk : kExitAnalysisFailed;
 }
 
+
+// Splits "a,b,c" (empty: none).
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from <= text.size() && !text.empty()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    if (comma > from) out.push_back(text.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return out;
+}
+
+struct LinearizeRequest {
+  std::string out = "out";
+  double at = -1;  // < 0: at the start
+  std::string integrator;
+  IntegratorOptions integration;
+  StartOptions start;
+  LinearizationOptions linear;
+  double fMin = 0.1, fMax = 100;
+  int points = 200;
+};
+
+LinearizeRequest parseLinearize(const std::vector<std::string>& args, const LoadedModel& lm) {
+  LinearizeRequest r;
+  r.integrator = lm.simulation.integrator;
+  r.integration.rtol = lm.simulation.rtol;
+  r.integration.atol = lm.simulation.atol;
+  r.start = StartOptions{lm.simulation.settle, lm.simulation.initialSpeed};
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "-o" && hasValue) r.out = args[++i];
+    else if (args[i] == "--at" && hasValue) r.at = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--speed" && hasValue) r.start.initialSpeed = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--integrator" && hasValue) r.integrator = args[++i];
+    else if (args[i] == "--rtol" && hasValue) r.integration.rtol = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--atol" && hasValue) r.integration.atol = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--inputs" && hasValue) r.linear.inputs = splitList(args[++i]);
+    else if (args[i] == "--outputs" && hasValue) r.linear.outputs = splitList(args[++i]);
+    else if (args[i] == "--step" && hasValue) r.linear.relativeStep = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--bode" && hasValue) {
+      const std::vector<std::string> grid = splitList(args[++i]);
+      if (grid.size() != 3) throw UsageError("--bode needs FMIN,FMAX,N");
+      r.fMin = optionNumber("--bode", grid[0]), r.fMax = optionNumber("--bode", grid[1]);
+      const double n = optionNumber("--bode", grid[2]);
+      if (!(r.fMin > 0 && r.fMax > r.fMin && n >= 2 && n <= 1e5 && n == std::floor(n)))
+        throw UsageError("--bode needs 0 < FMIN < FMAX and a whole N from 2 to 1e5");
+      r.points = static_cast<int>(n);
+    } else if (args[i] == "--settle") r.start.settle = true;
+    else if (args[i] == "--no-settle") r.start.settle = false;
+    else throw UsageError("unknown option '" + args[i] + "'");
+  }
+  if (!(r.linear.relativeStep > 0 && r.linear.relativeStep < 0.1)) throw UsageError("--step must be in (0, 0.1)");
+  if (!(r.integration.rtol >= 0) || !(r.integration.atol >= 0)) throw UsageError("--rtol and --atol must be > 0");
+  return r;
+}
+
+// The operating point: the start (settled, rolling as asked), or time T of a run from it.
+State operatingPoint(const LoadedModel& lm, const LinearizeRequest& r) {
+  if (r.at < 0) {
+    State s = lm.model->initialState();
+    const StartReport start = prepareStart(*lm.model, s, r.start);
+    if (start.settled)
+      std::cout << "at the static equilibrium (" << start.equilibrium.iterations << " iterations, relative force residual "
+                << start.equilibrium.residual << ")\n";
+    return s;
+  }
+  SimulatorOptions so;
+  so.integrator = r.integrator;
+  so.integration = r.integration;
+  so.start = r.start;
+  Simulator sim(*lm.model, lm.inputs, so);
+  sim.doStep(r.at);
+  std::cout << "at t = " << sim.time() << " s of a run (" << sim.statistics().steps << " steps)\n";
+  return sim.state();
+}
+
+int linearizeCommand(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
+  LoadedModel lm = loadAny(args[1], overrides);
+  const LinearizeRequest r = parseLinearize(args, lm);
+  const State op = operatingPoint(lm, r);
+  const LinearModel lin = linearize(*lm.model, op, lm.inputs, r.linear);
+  const std::vector<Mode> modes = modalAnalysis(lin);
+  std::filesystem::create_directories(r.out);
+  writeLinearModel(r.out, lin);
+  writeModes(r.out, lin, modes);
+  const bool bode = lin.numInputs() > 0 && lin.numOutputs() > 0;
+  if (bode) writeFrequencyResponse(r.out + "/bode.csv", lin, logFrequencies(r.fMin, r.fMax, r.points));
+  std::cout << lin.numStates() << " states: " << lin.mechanismDof << " mechanism DOF (coordinates and rates), "
+            << lin.powertrainStates << " powertrain states; " << lin.numInputs() << " inputs, " << lin.numOutputs()
+            << " outputs\n  " << lin.method << "\n  modes (natural frequency, damping ratio, dominant coordinates):\n";
+  for (std::size_t k = 0; k < modes.size() && k < 40; ++k) {
+    const Mode& m = modes[k];
+    std::printf("  %3zu  %10.4f Hz  zeta %8.4f  %s%s\n", k + 1, m.naturalFrequencyHz, m.dampingRatio,
+                m.neutral ? "(neutral) " : m.oscillatory ? "" : "(real) ", m.dominant().c_str());
+  }
+  if (modes.size() > 40) std::cout << "  ... " << modes.size() - 40 << " more in modes.csv\n";
+  std::cout << "wrote A.csv B.csv C.csv D.csv states.csv linear.mat modes.csv mode_shapes.csv" << (bode ? " bode.csv" : "")
+            << " to " << r.out << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -416,6 +532,7 @@ int main(int argc, char** argv) {
       }
     }
     if (cmd == "export-fmu" && args.size() >= 2) return exportFmuCommand(args, overrides);
+    if (cmd == "linearize" && args.size() >= 2) return linearizeCommand(args, overrides);
     if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
     if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
     if (cmd == "info" && args.size() == 2) return info(args[1], overrides);

@@ -56,7 +56,7 @@ set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.
     integrators/IdaIntegrator.cpp integrators/FixedStepIntegrator.cpp)
 set(ODYN_SOURCES_linear linear/Linearize.cpp linear/Modes.cpp linear/FrequencyResponse.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
-set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp)
+set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp io/LinearWriter.cpp)
 
 set(ODYN_LAYER_OBJECTS "")
 foreach(layer IN LISTS ODYN_LAYERS)

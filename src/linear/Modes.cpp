@@ -67,7 +67,8 @@ std::vector<Mode> modalAnalysis(const LinearModel& lin) {
     m.dampedFrequencyHz = std::abs(lambda.imag()) / (2 * M_PI);
     m.dampingRatio = magnitude > 0 ? -lambda.real() / magnitude : 0.0;
     const Eigen::VectorXcd phi = es.eigenvectors().col(k);
-    m.participation = participation(lin, phi, magnitude > 1e-9 * scale);
+    m.neutral = magnitude < 1e-5 * scale;
+    m.participation = participation(lin, phi, !m.neutral);
     m.shape = lin.rateMap.cast<std::complex<double>>() * phi;
     if (m.shape.size() > 0) {
       Eigen::Index at = 0;

@@ -14,6 +14,10 @@ namespace odyn {
 struct Mode {
   std::complex<double> eigenvalue;  ///< 1/s; of a complex pair, the one with Im > 0
   bool oscillatory = false;         ///< a complex pair
+  /// |lambda| below 1e-5 of the fastest mode's (and 1e-5 1/s): a rigid-body drift (a position
+  /// or heading on the road, a wheel's spin angle), zero but for rounding. Double zero
+  /// eigenvalues split into +-sqrt(rounding) pairs, so such a pair is neutral too.
+  bool neutral = false;
   double naturalFrequencyHz = 0.0;  ///< |lambda| / 2 pi
   double dampedFrequencyHz = 0.0;   ///< |Im lambda| / 2 pi
   double dampingRatio = 0.0;        ///< -Re lambda / |lambda| (1 for a decaying real mode)

@@ -495,7 +495,13 @@ int linearizeCommand(const std::vector<std::string>& args, const std::vector<Par
   if (bode) writeFrequencyResponse(r.out + "/bode.csv", lin, logFrequencies(r.fMin, r.fMax, r.points));
   std::cout << lin.numStates() << " states: " << lin.mechanismDof << " mechanism DOF (coordinates and rates), "
             << lin.powertrainStates << " powertrain states; " << lin.numInputs() << " inputs, " << lin.numOutputs()
-            << " outputs\n  " << lin.method << "\n  modes (natural frequency, damping ratio, dominant coordinates):\n";
+            << " outputs\n  " << lin.method << "\n";
+  if (!lin.droppedStates.empty()) {
+    std::cout << "  left out, nothing depends on them:";
+    for (const std::string& n : lin.droppedStates) std::cout << " " << n;
+    std::cout << "\n";
+  }
+  std::cout << "  modes (natural frequency, damping ratio, dominant coordinates):\n";
   for (std::size_t k = 0; k < modes.size() && k < 40; ++k) {
     const Mode& m = modes[k];
     std::printf("  %3zu  %10.4f Hz  zeta %8.4f  %s%s\n", k + 1, m.naturalFrequencyHz, m.dampingRatio,

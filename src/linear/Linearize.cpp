@@ -54,6 +54,7 @@ class Linearizer {
     chooseChart();
     differentiate(lin);
     describe(lin);
+    if (!opt_.keepIntegrals) dropIntegrals(lin);
     return lin;
   }
 
@@ -174,6 +175,7 @@ class Linearizer {
   void choosePowertrainChart(const Mat& raw, int nMb, std::vector<int>& columns);
   void differentiate(LinearModel& lin);
   void describe(LinearModel& lin);
+  void dropIntegrals(LinearModel& lin) const;
 
   const Model& model_;
   State op_;
@@ -237,7 +239,13 @@ Mat Linearizer::multibodyTangents() {
   if (nb_ == 0) return Mat(n_, 0);
   Mat Jp, Jv;
   constraintJacobians(Jp, Jv);
-  Eigen::ColPivHouseholderQR<Mat> qr(Jp);
+  // The pivots (dependent coordinates) are taken from the lighter bodies first: columns
+  // scaled by 1/sqrt(mass), so the chassis keeps its own coordinates and a wheel's position
+  // is what the suspension makes of it.
+  Mat scaled = Jp;
+  for (const auto& body : model_.bodies())
+    if (!body->isGround()) scaled.middleCols(body->velocityOffset(), 6) /= std::sqrt(body->mass());
+  Eigen::ColPivHouseholderQR<Mat> qr(scaled);
   qr.setThreshold(1e-9);
   const int rank = static_cast<int>(qr.rank());
   std::vector<char> dependent(static_cast<std::size_t>(np_), 0);
@@ -398,6 +406,38 @@ void Linearizer::describe(LinearModel& lin) {
                 "(inputs %.3g max(1, |u|))",
                 opt_.relativeStep, opt_.relativeStep);
   lin.method = method;
+}
+
+// Removes the powertrain states whose columns of A and C are exactly zero: no rate and no
+// output depends on them (an integral such as a work meter), so each is an eigenvalue 0
+// with nothing to say.
+void Linearizer::dropIntegrals(LinearModel& lin) const {
+  std::vector<int> keep;
+  for (int j = 0; j < lin.numStates(); ++j) {
+    const bool powertrain = chart_[static_cast<std::size_t>(j)] >= 2 * np_;
+    const bool unused = (lin.A.col(j).array() == 0.0).all() && (lin.C.rows() == 0 || (lin.C.col(j).array() == 0.0).all());
+    if (powertrain && unused) lin.droppedStates.push_back(lin.stateNames[static_cast<std::size_t>(j)]);
+    else keep.push_back(j);
+  }
+  if (keep.size() == static_cast<std::size_t>(lin.numStates())) return;
+  const int n = static_cast<int>(keep.size());
+  Mat A(n, n), B(n, lin.B.cols()), C(lin.C.rows(), n), rates(lin.rateMap.rows(), n);
+  Vec x0(n), steps(n);
+  std::vector<std::string> names, units;
+  for (int a = 0; a < n; ++a) {
+    const int j = keep[static_cast<std::size_t>(a)];
+    for (int b = 0; b < n; ++b) A(a, b) = lin.A(j, keep[static_cast<std::size_t>(b)]);
+    B.row(a) = lin.B.row(j);
+    C.col(a) = lin.C.col(j);
+    rates.col(a) = lin.rateMap.col(j);
+    x0[a] = lin.x0[j];
+    steps[a] = lin.stateSteps[j];
+    names.push_back(lin.stateNames[static_cast<std::size_t>(j)]);
+    units.push_back(lin.stateUnits[static_cast<std::size_t>(j)]);
+  }
+  lin.powertrainStates -= lin.numStates() - n;
+  lin.A = A, lin.B = B, lin.C = C, lin.rateMap = rates, lin.x0 = x0, lin.stateSteps = steps;
+  lin.stateNames = names, lin.stateUnits = units;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "odyn/io/ModelFile.h"
 #include "odyn/linear/Linearize.h"
 #include "odyn/linear/Modes.h"
+#include "odyn/system/Channels.h"
 
 using namespace odyn;
 
@@ -120,4 +121,89 @@ TEST(VehicleModes, At80KmHTheLateralYawEigenvaluesMatchTheBicycleModel) {
   EXPECT_LT(std::abs(odyn - bicycle) / std::abs(bicycle), 0.10);
   std::printf("80 km/h (u = %.3f m/s): lateral/yaw %.3f %+.3fi 1/s, bicycle %.3f %+.3fi 1/s (Iz %.0f kg m^2)\n", u,
               odyn.real(), odyn.imag(), bicycle.real(), bicycle.imag(), Iz);
+}
+
+namespace {
+
+// Local maxima (time, value) of y(t) after removing a least-squares cubic trend.
+std::vector<std::pair<double, double>> detrendedPeaks(const std::vector<double>& t, const std::vector<double>& y) {
+  const int n = static_cast<int>(t.size());
+  Eigen::MatrixXd V(n, 4);
+  Eigen::VectorXd b(n);
+  for (int k = 0; k < n; ++k) {
+    const double s = t[static_cast<std::size_t>(k)] - t.front();
+    V.row(k) << 1, s, s * s, s * s * s;
+    b[k] = y[static_cast<std::size_t>(k)];
+  }
+  const Eigen::VectorXd r = b - V * V.colPivHouseholderQr().solve(b);
+  std::vector<std::pair<double, double>> peaks;
+  for (int k = 1; k + 1 < n; ++k)
+    if (r[k] > r[k - 1] && r[k] > r[k + 1]) peaks.emplace_back(t[static_cast<std::size_t>(k)], r[k]);
+  return peaks;
+}
+
+}  // namespace
+
+// The coupled car with compliant half-shafts (coupling a), just after the start clutch locks:
+// the driveline's shuffle mode against a two-inertia hand estimate (engine, primary and
+// secondary pulleys and differential reflected through the CVT ratio and final drive, each
+// lossy tie passing eta of the torque; the car's mass and wheels on the other side of the
+// half-shafts' 2 x 8 kN m/rad), and against the oscillation the launch itself shows after the
+// lock (its period and logarithmic decrement).
+// Records the launch: the clutch's lock, the state 0.05 s after it, the half-shaft torque.
+struct LaunchRecorder final : OutputSink {
+  explicit LaunchRecorder(const Model& m) : channels(m), mode(channels.find("clutch.mode")),
+      torque(channels.find("half_shafts.wheel_torque")), cvtRatio(channels.find("cvt.ratio")) {}
+  void output(const State& s, DynamicSystem& sys) override {
+    channels.evaluate(s, sys, row);
+    if (tLock < 0 && row[static_cast<std::size_t>(mode)] != 0) tLock = s.t;
+    if (tLock < 0) return;
+    t.push_back(s.t);
+    y.push_back(row[static_cast<std::size_t>(torque)]);
+    if (linearizeAt.q.size() == 0 && s.t >= tLock + 0.05 - 1e-9) linearizeAt = s, ratio = row[static_cast<std::size_t>(cvtRatio)];
+  }
+  ChannelSet channels;
+  const int mode, torque, cvtRatio;
+  std::vector<double> row, t, y;
+  double tLock = -1, ratio = 0;
+  State linearizeAt;
+};
+
+TEST(VehicleModes, TheDrivelineShuffleAfterTheClutchLocksMatchesTheLaunch) {
+  LoadedModel lm = loadModelFile(modelPath("vehicle14_cvt_halfshafts.yaml"));
+  State s = lm.model->initialState();
+  prepareStart(*lm.model, s, StartOptions{true, 0.0});
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-6;  // the file's
+  DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+  LaunchRecorder rec(*lm.model);
+  const RunResult r = makeIntegrator("pece", o)->run(sys, s, 4.2, 0.002, &rec, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  ASSERT_GT(rec.tLock, 0) << "the clutch did not lock";
+  const double tLock = rec.tLock, ratio = rec.ratio;
+  const LinearModel lin = linearize(*lm.model, rec.linearizeAt, lm.inputs);
+  std::vector<double> t, torque;
+  for (std::size_t k = 0; k < rec.t.size(); ++k)
+    if (rec.t[k] <= tLock + 0.55) t.push_back(rec.t[k]), torque.push_back(rec.y[k]);
+  const std::vector<Mode> shuffle = ledBy(modalAnalysis(lin), "engine.speed");
+  ASSERT_EQ(shuffle.size(), 1u);
+  const Mode& m = shuffle[0];
+  // Hand estimate (cvt_transaxle.yaml, the file's final drive and half-shafts, vehicle.md).
+  const double Je = 0.0984, Jp = 0.03, Js = 0.04, Jd = 0.05, iFd = 3.611, etaCvt = 0.90, etaFd = 0.97;
+  const double J1 = etaFd * iFd * iFd * (Js + etaCvt * ratio * ratio * (Je + Jp)) + Jd;
+  const double J2 = kTotalMass * 0.320 * 0.320 + 4 * 0.91, k = 2 * 8000.0;
+  const double fHand = std::sqrt(k * (1 / J1 + 1 / J2)) / (2 * M_PI);
+  EXPECT_NEAR(m.naturalFrequencyHz / fHand, 1.0, 0.05);
+  // The launch: the half-shaft torque's oscillation after the lock.
+  const auto peaks = detrendedPeaks(t, torque);
+  ASSERT_GE(peaks.size(), 3u);
+  const double period = (peaks[2].first - peaks[0].first) / 2;
+  const double decrement = std::log(peaks[0].second / peaks[1].second) / (peaks[1].first - peaks[0].first) * period;
+  const double zetaLaunch = decrement / std::sqrt(4 * M_PI * M_PI + decrement * decrement);
+  EXPECT_NEAR(1 / period / m.dampedFrequencyHz, 1.0, 0.10);
+  EXPECT_NEAR(zetaLaunch / m.dampingRatio, 1.0, 0.30);
+  std::printf("shuffle at t = %.3f s (lock %.3f s, ratio %.3f): %.3f Hz, zeta %.3f; hand %.3f Hz; launch %.3f Hz "
+              "(damped; linear %.3f), zeta %.3f\n",
+              rec.linearizeAt.t, tLock, ratio, m.naturalFrequencyHz, m.dampingRatio, fHand, 1 / period, m.dampedFrequencyHz,
+              zetaLaunch);
 }

@@ -24,6 +24,9 @@ struct LinearModel {
   int mechanismDof = 0;       ///< independent coordinates w (x has 2 per DOF)
   int powertrainStates = 0;   ///< free powertrain states in x
   int fullStates = 0;         ///< the full state's size (q, qdot in r-p form and z)
+  /// Powertrain states left out because nothing depends on them (an energy meter, a heat or
+  /// fuel integral; LinearizationOptions::keepIntegrals).
+  std::vector<std::string> droppedStates;
   std::string method;         ///< how the Jacobians were formed
 
   /// The "physical" coordinates the modes are read in: per body its x, y, z and its small

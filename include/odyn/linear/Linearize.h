@@ -25,6 +25,9 @@ struct LinearizationOptions {
   /// Central-difference step relative to max(1, |value|) of each state and input. 1e-5
   /// keeps the truncation error (h^2) and the projection's error (1e-13 / h) near 1e-9.
   double relativeStep = 1e-5;
+  /// Keep powertrain states nothing depends on (energy meters, heat, fuel and work
+  /// integrals): their columns of A and C are zero, each adds only a zero eigenvalue.
+  bool keepIntegrals = false;
 };
 
 /// The model (finalized) linearized at `state` (consistent, or close: it is projected onto

@@ -271,6 +271,27 @@ add_test(NAME cli_output_absolute_name_stays_inside
                  "-DCHECK_ABSENT=/tmp/odyn_absolute_escape*"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 
+# Linear analysis from the command line (issue 15): the quarter car's files checked by
+# readers and formulas that are not odyn's (SciPy's MAT-file reader, the closed-form
+# transmissibility), and tools/plot_bode.py; bad requests named.
+add_test(NAME cli_linearize_quarter_car
+         COMMAND odyn_cli linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml
+                 --outputs body.z,wheel.z,body.az --bode 0.1,50,300 -o ${CMAKE_CURRENT_BINARY_DIR}/linear/quarter_car)
+set_tests_properties(cli_linearize_quarter_car PROPERTIES FIXTURES_SETUP linear_quarter_car
+                     PASS_REGULAR_EXPRESSION "4 states: 2 mechanism DOF.*1 inputs, 3 outputs.*bode.csv")
+add_test(NAME linear_quarter_car_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/linear/check_linear_files.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/linear/quarter_car ${PROJECT_SOURCE_DIR})
+set_tests_properties(linear_quarter_car_files PROPERTIES FIXTURES_REQUIRED linear_quarter_car)
+odyn_expect(cli_linearize_unknown_output 3 "output 'body.nothing': there is no result channel"
+            $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --outputs body.nothing -o out)
+odyn_expect(cli_linearize_unknown_input 3 "input 'throttle': the model declares no such input \\(its inputs: road\\)"
+            $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --inputs throttle -o out)
+odyn_expect(cli_linearize_bad_grid 2 "--bode needs 0 < FMIN < FMAX"
+            $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --bode 10,1,50 -o out)
+odyn_expect(cli_linearize_at_time 0 "at t = 0.5 s of a run.*2 mechanism DOF"
+            $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --at 0.5 -o out)
+
 # Whole-car regressions that take minutes under the sanitizers; their code paths are covered
 # there by the unit tests (the coupled launch energy, the maneuvers, the override sweep), so
 # the sanitizer run in tools/run-tests.sh leaves them out (ctest -LE slow); release runs all.

@@ -96,6 +96,7 @@ target_link_libraries(odyn_modelfile PUBLIC odyn PRIVATE yaml-cpp urdfdom::urdfd
 set_target_properties(odyn_modelfile PROPERTIES EXPORT_NAME modelfile)
 set_target_properties(odyn_modelfile PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+if(ODYN_BUILD_APPS)  # the FMU exporter and binary go with the command line
 # FMI 2.0 co-simulation export (docs/hil.md): the exporter (linked into the CLI) and the
 # FMU binary every exported FMU carries. The binary exports the fmi2 functions only; the
 # static odyn code inside it stays hidden (--exclude-libs), so it cannot clash with a host
@@ -110,4 +111,5 @@ set_target_properties(odyn_fmu2 PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidde
 target_link_options(odyn_fmu2 PRIVATE -Wl,--exclude-libs,ALL)
 if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)  # a sanitizer's runtime comes from the host program
   target_link_options(odyn_fmu2 PRIVATE -Wl,--no-undefined)
+endif()
 endif()

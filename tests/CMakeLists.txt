@@ -292,6 +292,18 @@ odyn_expect(cli_linearize_bad_grid 2 "--bode needs 0 < FMIN < FMAX"
 odyn_expect(cli_linearize_at_time 0 "at t = 0.5 s of a run.*2 mechanism DOF"
             $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --at 0.5 -o out)
 
+# The Python package (issue 14): pip install of this tree into a virtual environment of the
+# build tree (PyPI: scikit-build-core, pytest, pandas, Dask, pyarrow; the C++ built once in
+# build/python), then pytest: runs against the CLI's CSV, overrides, channels, errors,
+# snapshots, studies on a Dask LocalCluster. Not under the sanitizers (the module is loaded
+# into Python).
+if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
+  add_test(NAME python_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_python_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   $<TARGET_FILE:odyn_cli>)
+  set_tests_properties(python_package PROPERTIES LABELS python TIMEOUT 2400)
+endif()
+
 # Whole-car regressions that take minutes under the sanitizers; their code paths are covered
 # there by the unit tests (the coupled launch energy, the maneuvers, the override sweep), so
 # the sanitizer run in tools/run-tests.sh leaves them out (ctest -LE slow); release runs all.

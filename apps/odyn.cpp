@@ -146,6 +146,8 @@ void usage(std::ostream& os) {
         "      --inputs a,b   model inputs for B, D (all)  --outputs c,d  result channels for C, D\n"
         "      --step H       central-difference step relative to max(1, |value|) (1e-5)\n"
         "      --bode FMIN,FMAX,N   frequency grid of bode.csv in Hz (0.1,100,200)\n"
+        "  study STUDY.yaml -o DIR     a parameter study on Dask (the Python package: pip install .;\n"
+        "                              python -m odyn study; docs/python.md)  [--workers N]\n"
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
         "                              [--t-end T (1)] [--dt DT (0.01)]\n"
         "  --version                   print the version\n"
@@ -513,6 +515,22 @@ int linearizeCommand(const std::vector<std::string>& args, const std::vector<Par
   return kExitOk;
 }
 
+// `odyn study` is the Python package's (Dask lives there): hand the arguments to
+// `python3 -m odyn study` (ODYN_PYTHON names another interpreter).
+int studyCommand(const std::vector<std::string>& args) {
+  const char* env = std::getenv("ODYN_PYTHON");
+  const std::string python = env && *env ? env : "python3";
+  std::vector<std::string> argvStrings = {python, "-m", "odyn"};
+  argvStrings.insert(argvStrings.end(), args.begin(), args.end());
+  std::vector<char*> argvPointers;
+  for (std::string& a : argvStrings) argvPointers.push_back(a.data());
+  argvPointers.push_back(nullptr);
+  execvp(python.c_str(), argvPointers.data());
+  std::cerr << "odyn: study needs Python with the odyn package (pip install . in this source tree): cannot run '"
+            << python << "'\n";
+  return kExitUsage;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -539,6 +557,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "export-fmu" && args.size() >= 2) return exportFmuCommand(args, overrides);
     if (cmd == "linearize" && args.size() >= 2) return linearizeCommand(args, overrides);
+    if (cmd == "study" && args.size() >= 2) return studyCommand(args);
     if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
     if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
     if (cmd == "info" && args.size() == 2) return info(args[1], overrides);

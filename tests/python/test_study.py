@@ -73,3 +73,17 @@ def test_the_study_command_line(models, tmp_path):
     done = subprocess.run([sys.executable, "-m", "odyn", "study", str(bad), "-o", str(out)], capture_output=True,
                           text=True)
     assert done.returncode == 3 and "median" in done.stderr
+
+
+def test_odyn_study_hands_over_to_the_package(cli, models, tmp_path):
+    import os
+
+    spec = tmp_path / "study.yaml"
+    spec.write_text(f"model: {models / 'cvt_powertrain.yaml'}\nrun: {{t_end: 1}}\n"
+                    "parameters:\n  list: [{clutch.mu: 0.07}, {clutch.mu: 0.08}]\n"
+                    "outputs:\n  v1: {final: vehicle.speed_kmh}\n")
+    done = subprocess.run([cli, "study", str(spec), "-o", str(tmp_path / "o"), "--workers", "0"], capture_output=True,
+                          text=True, env={**os.environ, "ODYN_PYTHON": sys.executable})
+    assert done.returncode == 0, done.stderr
+    table = pd.read_csv(tmp_path / "o" / "study.csv")
+    assert list(table["clutch.mu"]) == [0.07, 0.08] and (table["v1"] > 0).all()

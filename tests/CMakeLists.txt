@@ -27,6 +27,7 @@ add_executable(odyn_unit_tests
   unit/test_fmu_export.cpp
   unit/test_fixed_step.cpp
   unit/test_linearization.cpp
+  unit/test_joint_stop.cpp
   unit/test_vehicle_modes.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_fmi odyn_warnings GTest::gtest GTest::gtest_main)

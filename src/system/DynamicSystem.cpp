@@ -179,11 +179,38 @@ const DynamicSystem::SolvedState& DynamicSystem::solvedForEvents(const State& s)
   return c;
 }
 
+namespace {
+
+// A force element's switching function: read from the state's kinematics, handled by the
+// restart alone.
+class ForceEvent final : public EventFunction {
+ public:
+  ForceEvent(const Model& model, Workspace& ws, const Force& f, int k) : model_(model), ws_(ws), f_(f), k_(k) {}
+  std::string name() const override { return f_.name() + "#" + std::to_string(k_); }
+  double value(const State& s, const DynamicSystem&) const override {
+    updateKinematics(model_, s.q, s.v, ws_);
+    return f_.switchingFunction(KinematicsView(ws_.kin, s.modes), s.t, k_);
+  }
+  bool handle(State&) override { return false; }
+
+ private:
+  const Model& model_;
+  Workspace& ws_;
+  const Force& f_;
+  const int k_;
+};
+
+}  // namespace
+
 std::vector<EventFunction*> DynamicSystem::elementEvents() {
-  if (elementEvents_.empty())
+  if (elementEvents_.empty()) {
     for (const auto& e : model_.powertrain())
       for (int k = 0; k < e->numSwitchingFunctions(); ++k)
         elementEvents_.push_back(std::make_unique<ElementEvent>(*this, *e, k));
+    for (const auto& f : model_.forces())
+      for (int k = 0; k < f->numSwitchingFunctions(); ++k)
+        elementEvents_.push_back(std::make_unique<ForceEvent>(model_, ws_, *f, k));
+  }
   std::vector<EventFunction*> out;
   for (auto& e : elementEvents_) out.push_back(e.get());
   return out;

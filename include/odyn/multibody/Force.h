@@ -69,6 +69,13 @@ class Force : public PObject {
   virtual std::string channelName(int /*k*/) const { return ""; }
   virtual std::string channelUnit(int /*k*/) const { return ""; }
   virtual double channelValue(const KinematicsView& /*kin*/, double /*t*/, int /*k*/) const { return 0.0; }
+
+  /// Switching functions the integrators locate as events and restart at (a stop's contact
+  /// and release): a sign change of switchingFunction(kin, t, k) is an event named
+  /// "<element>#k". They change no mode: the restart is what keeps the step control honest
+  /// across the kink.
+  virtual int numSwitchingFunctions() const { return 0; }
+  virtual double switchingFunction(const KinematicsView& /*kin*/, double /*t*/, int /*k*/) const { return 0.0; }
 };
 
 /// A force element acting between two markers (spring-dampers, bushings, joint torques).

@@ -7,6 +7,7 @@
 #include "odyn/multibody/forces/Bushing.h"
 #include "odyn/multibody/forces/Gravity.h"
 #include "odyn/multibody/forces/PointLoads.h"
+#include "odyn/multibody/forces/JointStop.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
 #include "odyn/elements/ElementRegistry.h"
@@ -216,6 +217,37 @@ void JointTorque::addForces(const KinematicsView& kin, double t, ForceAccumulato
 // ---- Model-file kinds ------------------------------------------------------------------
 namespace odyn {
 
+// The joint stop's entry (its own function: registerForceKinds stays readable).
+static void addJointStopKind(ElementRegistry& r, const KeySpec& i, const KeySpec& j) {
+  r.add({"forces", "joint_stop",
+         "limits of a joint's angle about the markers' common z (or travel along i's z) as one-sided spring-dampers",
+         {i, j, {"motion", KeyType::Text, "", "rotation", "rotation (rad, about z) or translation (m, along i's z)"},
+          {"lower", KeyType::Number, "rad or m", "none", "lower limit (none: no lower stop)"},
+          {"upper", KeyType::Number, "rad or m", "none", "upper limit (none: no upper stop)"},
+          {"stiffness", KeyType::Number, "N m/rad or N/m", "", "per unit penetration^exponent"},
+          {"damping", KeyType::Number, "N m s/rad or N s/m", "0", ""},
+          {"exponent", KeyType::Number, "", "1", "of the penetration in the spring force, >= 1"},
+          {"onset", KeyType::Number, "rad or m", "0", "penetration over which the damping fades in"}},
+         [](const ElementInput& in) {
+           JointStopParameters p;
+           const std::string motion = in.text("motion");
+           if (motion != "rotation" && motion != "translation")
+             in.fail("motion", in.who() + ": motion must be rotation or translation, got '" + motion + "'");
+           p.translation = motion == "translation";
+           if (!in.has("lower") && !in.has("upper")) in.fail("upper", in.who() + ": give lower, upper or both");
+           if (in.has("lower")) p.lower = in.number("lower");
+           if (in.has("upper")) p.upper = in.number("upper");
+           if (!p.translation && !in.has("lower")) p.lower = -M_PI;
+           if (!p.translation && !in.has("upper")) p.upper = M_PI;
+           p.stiffness = in.number("stiffness");
+           p.damping = in.number("damping");
+           p.exponent = in.number("exponent");
+           p.onset = in.number("onset");
+           const MarkerRef I = in.marker("i"), J = in.marker("j");
+           return makeElement<JointStop>(in.name(), I, J, p);
+         }});
+}
+
 void registerForceKinds(ElementRegistry& r) {
   const KeySpec i{"i", KeyType::Marker, "", "", "marker on the first body"};
   const KeySpec j{"j", KeyType::Marker, "", "", "marker on the second body"};
@@ -252,6 +284,7 @@ void registerForceKinds(ElementRegistry& r) {
            const MarkerRef I = in.marker("i"), J = in.marker("j");
            return makeElement<RotationalSpringDamper>(in.name(), I, J, in.number("stiffness"), in.number("damping"), in.number("free_angle"));
          }});
+  addJointStopKind(r, i, j);
   r.add({"forces", "bushing", "linear six-component bushing in marker i's frame",
          {i, j, {"stiffness", KeyType::Vector, "N/m", "[0, 0, 0]", "translational, along i's axes"},
           {"damping", KeyType::Vector, "N s/m", "[0, 0, 0]", ""},

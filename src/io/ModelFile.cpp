@@ -884,20 +884,42 @@ class ModelBuilder {
         addMarkers(er, *b, list, "body '" + bn + "'");
       }
   }
+  // limits: reject (the default: a URDF with limits is an error), ignore, or joint stops
+  // {stiffness, damping, onset}.
+  void readUrdfLimits(const Reader& er, const YAML::Node& u, UrdfPlacement& pl) {
+    const YAML::Node l = u["limits"];
+    if (l && l.IsMap()) {
+      er.checkKeys(l, "urdf entry 'limits'", {"stiffness", "damping", "onset"});
+      pl.limitStops = true;
+      pl.stopStiffness = er.number(l, "stiffness", "urdf entry 'limits'");
+      pl.stopDamping = er.number(l, "damping", "urdf entry 'limits'", 0.0);
+      pl.stopOnset = er.number(l, "onset", "urdf entry 'limits'", 0.0);
+      return;
+    }
+    const std::string limits = er.text(u, "limits", "urdf entry", std::string("reject"));
+    if (limits != "reject" && limits != "ignore")
+      er.fail(u["limits"], "urdf entry: 'limits' must be reject, ignore or {stiffness: ..., damping: ..., onset: ...}");
+    pl.ignoreLimits = limits == "ignore";
+  }
   // URDF mechanisms, placed on a body of this file (ground by default).
   void readUrdf() {
     if (const YAML::Node urdfs = sequence("urdf"))
       for (const auto& u : urdfs) {
         const Reader er = entryReader(u);
-        er.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits"});
+        er.checkKeys(u, "urdf entry", {"file", "prefix", "base", "position", "orientation", "limits", "initial"});
         UrdfPlacement pl;
         pl.prefix = er.text(u, "prefix", "urdf entry", std::string(""));
         pl.base = er.text(u, "base", "urdf entry", std::string("ground"));
         pl.position = er.vec3(u, "position", "urdf entry", Vec3::Zero());
         pl.orientation = orientationOf(er, u, "urdf entry");
-        const std::string limits = er.text(u, "limits", "urdf entry", std::string("reject"));
-        if (limits != "reject" && limits != "ignore") er.fail(u["limits"], "urdf entry: 'limits' must be reject or ignore");
-        pl.ignoreLimits = limits == "ignore";
+        readUrdfLimits(er, u, pl);
+        if (const YAML::Node init = u["initial"]) {
+          if (!init.IsMap()) er.fail(init, "urdf entry: 'initial' must map joint names to positions (rad or m)");
+          for (const auto& kv : init) {
+            const std::string joint = kv.first.as<std::string>();
+            pl.initialPositions[joint] = er.number(init, joint, "urdf entry 'initial'");
+          }
+        }
         std::filesystem::path f = er.text(u, "file", "urdf entry");
         if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
         try {

@@ -2,12 +2,14 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "odyn/core/Error.h"
 #include "odyn/core/InputFile.h"
 #include "odyn/math/Rotation.h"
 #include "odyn/multibody/constraints/Joints.h"
+#include "odyn/multibody/forces/JointStop.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
 
@@ -48,8 +50,10 @@ class UrdfBuilder {
   void weldRootToBase(const std::string& bodyName);
   void checkJoint(const urdf::JointSharedPtr& j) const;
   void connect(const std::string& parentBody, const urdf::JointSharedPtr& j, const urdf::LinkConstSharedPtr& child,
-               const Frame& childFrame);
+               const Frame& jointFrame);
   void addJoint(const urdf::JointSharedPtr& j, const MarkerRef& I, const MarkerRef& J);
+  double initialPosition(const urdf::JointSharedPtr& j) const;
+  Frame jointMotion(const urdf::JointSharedPtr& j) const;
 
   Model& model_;
   const std::string& path_;
@@ -81,6 +85,10 @@ void UrdfBuilder::parse() {
   placement.R = rotationMatrix(pl_.orientation.normalized());
   placement.p = pl_.position;
   rootFrame_ = base * placement;
+  for (const auto& [name, value] : pl_.initialPositions) {
+    if (!urdf_->getJoint(name)) fail("initial position of '" + name + "': the URDF has no joint of that name");
+    if (!std::isfinite(value)) fail("initial position of '" + name + "' must be finite");
+  }
 }
 
 // Creates the link's body (pre-order); returns the body its child joints attach to.
@@ -121,29 +129,62 @@ void UrdfBuilder::weldRootToBase(const std::string& bodyName) {
 // Checks a joint before the walk enters its child.
 void UrdfBuilder::checkJoint(const urdf::JointSharedPtr& j) const {
   if (j->mimic) reject(j, "mimic joints are not supported");
-  if (j->limits && !pl_.ignoreLimits && (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC))
-    reject(j, "joint limits are not modelled by odyn; set 'limits: ignore' on the urdf entry to accept that");
+  const bool limited = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC;
+  if (j->limits && limited && !pl_.ignoreLimits && !pl_.limitStops)
+    reject(j, "joint limits: give the urdf entry 'limits: {stiffness: ..., damping: ...}' to model them as joint "
+              "stops, or 'limits: ignore'");
+  if (j->limits && limited && pl_.limitStops) {
+    if (!(j->limits->lower < j->limits->upper)) reject(j, "the lower limit must be below the upper one");
+    if (j->type == urdf::Joint::REVOLUTE && (j->limits->lower < -M_PI || j->limits->upper > M_PI))
+      reject(j, "a revolute joint's limits must lie in [-pi, pi] to be joint stops");
+  }
+  if (pl_.initialPositions.count(j->name) &&
+      !(j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS || j->type == urdf::Joint::PRISMATIC))
+    reject(j, "an initial position is given, but the joint has no position (not revolute, continuous or prismatic)");
   if (j->dynamics && j->dynamics->friction != 0) reject(j, "joint friction is not supported");
 }
 
-// Adds the joint between the parent's body and the child's (post-order).
+// The joint's initial position (rad or m): the placement's, else 0.
+double UrdfBuilder::initialPosition(const urdf::JointSharedPtr& j) const {
+  auto it = pl_.initialPositions.find(j->name);
+  return it == pl_.initialPositions.end() ? 0.0 : it->second;
+}
+
+// The child's link frame relative to the joint frame at the initial position: a rotation
+// about the axis (revolute, continuous) or a shift along it (prismatic).
+Frame UrdfBuilder::jointMotion(const urdf::JointSharedPtr& j) const {
+  Frame m;
+  const double value = initialPosition(j);
+  if (value == 0.0) return m;
+  const Vec3 axis = toVec(j->axis).normalized();
+  if (j->type == urdf::Joint::PRISMATIC) m.p = value * axis;
+  else m.R = rotationMatrix(quatFromAxisAngle(axis, value));
+  return m;
+}
+
+// Adds the joint between the parent's body and the child's (post-order). The markers sit at
+// the joint frame (the child's link frame at zero position); the child's is carried along
+// by the initial position, so the joint's angle or travel reads it.
 void UrdfBuilder::connect(const std::string& parentBody, const urdf::JointSharedPtr& j,
-                          const urdf::LinkConstSharedPtr& child, const Frame& childFrame) {
+                          const urdf::LinkConstSharedPtr& child, const Frame& jointFrame) {
   if (j->type == urdf::Joint::FLOATING) return;
   if (j->type == urdf::Joint::PLANAR) reject(j, "planar joints are not supported");
   if (j->type == urdf::Joint::UNKNOWN) reject(j, "unknown joint type");
   const std::string cb = pl_.prefix + child->name;
   Body& parent = *model_.findBody(parentBody);
   Body& childBody = *model_.findBody(cb);
-  Vec3 axis = childFrame.R * toVec(j->axis);
+  Vec3 axis = jointFrame.R * toVec(j->axis);
   if (j->type != urdf::Joint::FIXED && !(axis.norm() > 1e-12)) reject(j, "axis must be a non-zero, finite vector");
-  const Mat3 jf = j->type == urdf::Joint::FIXED ? childFrame.R : frameFromZ(axis);
+  const Mat3 jf = j->type == urdf::Joint::FIXED ? jointFrame.R : frameFromZ(axis);
+  const Frame moved = Frame{jointFrame.R, jointFrame.p} * jointMotion(j);
+  const Mat3 childJf = moved.R * jointFrame.R.transpose() * jf;  // jf carried by the rotation
+  const Vec3 childAt = moved.p;
   // Prefixed: the same URDF mounted twice with two prefixes gets distinct markers.
   std::string mk = pl_.prefix;
   mk += "urdf_";
   mk += std::to_string(markerCount_++);
-  parent.addMarkerGlobal(mk, childFrame.p, jf);
-  childBody.addMarkerGlobal(mk, childFrame.p, jf);
+  parent.addMarkerGlobal(mk, jointFrame.p, jf);
+  childBody.addMarkerGlobal(mk, childAt, childJf);
   addJoint(j, MarkerRef{parentBody, mk}, MarkerRef{cb, mk});
 }
 
@@ -167,9 +208,19 @@ void UrdfBuilder::addJoint(const urdf::JointSharedPtr& j, const MarkerRef& I, co
     default:
       model_.add<FixedJoint>(jn, I, J);
   }
+  if (j->limits && pl_.limitStops && (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC)) {
+    JointStopParameters p;
+    p.translation = j->type == urdf::Joint::PRISMATIC;
+    p.lower = j->limits->lower;
+    p.upper = j->limits->upper;
+    p.stiffness = pl_.stopStiffness;
+    p.damping = pl_.stopDamping;
+    p.onset = pl_.stopOnset;
+    model_.add<JointStop>(jn + "_limit", I, J, p);
+  }
 }
 
-// Walks the tree at zero joint positions: each link's frame in global coordinates. The walk
+// Walks the tree at the initial joint positions: each link's frame in global coordinates. The walk
 // is iterative (a chain of thousands of links overflowed the stack as a recursion) and keeps
 // the recursion's order: a link's body when the walk enters it, the joint to its parent
 // when the walk leaves it.
@@ -181,22 +232,24 @@ void UrdfBuilder::build() {
     std::string body;
     urdf::JointSharedPtr joint;  // to the parent (null at the root)
     std::size_t next = 0;        // next child joint to walk
+    Frame jointFrame;            // the link's frame at its joint's zero position
   };
   std::vector<Visit> stack;
-  stack.push_back({root_, rootFrame_, enter(root_, rootFrame_), nullptr, 0});
+  stack.push_back({root_, rootFrame_, enter(root_, rootFrame_), nullptr, 0, rootFrame_});
   while (!stack.empty()) {
     Visit& top = stack.back();
     if (top.next < top.link->child_joints.size()) {
       const urdf::JointSharedPtr j = top.link->child_joints[top.next++];
       const urdf::LinkConstSharedPtr child = urdf_->getLink(j->child_link_name);
-      const Frame childFrame = top.frame * toFrame(j->parent_to_joint_origin_transform);
+      const Frame jointFrame = top.frame * toFrame(j->parent_to_joint_origin_transform);
       checkJoint(j);
+      const Frame childFrame = jointFrame * jointMotion(j);
       std::string childBody = enter(child, childFrame);  // may reallocate the stack: top is not used after
-      stack.push_back({child, childFrame, std::move(childBody), j, 0});
+      stack.push_back({child, childFrame, std::move(childBody), j, 0, jointFrame});
     } else {
       const Visit done = stack.back();
       stack.pop_back();
-      if (!stack.empty()) connect(stack.back().body, done.joint, done.link, done.frame);
+      if (!stack.empty()) connect(stack.back().body, done.joint, done.link, done.jointFrame);
     }
   }
 }

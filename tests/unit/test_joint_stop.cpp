@@ -116,3 +116,93 @@ TEST_P(JointStopRestitution, ABlockReboundsFromATranslationalStop) {
 
 INSTANTIATE_TEST_SUITE_P(Integrators, JointStopRestitution, ::testing::Values("pece", "ida"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+namespace {
+
+// Records the links' positions and velocities at every output.
+struct Trace final : OutputSink {
+  explicit Trace(const Model& m) : set(m) {
+    for (const char* c : {"link1.x", "link1.z", "link2.x", "link2.z", "link1.vx", "link2.vz"}) columns.push_back(set.find(c));
+  }
+  void output(const State& s, DynamicSystem& sys) override {
+    set.evaluate(s, sys, row);
+    for (int k : columns) values.push_back(row[static_cast<std::size_t>(k)]);
+  }
+  ChannelSet set;
+  std::vector<int> columns;
+  std::vector<double> row, values;
+};
+
+// The trace of a 1 s run, and the number of switching-function events in it.
+std::vector<double> trace(const std::string& path, int& stopEvents) {
+  LoadedModel lm = loadModelFile(path);
+  Trace t(*lm.model);
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-11;
+  DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+  State s = lm.model->initialState();
+  const RunResult r = makeIntegrator("pece", o)->run(sys, s, 1.0, 0.01, &t, {});
+  EXPECT_TRUE(r.completed) << r.message;
+  stopEvents = 0;
+  for (const EventRecord& e : r.events) stopEvents += e.name.find("_limit#") != std::string::npos;
+  return t.values;
+}
+
+}  // namespace
+
+// A two-link arm (hinges about y, limits as stops) as a URDF with initial joint positions,
+// and the same arm written out in YAML at the posed configuration with joint_stop elements:
+// the same motion to 1e-9 while the first joint runs into its upper limit.
+TEST(UrdfAsWritten, InitialPositionsAndLimitsMatchTheArmWrittenInYaml) {
+  const std::string dir = testing::TempDir();
+  std::ofstream(dir + "odyn_stop_arm2.urdf") <<
+      "<?xml version=\"1.0\"?>\n<robot name=\"arm2\">\n  <link name=\"base\"/>\n"
+      "  <link name=\"link1\"><inertial><origin xyz=\"0.5 0 0\" rpy=\"0 0 0\"/><mass value=\"1.0\"/>\n"
+      "    <inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.09\" iyz=\"0\" izz=\"0.09\"/></inertial></link>\n"
+      "  <link name=\"link2\"><inertial><origin xyz=\"0.4 0 0\" rpy=\"0 0 0\"/><mass value=\"0.5\"/>\n"
+      "    <inertia ixx=\"0.005\" ixy=\"0\" ixz=\"0\" iyy=\"0.03\" iyz=\"0\" izz=\"0.03\"/></inertial></link>\n"
+      "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"link1\"/>\n"
+      "    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1.0\" upper=\"0.8\" effort=\"10\" velocity=\"5\"/></joint>\n"
+      "  <joint name=\"j2\" type=\"revolute\"><parent link=\"link1\"/><child link=\"link2\"/>\n"
+      "    <origin xyz=\"1 0 0\" rpy=\"0 0 0\"/><axis xyz=\"0 1 0\"/><limit lower=\"-0.6\" upper=\"0.6\" effort=\"10\" velocity=\"5\"/></joint>\n"
+      "</robot>\n";
+  const std::string stops = "stiffness: 500, damping: 5";
+  std::ofstream(dir + "odyn_stop_arm2_urdf.yaml") << "odyn: 1\nname: arm2_urdf\ngravity: [0, 0, -9.81]\n"
+      "urdf:\n  - {file: odyn_stop_arm2.urdf, limits: {" + stops + "}, initial: {j1: 0.3, j2: -0.5}}\n";
+  // The posed arm: link 1 turned by 0.3 about y, link 2 by 0.3 - 0.5; R_y(a) x = (cos a, 0, -sin a).
+  auto at = [](double a, double r, const Vec3& from) -> Vec3 { return from + r * Vec3(std::cos(a), 0, -std::sin(a)); };
+  auto v3 = [](const Vec3& v) {
+    char b[96];
+    std::snprintf(b, sizeof b, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
+    return std::string(b);
+  };
+  const Vec3 o(0, 0, 0), c1 = at(0.3, 0.5, o), j2 = at(0.3, 1.0, o), c2 = at(-0.2, 0.4, j2);
+  const Vec3 x1(std::cos(0.3), 0, -std::sin(0.3)), x2(std::cos(-0.2), 0, -std::sin(-0.2));
+  std::ofstream(dir + "odyn_stop_arm2_yaml.yaml") << "odyn: 1\nname: arm2_yaml\ngravity: [0, 0, -9.81]\n"
+      "ground:\n  markers: [{name: P, point: [0, 0, 0], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}]\n"
+      "bodies:\n"
+      "  - {name: link1, mass: 1.0, inertia: [0.01, 0.09, 0.09], position: " + v3(c1) +
+      ", orientation: {axis: [0, 1, 0], angle: 0.3},\n"
+      "     markers: [{name: a, point_global: [0, 0, 0], z_axis: [0, 1, 0], x_axis: " + v3(x1) + "},\n"
+      "               {name: b, point_global: " + v3(j2) + ", z_axis: [0, 1, 0], x_axis: " + v3(x1) + "}]}\n"
+      "  - {name: link2, mass: 0.5, inertia: [0.005, 0.03, 0.03], position: " + v3(c2) +
+      ", orientation: {axis: [0, 1, 0], angle: -0.2},\n"
+      "     markers: [{name: a, point_global: " + v3(j2) + ", z_axis: [0, 1, 0], x_axis: " + v3(x2) + "}]}\n"
+      "joints:\n  - {name: j1, type: revolute, i: ground.P, j: link1.a}\n"
+      "  - {name: j2, type: revolute, i: link1.b, j: link2.a}\n"
+      "forces:\n  - {name: j1_limit, type: joint_stop, i: ground.P, j: link1.a, lower: -1.0, upper: 0.8, " + stops + "}\n"
+      "  - {name: j2_limit, type: joint_stop, i: link1.b, j: link2.a, lower: -0.6, upper: 0.6, " + stops + "}\n";
+  int eventsUrdf = 0, eventsYaml = 0;
+  const std::vector<double> a = trace(dir + "odyn_stop_arm2_urdf.yaml", eventsUrdf);
+  const std::vector<double> b = trace(dir + "odyn_stop_arm2_yaml.yaml", eventsYaml);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GE(eventsUrdf, 2) << "the arm reaches a limit";
+  EXPECT_EQ(eventsUrdf, eventsYaml);
+  // The initial pose as given: the URDF's link 2 starts where the YAML puts it.
+  EXPECT_NEAR(a[2], c2.x(), 1e-12);
+  EXPECT_NEAR(a[3], c2.z(), 1e-12);
+  std::printf("URDF vs YAML arm: largest difference %.2e over 1 s, %d stop events\n", worst, eventsUrdf);
+}

@@ -2,10 +2,12 @@
 // URDF mechanisms (through urdfdom) into a Model. The public header does not include
 // urdfdom. Links become bodies (body frame at the link's centre of mass, inertia from its
 // inertial), joints become revolute (revolute, continuous), translational (prismatic),
-// fixed, or nothing (floating: a free body); planar joints are rejected. Joint limits and
-// mimic joints are not modelled: they are rejected unless the caller sets ignoreLimits,
-// which the model file must say explicitly. Joint damping becomes a rotational or
-// translational damper; joint friction is rejected.
+// fixed, or nothing (floating: a free body); planar joints are rejected. Position limits of
+// revolute and prismatic joints become joint stops (JointStop, with the stiffness and
+// damping the caller gives) or are ignored, as the model file must say explicitly; mimic
+// joints are rejected. Joint damping becomes a rotational or translational damper; joint
+// friction is rejected. Joints start at the positions the caller gives (0 otherwise).
+#include <map>
 #include <string>
 
 #include "odyn/core/Types.h"
@@ -19,6 +21,11 @@ struct UrdfPlacement {
   Vec3 position = Vec3::Zero();       ///< root link frame in the base body's frame
   Quat orientation = Quat(1, 0, 0, 0);
   bool ignoreLimits = false;
+  /// Position limits as joint stops (when not ignored): their stiffness, damping, onset.
+  bool limitStops = false;
+  double stopStiffness = 0.0, stopDamping = 0.0, stopOnset = 0.0;
+  /// Initial joint positions by the URDF's joint name (rad or m), 0 for the others.
+  std::map<std::string, double> initialPositions;
 };
 
 /// Adds the URDF's links and joints to a model that is not finalized yet. Throws

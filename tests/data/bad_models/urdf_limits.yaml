@@ -1,3 +1,3 @@
-# expect: urdf_limits.yaml:3:5: urdf entry: .*limits.urdf: joint 'elbow': joint limits are not modelled by odyn; set 'limits: ignore'
+# expect: urdf_limits.yaml:3:5: urdf entry: .*limits.urdf: joint 'elbow': joint limits: give the urdf entry 'limits: {stiffness: ..., damping: ...}' to model them as joint stops, or 'limits: ignore'
 urdf:
   - {file: limits.urdf}

@@ -9,3 +9,6 @@ target_link_libraries(odyn_long_pendulum PRIVATE odyn odyn_warnings)
 
 add_executable(odyn_bench_dof_analysis bench_dof_analysis.cpp)
 target_link_libraries(odyn_bench_dof_analysis PRIVATE odyn odyn_warnings benchmark::benchmark)
+
+add_executable(odyn_chain_scaling chain_scaling.cpp)
+target_link_libraries(odyn_chain_scaling PRIVATE odyn odyn_warnings)

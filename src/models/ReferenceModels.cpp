@@ -337,4 +337,29 @@ std::unique_ptr<Model> sphericalChain(int n) {
   return model;
 }
 
+// Axes alternate between y and z, so the chain moves in 3-D; each link is tilted out of the
+// plane by the joints' own twist about x (none at the start: it hangs horizontal along +x).
+std::unique_ptr<Model> revoluteChain(int n) {
+  auto model = std::make_unique<Model>();
+  Model& m = *model;
+  const double L = 0.5;
+  const Mat3 axisY = frameFromZX(Vec3::UnitY(), Vec3::UnitZ()), axisZ = Mat3::Identity();
+  m.ground().addMarker("top", Vec3::Zero(), axisY);
+  for (int k = 0; k < n; ++k) {
+    BodyProperties p;
+    p.mass = 1.0;
+    p.inertia = Vec3(0.001, 0.021, 0.021).asDiagonal();
+    p.position = Vec3((k + 0.5) * L, 0, 0);
+    Body& b = m.addBody("link" + std::to_string(k), p);
+    const Mat3& axis = k % 2 == 0 ? axisY : axisZ;
+    b.addMarker("a", Vec3(-L / 2, 0, 0), axis);
+    b.addMarker("b", Vec3(L / 2, 0, 0), k % 2 == 0 ? axisZ : axisY);
+    const MarkerRef prev = k == 0 ? MarkerRef{"ground", "top"} : MarkerRef{"link" + std::to_string(k - 1), "b"};
+    m.add<RevoluteJoint>("rev" + std::to_string(k), MarkerRef{b.name(), "a"}, prev);
+  }
+  m.add<Gravity>("gravity", Vec3(0, 0, -9.81));
+  m.finalize();
+  return model;
+}
+
 }  // namespace odyn::models

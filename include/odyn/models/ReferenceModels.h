@@ -69,4 +69,10 @@ std::unique_ptr<Model> bennettLinkage(double theta1 = 1.2, double a = 1.0, doubl
 /// A chain of n bodies hanging from ground by spherical joints (n >= 1), under gravity.
 std::unique_ptr<Model> sphericalChain(int n);
 
+/// A chain of n 0.5 m links hanging horizontally from ground along +x by revolute joints
+/// whose axes alternate between y (even joints) and z (odd ones): a 3-D pendulum chain of
+/// n DOF ("link0".."link<n-1>", joints "rev0".., each link 1 kg, gravity 9.81 along -z).
+/// Issue 12's scaling benchmark.
+std::unique_ptr<Model> revoluteChain(int n);
+
 }  // namespace odyn::models

@@ -4,8 +4,9 @@
 // rows), the steps, the wall time, the cost per step and per body per step, and the tip's
 // largest position difference over the outputs (every 0.1 s) from a PECE run at rtol 1e-10
 // (N <= 100; a self-consistency measure of the integration error, not an independent
-// reference). Usage: odyn_chain_scaling [N ...] (default 10 30 50 100 300 1000); a whole-run
-// timing, so run it on an idle machine and compare binaries side by side.
+// reference). PECE runs with the sparse coordinate partitioning and, up to N = 100, with the
+// dense one beside it (issue 12's before and after in one run). Usage: odyn_chain_scaling
+// [N ...] (default 10 30 50 100 300 1000); a whole-run timing: run it on an idle machine.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +37,7 @@ struct Run {
   std::vector<Vec3> tips;
 };
 
-Run runChain(int n, const std::string& which, double rtol) {
+Run runChain(int n, const std::string& which, double rtol, PartitionAlgebra partition = PartitionAlgebra::Sparse) {
   const auto model = models::revoluteChain(n);
   Run out;
   const auto t0 = std::chrono::steady_clock::now();
@@ -46,6 +47,7 @@ Run runChain(int n, const std::string& which, double rtol) {
   out.setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   IntegratorOptions o;
   o.rtol = o.atol = rtol;
+  o.partition = partition;
   std::unique_ptr<Integrator> integ;
   if (which == "pece") integ = std::make_unique<PeceIntegrator>(o);
   else integ = std::make_unique<IdaIntegrator>(o, LinearAlgebra::Sparse);
@@ -66,20 +68,29 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {10, 30, 50, 100, 300, 1000};
-  std::printf("%6s %-5s %6s %10s %8s %10s %12s %16s %12s\n", "N", "integ", "rtol", "set-up s", "steps", "wall s",
+  std::printf("%6s %-11s %6s %10s %8s %10s %12s %16s %12s\n", "N", "integ", "rtol", "set-up s", "steps", "wall s",
               "per step ms", "per body step us", "tip diff m");
   for (int n : sizes) {
     Run reference;
-    if (n <= 100) reference = runChain(n, "pece", 1e-10);
-    for (const auto& [which, rtol] : {std::pair<std::string, double>{"pece", 1e-5}, {"ida", 1e-4}}) {
-      const Run r = runChain(n, which, rtol);
+    if (n <= 100) reference = runChain(n, "pece", 1e-10, PartitionAlgebra::Dense);
+    struct Variant {
+      std::string name, integrator;
+      double rtol;
+      PartitionAlgebra partition;
+    };
+    std::vector<Variant> variants{{"pece", "pece", 1e-5, PartitionAlgebra::Sparse}};
+    if (n <= 100) variants.push_back({"pece-dense", "pece", 1e-5, PartitionAlgebra::Dense});
+    variants.push_back({"ida", "ida", 1e-4, PartitionAlgebra::Sparse});
+    for (const Variant& v : variants) {
+      const Run r = runChain(n, v.integrator, v.rtol, v.partition);
+      const double rtol = v.rtol;
       double diff = NAN;
       if (!reference.tips.empty() && reference.tips.size() == r.tips.size()) {
         diff = 0;
         for (std::size_t k = 0; k < r.tips.size(); ++k) diff = std::max(diff, (r.tips[k] - reference.tips[k]).norm());
       }
       const double perStep = r.steps > 0 ? r.wall / static_cast<double>(r.steps) : NAN;
-      std::printf("%6d %-5s %6.0e %10.4f %8ld %10.3f %12.4f %16.3f %12.2e%s\n", n, which.c_str(), rtol, r.setup, r.steps,
+      std::printf("%6d %-11s %6.0e %10.4f %8ld %10.3f %12.4f %16.3f %12.2e%s\n", n, v.name.c_str(), rtol, r.setup, r.steps,
                   r.wall, 1e3 * perStep, 1e6 * perStep / n, diff, r.completed ? "" : ("  FAILED: " + r.message).c_str());
       std::fflush(stdout);
     }

@@ -39,7 +39,7 @@ set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integra
 set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
 
 set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp)
-set(ODYN_SOURCES_math math/Rotation.cpp math/ConditionEstimate.cpp math/TimeFunction.cpp math/Tables.cpp)
+set(ODYN_SOURCES_math math/Rotation.cpp math/ConditionEstimate.cpp math/SparseLu.cpp math/TimeFunction.cpp math/Tables.cpp)
 set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
 set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp
     multibody/constraints/Joints.cpp multibody/constraints/Drivers.cpp multibody/forces/Forces.cpp

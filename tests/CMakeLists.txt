@@ -29,6 +29,7 @@ add_executable(odyn_unit_tests
   unit/test_linearization.cpp
   unit/test_joint_stop.cpp
   unit/test_vehicle_modes.cpp
+  unit/test_sparse_lu.cpp
 )
 target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_fmi odyn_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

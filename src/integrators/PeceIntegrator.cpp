@@ -35,7 +35,7 @@ class PeceRun {
   PeceRun(const IntegratorOptions& opt, DynamicSystem& sys, State& state, double tEnd,
           const std::vector<EventFunction*>& events)
       : opt_(opt), sys_(sys), model_(sys.model()), state_(state), tEnd_(tEnd), run_(sys, state, tEnd, opt, events),
-        st_(run_.stats()), nq_(model_.numCoordinates()), nz_(sys.nz()), part_(sys, st_),
+        st_(run_.stats()), nq_(model_.numCoordinates()), nz_(sys.nz()), part_(sys, st_, opt.partition),
         stepper_(AdamsStepper::Options{opt.rtol, opt.atol, opt.maxStep, AdamsStepper::kMaxOrder}),
         ode_(sys, part_, st_), q_(ode_.q), qd_(ode_.qd), z_(ode_.z), lastFailure_(ode_.lastFailure) {
     y_.resize(2 * nq_ + nz_);

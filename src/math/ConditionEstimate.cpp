@@ -6,30 +6,48 @@ namespace odyn {
 
 namespace {
 double signOf(double v) { return v >= 0 ? 1.0 : -1.0; }
+
+// A dense PA = LU, solved in place on preallocated vectors (Eigen's solve() allocates).
+class DenseLuSolves final : public FactoredMatrix {
+ public:
+  DenseLuSolves(const Eigen::PartialPivLU<Mat>& lu, Vec& scratch) : lu_(lu), t_(scratch) {}
+  Eigen::Index size() const override { return lu_.rows(); }
+  void solveInPlace(Vec& b) const override {
+    t_.noalias() = lu_.permutationP() * b;
+    lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(t_);
+    lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(t_);
+    b = t_;
+  }
+  // A^T = U^T L^T P, so A^-T b = P^T L^-T U^-T b.
+  void solveTransposedInPlace(Vec& b) const override {
+    lu_.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(b);
+    lu_.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(b);
+    t_.noalias() = lu_.permutationP().transpose() * b;
+    b = t_;
+  }
+
+ private:
+  const Eigen::PartialPivLU<Mat>& lu_;
+  Vec& t_;
+};
 }  // namespace
 
-// x = A^-1 b with PA = LU, in place on preallocated vectors (Eigen's solve() allocates).
-void ConditionEstimator::solve(const Eigen::PartialPivLU<Mat>& lu, const Vec& b, Vec& x) {
-  x.noalias() = lu.permutationP() * b;
-  lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(x);
-  lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(x);
+void ConditionEstimator::solve(const FactoredMatrix& A, const Vec& b, Vec& x) {
+  x = b;
+  A.solveInPlace(x);
 }
 
-// x = A^-T b: A^T = U^T L^T P, so x = P^T L^-T U^-T b.
-void ConditionEstimator::solveTransposed(const Eigen::PartialPivLU<Mat>& lu, const Vec& b, Vec& x) {
-  t_ = b;
-  lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(t_);
-  lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(t_);
-  x.noalias() = lu.permutationP().transpose() * t_;
+void ConditionEstimator::solveTransposed(const FactoredMatrix& A, const Vec& b, Vec& x) {
+  x = b;
+  A.solveTransposedInPlace(x);
 }
 
-double ConditionEstimator::inverseNormEstimate(const Eigen::PartialPivLU<Mat>& lu) {
-  const Eigen::Index n = lu.rows();
+double ConditionEstimator::inverseNormEstimate(const FactoredMatrix& lu) {
+  const Eigen::Index n = lu.size();
   x_.setConstant(n, 1.0 / static_cast<double>(n));
   y_.resize(n);
   xi_.resize(n);
   z_.resize(n);
-  t_.resize(n);
   solve(lu, x_, y_);
   double est = y_.lpNorm<1>();
   if (n == 1) return est;
@@ -66,6 +84,12 @@ double ConditionEstimator::rcond(const Eigen::PartialPivLU<Mat>& lu, const Mat& 
   if (A.rows() == 0) return 0.0;
   double normA = 0;
   for (Eigen::Index c = 0; c < A.cols(); ++c) normA = std::max(normA, A.col(c).lpNorm<1>());
+  denseScratch_.resize(A.rows());
+  return rcond(DenseLuSolves(lu, denseScratch_), normA);
+}
+
+double ConditionEstimator::rcond(const FactoredMatrix& lu, double normA) {
+  if (lu.size() == 0) return 0.0;
   const double inverseNorm = inverseNormEstimate(lu);
   if (!(normA > 0) || !(inverseNorm > 0) || !std::isfinite(inverseNorm)) return 0.0;
   return 1.0 / (normA * inverseNorm);

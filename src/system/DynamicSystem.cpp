@@ -1,5 +1,6 @@
 #include "odyn/system/DynamicSystem.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "odyn/core/Error.h"
@@ -347,6 +348,57 @@ void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, Mat* G) 
     const int o = b->coordinateOffset();
     G->block<1, 4>(nc() + b->index() - 1, o + 3) = q.segment<4>(o + 3).transpose();
   }
+}
+
+// The pattern of Gt from the blocks forEachActiveBlock visits (a block's 7 entries in the
+// column of its row) and the normalisation rows; duplicates are summed, and each visit's
+// slots point at its entries' values.
+void DynamicSystem::buildPositionPattern(SparseMat& Gt) {
+  std::vector<Eigen::Triplet<double, int>> entries;
+  forEachActiveBlock(model_, ws_, [&](int ra, const Body& b, const Row6&) {
+    for (int k = 0; k < kCoordsPerBody; ++k) entries.emplace_back(b.coordinateOffset() + k, ra, 1.0);
+  });
+  for (const auto& b : model_.bodies())
+    if (!b->isGround())
+      for (int k = 3; k < kCoordsPerBody; ++k) entries.emplace_back(b->coordinateOffset() + k, nc() + b->index() - 1, 1.0);
+  Gt.resize(nq(), nPositionRows());
+  Gt.setFromTriplets(entries.begin(), entries.end());
+  Gt.makeCompressed();
+  gtPattern_.slots.clear();
+  for (const auto& e : entries) {
+    const int* begin = Gt.innerIndexPtr() + Gt.outerIndexPtr()[e.col()];
+    const int* end = Gt.innerIndexPtr() + Gt.outerIndexPtr()[e.col() + 1];
+    gtPattern_.slots.push_back(static_cast<int>(std::lower_bound(begin, end, e.row()) - Gt.innerIndexPtr()));
+  }
+  gtPattern_.activeRows = ws_.activeRow;
+  gtPattern_.outer.assign(Gt.outerIndexPtr(), Gt.outerIndexPtr() + Gt.outerSize() + 1);
+  gtPattern_.inner.assign(Gt.innerIndexPtr(), Gt.innerIndexPtr() + Gt.nonZeros());
+  gtPattern_.built = true;
+}
+
+// Whether Gt holds the pattern built last for the current active rows (a caller may keep
+// several matrices).
+bool DynamicSystem::holdsPositionPattern(const SparseMat& Gt) const {
+  return gtPattern_.built && gtPattern_.activeRows == ws_.activeRow && Gt.rows() == nq() &&
+         Gt.cols() == nPositionRows() && Gt.isCompressed() &&
+         std::equal(gtPattern_.outer.begin(), gtPattern_.outer.end(), Gt.outerIndexPtr()) &&
+         Gt.nonZeros() == static_cast<Eigen::Index>(gtPattern_.inner.size()) &&
+         std::equal(gtPattern_.inner.begin(), gtPattern_.inner.end(), Gt.innerIndexPtr());
+}
+
+void DynamicSystem::positionConstraints(double t, const Vec& q, Vec& g, SparseMat& Gt) {
+  positionConstraints(t, q, g, static_cast<Mat*>(nullptr));
+  if (!holdsPositionPattern(Gt)) buildPositionPattern(Gt);
+  double* values = Gt.valuePtr();
+  std::fill(values, values + Gt.nonZeros(), 0.0);
+  std::size_t s = 0;
+  forEachActiveBlock(model_, ws_, [&](int, const Body& b, const Row6& J) {
+    const Eigen::Matrix<double, 1, 7> row = positionJacobianRow(q, b.coordinateOffset(), J);
+    for (int k = 0; k < kCoordsPerBody; ++k) values[gtPattern_.slots[s++]] += row[k];
+  });
+  for (const auto& b : model_.bodies())
+    if (!b->isGround())
+      for (int k = 3; k < kCoordsPerBody; ++k) values[gtPattern_.slots[s++]] = q[b->coordinateOffset() + k];
 }
 
 Eigen::Matrix<double, 1, 7> DynamicSystem::positionJacobianRow(const Eigen::Ref<const Vec>& q, int o, const Row6& J) const {

@@ -14,6 +14,12 @@
 
 namespace odyn {
 
+/// The linear algebra of coordinate partitioning (PECE, the fixed-step integrator, the
+/// linearization): dense for models whose Jacobian has at most
+/// kDensePartitionEntries entries, sparse beyond (Automatic), or either one.
+enum class PartitionAlgebra { Automatic, Dense, Sparse };
+inline constexpr long kDensePartitionEntries = 50000;
+
 struct IntegratorOptions {
   double rtol = 1e-6;         ///< relative tolerance on the integrated (differential) states
   double atol = 1e-8;         ///< absolute tolerance, in the states' units
@@ -33,6 +39,7 @@ struct IntegratorOptions {
   /// max(1e-6, 1e3 atol). A dropped redundant row that is in fact inconsistent (two
   /// distance constraints that lock a body) shows up here.
   double maxViolation = 0.0;
+  PartitionAlgebra partition = PartitionAlgebra::Automatic;
   double violationLimit() const { return maxViolation > 0 ? maxViolation : std::max(1e-6, 1e3 * atol); }
 };
 

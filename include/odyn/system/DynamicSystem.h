@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "odyn/core/Types.h"
+#include "odyn/math/SparseLu.h"
 #include "odyn/system/AugmentedSystem.h"
 #include "odyn/system/DofAnalysis.h"
 #include "odyn/system/Model.h"
@@ -89,6 +90,10 @@ class DynamicSystem {
   /// g = [Phi (active rows); (p^T p - 1)/2 per body] and, if G is given, its Jacobian with
   /// respect to q = [r; p] (nPositionRows x nq).
   void positionConstraints(double t, const Vec& q, Vec& g, Mat* G);
+  /// The same g, and the transpose of its Jacobian, sparse: Gt is nq x nPositionRows, a
+  /// column per row of g. The pattern is built once per active row set; later calls fill
+  /// the values in place without allocating.
+  void positionConstraints(double t, const Vec& q, Vec& g, SparseMat& Gt);
   /// out += G_c(q)^T mu over the active constraint rows (no normalisation rows), from the
   /// constraint Jacobian blocks evaluated last.
   void addPositionJacobianTransposeTimes(const Vec& q, const Eigen::Ref<const Vec>& mu, Vec& out) const;
@@ -138,6 +143,16 @@ class DynamicSystem {
   } eventCache_;
   const SolvedState& solvedForEvents(const State& s);
   std::unique_ptr<AugmentedSolver> solver_;
+  // The sparse position Jacobian's pattern: the active rows it was built for and, for each
+  // entry forEachActiveBlock visits (7 per block) and each normalisation row (4 per body),
+  // the index of its value in Gt.
+  struct PositionPattern {
+    std::vector<char> activeRows;
+    std::vector<int> slots, outer, inner;
+    bool built = false;
+  } gtPattern_;
+  void buildPositionPattern(SparseMat& Gt);
+  bool holdsPositionPattern(const SparseMat& Gt) const;
   long singularSolves_ = 0;
   Vec rhs_, Jv_;
   // Zero velocities for the position-level evaluations (kept, so they do not allocate).

@@ -22,6 +22,19 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(KLU REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the run summary (io), header-only
+
+# The revision the summaries name, taken when CMake configures ("unknown" outside git).
+set(ODYN_GIT_REVISION unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE _rev
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rev_ok)
+  if(_rev_ok EQUAL 0 AND _rev)
+    set(ODYN_GIT_REVISION ${_rev})
+  endif()
+endif()
 
 add_library(odyn_warnings INTERFACE)
 target_compile_options(odyn_warnings INTERFACE -Wall -Wextra -Werror)

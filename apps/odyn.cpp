@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include <unistd.h>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/StopRequest.h"
 #include "odyn/integrators/Scenario.h"
 #include "odyn/integrators/Simulator.h"
 #include "odyn/linear/FrequencyResponse.h"
@@ -357,9 +360,33 @@ void checkSignal(const InputSignal& sig, const std::string& path, const LoadedMo
                                        (known.empty() ? "none; declare one with {input: name}" : known) + ")");
 }
 
+// SIGINT and SIGTERM stop the run at its next step: the rows written stay, the summary is
+// written and says so, and the exit code is 128 + the signal's number.
+extern "C" void onStopSignal(int sig) { requestStop(sig); }
+
+// Progress for a terminal (one line, rewritten) or a log (a line every 10 % or 30 s).
+std::function<void(double)> progressDisplay(double tEnd, std::chrono::steady_clock::time_point wall0, bool tty) {
+  auto last = std::make_shared<std::pair<double, double>>(-1.0, 0.0);  // fraction and wall of the last line
+  return [=](double t) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double frac = tEnd > 0 ? t / tEnd : 1.0;
+    const double left = frac > 0 ? wall * (1 - frac) / frac : 0.0;
+    if (tty) {
+      std::fprintf(stderr, "\r  t = %9.4f s  [%5.1f%%]  real-time factor %8.2f  %6.1f s left ", t, 100 * frac,
+                   wall > 0 ? t / wall : 0.0, left);
+      return;
+    }
+    if (frac < last->first + 0.1 && wall < last->second + 30.0 && frac < 1.0) return;
+    *last = {frac, wall};
+    std::fprintf(stderr, "  t = %.4f s [%.0f%%], real-time factor %.2f, %.1f s left\n", t, 100 * frac,
+                 wall > 0 ? t / wall : 0.0, left);
+  };
+}
+
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
         double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
-        std::unique_ptr<Model> model, const InputSignal* signal = nullptr, const LoadedModel::Inputs& inputs = {}) {
+        std::unique_ptr<Model> model, RunProvenance provenance, const InputSignal* signal = nullptr,
+        const LoadedModel::Inputs& inputs = {}) {
   std::filesystem::create_directories(outDir);
   const std::unique_ptr<Integrator> integ = makeIntegrator(integrator, opt);
   DynamicSystem sys(*model, LinearAlgebra::Sparse);
@@ -373,21 +400,22 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   const std::string csvPath = outDir + "/" + stem + ".csv";
   ResultWriter writer(csvPath, *model);
   const bool tty = !quiet && isatty(2);
-  const auto wall0 = std::chrono::steady_clock::now();
-  if (tty) {
-    writer.onRow = [&](double t) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      const double frac = tEnd > 0 ? t / tEnd : 1.0;
-      const double left = frac > 0 ? wall * (1 - frac) / frac : 0.0;
-      std::fprintf(stderr, "\r  t = %9.4f s  [%5.1f%%]  real-time factor %8.2f  %6.1f s left ", t, 100 * frac,
-                   wall > 0 ? t / wall : 0.0, left);
-    };
-  }
+  if (!quiet) writer.onRow = progressDisplay(tEnd, std::chrono::steady_clock::now(), tty);
+  provenance.settled = start.settled;
+  provenance.settleIterations = start.settled ? start.equilibrium.iterations : 0;
+  provenance.settleResidual = start.settled ? start.equilibrium.residual : 0.0;
+  provenance.rollingStart = start.rolling;
+  provenance.initialSpeed = start.rolling ? initialSpeed : 0.0;
+  clearStopRequest();
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   const RunResult r =
       signal ? runWithSignal(*integ, sys, s, tEnd, dt, writer, *signal, inputs) : integ->run(sys, s, tEnd, dt, &writer, {});
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   const std::string summary = outDir + "/" + stem + "_summary.json";
-  writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r);
+  writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r, provenance);
   std::cout << (r.completed ? "completed" : "FAILED") << ": " << r.message << "\n"
             << "  " << writer.rows() << " rows in " << csvPath << "\n  summary in " << summary << "\n"
             << "  events " << r.events.size() << ", steps " << r.stats.steps << ", evaluations " << r.stats.functionEvaluations << ", wall "
@@ -403,6 +431,7 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   if (r.warningCount > static_cast<long>(r.warnings.size()))
     std::cout << "  (" << r.warningCount - static_cast<long>(r.warnings.size()) << " more warnings)\n";
+  if (stopRequested()) return 128 + (stopSignal() > 0 ? stopSignal() : SIGTERM);
   return r.completed ? kExitOk : kExitAnalysisFailed;
 }
 
@@ -547,9 +576,16 @@ int main(int argc, char** argv) {
     const std::string cmd = args[0];
     // Options shared by the commands: parameter overrides.
     std::vector<ParameterOverride> overrides;
+    std::vector<std::string> overrideTexts;
+    const std::vector<std::string> commandLine = args;
     for (std::size_t i = 2; i + 1 < args.size();) {
       if (args[i] == "--set") {
-        overrides.push_back(ParameterOverride::parse(args[i + 1]));
+        overrideTexts.push_back(args[i + 1]);
+        try {
+          overrides.push_back(ParameterOverride::parse(args[i + 1]));
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string("--set: ") + e.what());
+        }
         args.erase(args.begin() + static_cast<std::ptrdiff_t>(i), args.begin() + static_cast<std::ptrdiff_t>(i) + 2);
       } else {
         ++i;
@@ -619,8 +655,14 @@ int main(int argc, char** argv) {
         signal = InputSignal::readCsv(signalPath);
         checkSignal(*signal, signalPath, lm.inputs);
       }
+      RunProvenance provenance;
+      provenance.commandLine = "odyn";
+      for (const std::string& a : commandLine) provenance.commandLine += " " + a;
+      if (std::filesystem::is_regular_file(args[1])) provenance.modelFile = args[1];
+      provenance.overrides = overrideTexts;
+      provenance.inputsFile = signalPath;
       return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model),
-                 signal ? &*signal : nullptr, lm.inputs);
+                 provenance, signal ? &*signal : nullptr, lm.inputs);
     }
     if (cmd == "kinematics" && args.size() >= 2) {
       std::string out = "out";
@@ -645,6 +687,9 @@ int main(int argc, char** argv) {
     usage(std::cerr);
     return kExitUsage;
   } catch (const UsageError& e) {
+    std::cerr << "odyn: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const OverrideError& e) {
     std::cerr << "odyn: " << e.what() << "\n";
     return kExitUsage;
   } catch (const OutputError& e) {

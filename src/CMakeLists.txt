@@ -38,7 +38,7 @@ set(ODYN_BELOW_models core math elements multibody powertrain vehicle system)
 set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators linear)
 set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
 
-set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp)
+set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp core/StopRequest.cpp)
 set(ODYN_SOURCES_math math/Rotation.cpp math/ConditionEstimate.cpp math/SparseLu.cpp math/TimeFunction.cpp math/Tables.cpp)
 set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
 set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp
@@ -70,6 +70,7 @@ foreach(layer IN LISTS ODYN_LAYERS)
   list(APPEND ODYN_LAYER_OBJECTS $<TARGET_OBJECTS:odyn_layer_${layer}>)
 endforeach()
 target_link_libraries(odyn_layer_system PRIVATE KLU::KLU)
+target_link_libraries(odyn_layer_io PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(odyn_layer_integrators PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                       SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU)
 

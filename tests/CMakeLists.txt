@@ -258,8 +258,29 @@ if(NOT ODYN_SANITIZE)
   endforeach()
 endif()
 
+# The run summary (issue 17): valid against docs/summary.schema.json for names with tabs,
+# quotes, backslashes, slashes and non-ASCII; the overrides and the model file recorded.
+add_test(NAME cli_summary_valid_for_awkward_names
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_summary_check.sh $<TARGET_FILE:odyn_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/awkward_names.yaml ${CMAKE_CURRENT_BINARY_DIR}/summary_names
+                 ${PROJECT_SOURCE_DIR}/docs/summary.schema.json
+                 "model=\"tab\\there \\\"quoted\\\" back\\\\slash a/b caf\\u00e9 \\u00ff\""
+                 "overrides=[\"simulation.t_end=0.05\", \"simulation.rtol=1e-7\"]"
+                 "completed=true" "interrupted=false")
+add_test(NAME cli_summary_valid_for_the_car
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_summary_check.sh $<TARGET_FILE:odyn_cli>
+                 ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/summary_car
+                 ${PROJECT_SOURCE_DIR}/docs/summary.schema.json "completed=true")
+# A --set value that does not fit is blamed on the --set argument, as a usage error.
+odyn_expect(cli_set_value_not_a_number 2 "'mu' of 'clutch' is a number in the model file"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --set clutch.mu=abc)
+odyn_expect(cli_set_unknown_element 2 "no element named 'nosuch' in the model"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --set nosuch.mu=1)
+odyn_expect(cli_set_not_an_override 2 "is not of the form element.key=value"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --set clutch)
+
 # A run killed with SIGTERM or SIGKILL leaves only complete rows (issue 18).
-foreach(sig TERM KILL)
+foreach(sig TERM INT KILL)
   add_test(NAME cli_killed_run_keeps_complete_rows_${sig}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_test.sh $<TARGET_FILE:odyn_cli>
                    ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/killed_${sig} ${sig})

@@ -23,4 +23,15 @@ if [[ $(tail -c 1 "$csv" | od -An -c | tr -d ' ') != '\n' ]]; then echo "the las
 fields=$(head -1 "$csv" | awk -F, '{print NF}')
 bad=$(awk -F, -v n="$fields" 'NF != n' "$csv" | wc -l)
 if (( bad > 0 )); then echo "$bad rows do not have $fields fields"; exit 1; fi
+# A catchable stop (SIGTERM, SIGINT) ends the run cleanly: exit 128 + the signal's number and
+# a valid summary that says it was interrupted (issue 17). SIGKILL leaves no summary.
+if [[ "$sig" == TERM || "$sig" == INT ]]; then
+  want=$((128 + $(kill -l "$sig")))
+  if (( rc != want )); then echo "exit $rc after SIG$sig, expected $want"; exit 1; fi
+  summary=$(ls "$out"/*_summary.json 2>/dev/null | head -1)
+  if [[ -z "$summary" ]]; then echo "no summary after SIG$sig"; exit 1; fi
+  if ! /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["interrupted"] and not d["completed"] and d["termination"].find("interrupted") >= 0 else 1)' "$summary"; then
+    echo "the summary does not say the run was interrupted"; exit 1
+  fi
+fi
 echo "killed with SIG$sig (exit $rc) after $rows complete rows of $fields fields"

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsundials-dev libsuitesparse-dev liburdfdom-dev libyaml-cpp-dev
-  libgtest-dev libbenchmark-dev python3-matplotlib python3-scipy python3-venv python3-dev pybind11-dev
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev python3-matplotlib python3-scipy python3-jsonschema python3-venv python3-dev pybind11-dev
   clang libclang-rt-14-dev libomp-14-dev
 )
 missing=()

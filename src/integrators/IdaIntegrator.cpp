@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/StopRequest.h"
 #include "odyn/integrators/RunScaffold.h"
 #include "odyn/integrators/PeceIntegrator.h"
 #include "odyn/system/DaeSystem.h"
@@ -409,6 +410,7 @@ std::string IdaRun::onTooMuchWork(double tret) {
   dae_.stateOf(tret, N_VGetArrayPointer(s_.yy), state_);
   const long steps = stepsSoFar();
   if (const std::string stalled = run_.watchdog().check(tret, steps + st_.events); !stalled.empty()) {
+    if (stopRequested()) return atTime(tret) + stalled;
     const std::string sing = sys_.diagnoseSingularity(state_.t, state_.q);
     if (tret > lastBridgeEnd_ && sys_.freshChoiceIndependence(state_.t, state_.q) < kPassIndependence)
       return bridge("IDA made no progress");

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/StopRequest.h"
 
 namespace odyn {
 
@@ -52,6 +53,7 @@ ProgressWatchdog::ProgressWatchdog(double t0, double tEnd, double maxWallSeconds
       wall0_(std::chrono::steady_clock::now()) {}
 
 std::string ProgressWatchdog::check(double t, long steps) {
+  if (stopRequested()) return std::string(kInterrupted) + " (" + std::to_string(steps) + " steps)";
   if (maxWall_ > 0) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
     if (wall > maxWall_) {

@@ -1,5 +1,6 @@
 #include "odyn/io/CsvWriter.h"
 
+#include <charconv>
 #include <cstdio>
 
 #include "odyn/core/Error.h"
@@ -40,11 +41,13 @@ void CsvWriter::write(const std::vector<double>& values) {
   // The whole row is formatted first and handed over in one write: a run killed mid-way
   // leaves complete rows (at most a last partial one from the operating system's buffer).
   row_.clear();
+  // The shortest text that reads back as the same double (std::to_chars): exact, and never
+  // longer than %.17g (issue 17; a result of the car is 3 % smaller, most values need 17 digits).
   char buf[32];
   for (std::size_t k = 0; k < values.size(); ++k) {
     if (k) row_ += ',';
-    std::snprintf(buf, sizeof buf, "%.17g", values[k]);
-    row_ += buf;
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, values[k]);
+    row_.append(buf, ec == std::errc() ? end : buf);
   }
   row_ += '\n';
   out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));

@@ -686,12 +686,33 @@ class Composer {
 }  // namespace
 
 namespace {
-// element.key=value applied to a composed model tree (simulation.key for the settings).
-void applyOverrides(YAML::Node root, const std::string& path, const std::vector<ParameterOverride>& overrides) {
+// element.key=value applied to a composed model tree (simulation.key for the settings). A
+// value that does not fit is blamed on the override, not on the file (whose node it
+// replaces has no line of its own): a number in the file takes a number, or a map or list
+// (a time function, an input), not a word.
+YAML::Node overrideValue(const ParameterOverride& o, const YAML::Node& current) {
+  const std::string given = "--set " + o.element + "." + o.key + "=" + o.value;
+  YAML::Node v;
+  try {
+    v = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw OverrideError(given + ": the value is not valid YAML (" + e.msg + ")");
+  }
+  double x = 0;
+  // (A map or list may stand for a number: a time function, an input.)
+  if (current && current.IsScalar() && YAML::convert<double>::decode(current, x) && v.IsScalar() &&
+      !YAML::convert<double>::decode(v, x))
+    throw OverrideError(given + ": '" + o.key + "' of '" + o.element + "' is a number in the model file (" + current.Scalar() +
+                        "), and '" + o.value + "' is not one");
+  return v;
+}
+
+void applyOverrides(YAML::Node root, const std::vector<ParameterOverride>& overrides) {
   for (const auto& o : overrides) {
+    const std::string given = "--set " + o.element + "." + o.key + "=" + o.value;
     bool applied = false;
     if (o.element == "simulation") {
-      root["simulation"][o.key] = YAML::Load(o.value);
+      root["simulation"][o.key] = overrideValue(o, root["simulation"][o.key]);
       applied = true;
     }
     for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
@@ -699,13 +720,12 @@ void applyOverrides(YAML::Node root, const std::string& path, const std::vector<
       if (!seq || !seq.IsSequence()) continue;
       for (YAML::Node e : seq)
         if (e.IsMap() && e["name"] && e["name"].Scalar() == o.element) {
-          if (!e[o.key]) throw InputError(path, e.Mark().line + 1, e.Mark().column + 1,
-                                          "override: element '" + o.element + "' has no key '" + o.key + "' in the file");
-          e[o.key] = YAML::Load(o.value);
+          if (!e[o.key]) throw OverrideError(given + ": element '" + o.element + "' has no key '" + o.key + "' in the model file");
+          e[o.key] = overrideValue(o, e[o.key]);
           applied = true;
         }
     }
-    if (!applied) throw InputError(path, 0, 0, "override: no element named '" + o.element + "'");
+    if (!applied) throw OverrideError(given + ": no element named '" + o.element + "' in the model");
   }
 }
 }  // namespace
@@ -716,7 +736,7 @@ std::vector<ModelParameter> listParameters(const std::string& path, const std::v
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
   std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
   Composer(r).expand(root, path, stack);
-  applyOverrides(root, path, overrides);
+  applyOverrides(root, overrides);
   std::vector<ModelParameter> out;
   for (const char* section : {"bodies", "joints", "drivers", "forces", "sensors", "powertrain"}) {
     const YAML::Node seq = root[section];
@@ -1018,7 +1038,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
   out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
   out.model = std::make_unique<Model>();
   ModelBuilder builder(r, root, path, *out.model);
-  applyOverrides(root, path, overrides);
+  applyOverrides(root, overrides);
   builder.build(out.simulation);
   out.inputs = r.inputs();
   return out;

@@ -1,11 +1,13 @@
 #include "odyn/io/ResultWriter.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <iomanip>
+#include <nlohmann/json.hpp>
 
 #include "odyn/core/Error.h"
+#include "odyn/version.h"
 
 namespace odyn {
 
@@ -20,58 +22,88 @@ void ResultWriter::output(const State& s, DynamicSystem& sys) {
   if (onRow) onRow(s.t);
 }
 
+std::string fileFingerprint(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return "";
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bit: offset basis and prime
+  char buf[65536];
+  while (f) {
+    f.read(buf, sizeof buf);
+    for (std::streamsize k = 0; k < f.gcount(); ++k) {
+      h ^= static_cast<unsigned char>(buf[k]);
+      h *= 0x100000001b3ull;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+namespace {
+// A finite number, or null (JSON has no NaN or infinity).
+nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
+}  // namespace
+
 void writeRunSummary(const std::string& path, const std::string& modelName,
                      const std::string& integratorName, const IntegratorOptions& o, double tEnd,
-                     double dt, const RunResult& r) {
-  std::ofstream f(path);
-  if (!f) throw Error("cannot open '" + path + "' for writing");
-  // JSON strings: quotes, backslashes and every control character escaped.
-  auto str = [](const std::string& s) {
-    std::string e = "\"";
-    for (char c : s) {
-      if (c == '"' || c == '\\') {
-        e += '\\';
-        e += c;
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-        e += buf;
-      } else {
-        e += c;
-      }
-    }
-    return e + "\"";
-  };
-  f << std::setprecision(10);
-  f << "{\n  \"model\": " << str(modelName) << ",\n  \"integrator\": " << str(integratorName)
-    << ",\n  \"settings\": {\"t_end\": " << tEnd << ", \"output_interval\": " << dt << ", \"rtol\": " << o.rtol
-    << ", \"atol\": " << o.atol << ", \"max_step\": " << (std::isfinite(o.maxStep) ? std::to_string(o.maxStep) : "null")
-    << ", \"initial_step\": " << o.initialStep << ", \"max_wall_time\": " << o.maxWallSeconds
-    << "},\n  \"completed\": " << (r.completed ? "true" : "false")
-    << ",\n  \"t_reached\": " << r.t << ",\n  \"termination\": " << str(r.message)
-    << ",\n  \"wall_seconds\": " << r.wallSeconds
-    << ",\n  \"real_time_factor\": " << (r.wallSeconds > 0 ? r.t / r.wallSeconds : 0.0)
-    << ",\n  \"statistics\": {\"steps\": " << r.stats.steps << ", \"rejected_steps\": " << r.stats.rejectedSteps
-    << ", \"function_evaluations\": " << r.stats.functionEvaluations
-    << ", \"jacobian_evaluations\": " << r.stats.jacobianEvaluations
-    << ", \"factorizations\": " << r.stats.factorizations << ", \"repartitions\": " << r.stats.repartitions
-    << ", \"events\": " << r.stats.events << ", \"singular_solves\": " << r.stats.singularSolves << "},\n  \"max_position_violation\": " << r.stats.maxPositionViolation
-    << ",\n  \"max_velocity_violation\": " << r.stats.maxVelocityViolation << ",\n  \"events\": [";
-  for (std::size_t i = 0; i < r.events.size(); ++i)
-    f << (i ? ", " : "") << "{\"name\": " << str(r.events[i].name) << ", \"t\": " << r.events[i].t << "}";
-  f << "]";
+                     double dt, const RunResult& r, const RunProvenance& p) {
+  using json = nlohmann::ordered_json;  // the keys in the order written
+  json j;
+  j["odyn_version"] = ODYN_VERSION;
+  j["git_revision"] = ODYN_GIT_REVISION;
+  j["command_line"] = p.commandLine;
+  j["model"] = modelName;
+  j["model_file"] = p.modelFile.empty() ? json(nullptr) : json(p.modelFile);
+  j["model_file_fnv1a64"] = p.modelFile.empty() ? json(nullptr) : json(fileFingerprint(p.modelFile));
+  j["overrides"] = p.overrides;
+  j["inputs_file"] = p.inputsFile.empty() ? json(nullptr) : json(p.inputsFile);
+  j["integrator"] = integratorName;
+  j["settings"] = {{"t_end", number(tEnd)},
+                   {"output_interval", number(dt)},
+                   {"rtol", number(o.rtol)},
+                   {"atol", number(o.atol)},
+                   {"max_step", number(o.maxStep)},
+                   {"initial_step", number(o.initialStep)},
+                   {"max_wall_time", number(o.maxWallSeconds)},
+                   {"fixed_step", number(o.fixedStep)},
+                   {"jacobian_refresh", o.fixedStepRefresh}};
+  j["start"] = {{"settled", p.settled},
+                {"settle_iterations", p.settleIterations},
+                {"settle_residual", number(p.settleResidual)},
+                {"rolling", p.rollingStart},
+                {"initial_speed", number(p.initialSpeed)}};
+  j["completed"] = r.completed;
+  j["interrupted"] = r.message.find(kInterrupted) != std::string::npos;
+  j["t_reached"] = number(r.t);
+  j["termination"] = r.message;
+  j["wall_seconds"] = number(r.wallSeconds);
+  j["real_time_factor"] = number(r.wallSeconds > 0 ? r.t / r.wallSeconds : 0.0);
+  j["statistics"] = {{"steps", r.stats.steps},
+                     {"rejected_steps", r.stats.rejectedSteps},
+                     {"function_evaluations", r.stats.functionEvaluations},
+                     {"jacobian_evaluations", r.stats.jacobianEvaluations},
+                     {"factorizations", r.stats.factorizations},
+                     {"repartitions", r.stats.repartitions},
+                     {"events", r.stats.events},
+                     {"singular_solves", r.stats.singularSolves}};
+  j["max_position_violation"] = number(r.stats.maxPositionViolation);
+  j["max_velocity_violation"] = number(r.stats.maxVelocityViolation);
+  j["events"] = json::array();
+  for (const auto& e : r.events) j["events"].push_back({{"name", e.name}, {"t", number(e.t)}});
   if (!r.stepWallSeconds.empty()) {
     // The real-time figures: the deadline of a step is the fixed step itself.
     const StepTiming st = stepTiming(r.stepWallSeconds, o.fixedStep);
-    f << ",\n  \"step_timing\": {\"steps\": " << st.steps << ", \"deadline_seconds\": " << o.fixedStep
-      << ", \"mean_seconds\": " << st.mean << ", \"p99_seconds\": " << st.p99 << ", \"max_seconds\": " << st.max
-      << ", \"over_deadline\": " << st.overDeadline << "}";
+    j["step_timing"] = {{"steps", st.steps},          {"deadline_seconds", number(o.fixedStep)},
+                        {"mean_seconds", number(st.mean)}, {"p99_seconds", number(st.p99)},
+                        {"max_seconds", number(st.max)},   {"over_deadline", st.overDeadline}};
   }
-  f << ",\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
-  for (std::size_t i = 0; i < r.warnings.size(); ++i) f << (i ? ", " : "") << str(r.warnings[i]);
-  f << "],\n  \"redundant_row_switch_count\": " << r.rowSwitchCount << ",\n  \"redundant_row_switches\": [";
-  for (std::size_t i = 0; i < r.rowSwitches.size(); ++i) f << (i ? ", " : "") << str(r.rowSwitches[i]);
-  f << "]\n}\n";
+  j["warning_count"] = r.warningCount;
+  j["warnings"] = r.warnings;
+  j["redundant_row_switch_count"] = r.rowSwitchCount;
+  j["redundant_row_switches"] = r.rowSwitches;
+  std::ofstream f(path);
+  if (!f) throw OutputError("cannot open '" + path + "' for writing");
+  f << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
   f.flush();
   if (!f) throw OutputError("could not write the run summary '" + path + "' (disk full or not writable)");
 }

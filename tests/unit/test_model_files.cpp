@@ -84,8 +84,12 @@ TEST(ModelFiles, OverridesChangeNamedParameters) {
   // Less friction: the clutch has not locked yet at 3 s and the car is slower.
   EXPECT_EQ(sa.modes[1], 1);  // clutch mode slot (after the actuator's latch)
   EXPECT_NE(sb.modes[1], 1);
-  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("clutch.colour=red")}), InputError);
-  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("nobody.mu=1")}), InputError);
+  // Overrides that do not fit are blamed on the override (issue 17), not on a line of the file.
+  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("clutch.colour=red")}), OverrideError);
+  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("nobody.mu=1")}), OverrideError);
+  EXPECT_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("clutch.mu=abc")}), OverrideError);
+  // A map may stand for a number: an input (or a time function).
+  EXPECT_NO_THROW(loadModelFile(kModels + "cvt_powertrain.yaml", {ParameterOverride::parse("driver.pedal={input: pedal}")}));
 }
 
 TEST(ModelFiles, CvtPowertrainFileBuildsTheTable2Model) {

@@ -40,6 +40,14 @@ class InputError : public Error {
   int line_;
 };
 
+/// A parameter override (`--set element.key=value`) that does not fit the model: no such
+/// element or key, a value of another type than the file's. The message starts with the
+/// override as given ("--set clutch.mu=abc: ...").
+class OverrideError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// An analysis could not reach its answer: no convergence, a singular matrix.
 class AnalysisError : public Error {
  public:

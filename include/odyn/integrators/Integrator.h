@@ -59,6 +59,9 @@ class InputSchedule {
   double maxStep_;
 };
 
+/// The message of a run stopped by requestStop() (core/StopRequest.h) begins with this.
+inline constexpr const char* kInterrupted = "interrupted: a stop was requested";
+
 /// Stops a run that no longer advances: a wall-clock limit, and a floor on the progress
 /// of time over a window of steps (a step size stuck near the time resolution, or events
 /// firing again and again at one instant).

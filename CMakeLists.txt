@@ -23,6 +23,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(KLU REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the run summary (io), header-only
+# Results as HDF5 (io, Hdf5Writer): Debian's serial library through pkg-config (CMake's
+# FindHDF5 would need the C language enabled here and in every consumer).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 
 # The revision the summaries name, taken when CMake configures ("unknown" outside git).
 set(ODYN_GIT_REVISION unknown)
@@ -84,6 +88,11 @@ install(TARGETS odyn odyn_modelfile EXPORT odynTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS odyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The shipped models (with their parts, tire files and URDF) and the plot tool, so the
+# README's commands work from an installed prefix: share/odyn/models, share/odyn/tools.
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/odyn/models)
+install(PROGRAMS tools/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/odyn/tools)
+install(FILES docs/results.md docs/model-format.md docs/cli.md docs/summary.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/odyn/docs)
 install(TARGETS odyn_fmu2 LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odyn)
 install(EXPORT odynTargets NAMESPACE odyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)
 install(FILES cmake/FindKLU.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/odyn)

@@ -12,12 +12,14 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/Spelling.h"
 #include "odyn/core/StopRequest.h"
 #include "odyn/integrators/Scenario.h"
 #include "odyn/integrators/Simulator.h"
@@ -25,6 +27,8 @@
 #include "odyn/linear/Linearize.h"
 #include "odyn/linear/Modes.h"
 #include "odyn/io/CsvWriter.h"
+#include "odyn/io/GltfAnimation.h"
+#include "odyn/io/HtmlReport.h"
 #include "odyn/io/InputSignal.h"
 #include "odyn/io/LinearWriter.h"
 #include "odyn/io/ModelFile.h"
@@ -55,6 +59,13 @@ struct UsageError : std::runtime_error {
 };
 
 // A finite number for an option, or a usage error naming the option.
+// An argument no option took: a known option without its value, or an unknown one (with
+// the nearest known option suggested).
+[[noreturn]] void badOption(const std::string& arg, const std::vector<std::string>& known) {
+  if (std::find(known.begin(), known.end(), arg) != known.end()) throw UsageError("option '" + arg + "' needs a value");
+  throw UsageError("unknown option '" + arg + "'" + didYouMean(arg, known));
+}
+
 double optionNumber(const std::string& option, const std::string& text) {
   std::size_t used = 0;
   double x = 0;
@@ -108,16 +119,6 @@ LoadedModel loadAny(const std::string& name, const std::vector<ParameterOverride
   return lm;
 }
 
-std::unique_ptr<Model> loadModel(const std::string& name) {
-  auto it = builtins().find(name);
-  if (it == builtins().end()) {
-    std::string list;
-    for (const auto& [k, v] : builtins()) list += " " + k;
-    throw Error("unknown model '" + name + "' (built-in models:" + list + ")");
-  }
-  return it->second();
-}
-
 void usage(std::ostream& os) {
   os << "usage: odyn <command> [options]\n\n"
         "commands:\n"
@@ -137,6 +138,13 @@ void usage(std::ostream& os) {
         "      --inputs FILE.csv   the model's inputs over time (time,name,...), each row held\n"
         "                          until the next, the run restarted there (as an FMU is stepped)\n"
         "      --settle | --no-settle   static equilibrium first (model file: simulation.settle)\n"
+        "      --format csv|hdf5   the results file (csv; hdf5: one dataset per channel)\n"
+        "      --channels P,...    only the channels matching these globs (time always)\n"
+        "      --animation F.glb   the bodies' motion as a glTF 2.0 animation (docs/results.md)\n"
+        "  animate RESULTS.csv -o F.glb   the animation of a run's results (the model its summary\n"
+        "                              names, with its overrides)  [--model FILE]\n"
+        "  report DIR                  DIR/report.html: each run's summary, plots and animation, one\n"
+        "                              self-contained page  [-o F.html] [--channels P,...] [--no-animation]\n"
         "  export-fmu MODEL -o F.fmu   an FMI 2.0 co-simulation FMU of MODEL (docs/hil.md): its\n"
         "                              inputs, every result channel as an output, its parameters\n"
         "      --integrator pece|ida|ida-dense|fixed  --rtol R  --atol A  --fixed-step H (the file's)\n"
@@ -151,8 +159,9 @@ void usage(std::ostream& os) {
         "      --bode FMIN,FMAX,N   frequency grid of bode.csv in Hz (0.1,100,200)\n"
         "  study STUDY.yaml -o DIR     a parameter study on Dask (the Python package: pip install .;\n"
         "                              python -m odyn study; docs/python.md)  [--workers N]\n"
-        "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL\n"
-        "                              [--t-end T (1)] [--dt DT (0.01)]\n"
+        "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL: poses,\n"
+        "                              velocities, accelerations and the reactions that drive them\n"
+        "      --t-end T (1)  --dt DT (0.01)  --format  --channels  --animation (as for run)\n"
         "  --version                   print the version\n"
         "  --help                      this text\n\n"
         "MODEL is a YAML model file (docs/model-format.md) or a built-in model; with a file,\n"
@@ -185,7 +194,7 @@ int exportFmuCommand(const std::vector<std::string>& args, const std::vector<Par
     else if (args[i] == "--atol" && hasValue) o.atol = optionNumber(args[i], args[i + 1]), ++i;
     else if (args[i] == "--fmu-binary" && hasValue) o.binary = args[++i];
     else if (args[i] == "--fixed-step" && hasValue) o.fixedStep = optionNumber(args[i], args[i + 1]), o.integrator = "fixed", ++i;
-    else throw UsageError("unknown option '" + args[i] + "'");
+    else badOption(args[i], {"-o", "--integrator", "--rtol", "--atol", "--fmu-binary", "--fixed-step", "--set"});
   }
   if (out.empty()) throw UsageError("export-fmu needs -o FILE.fmu");
   const auto& known = integratorNames();
@@ -205,6 +214,7 @@ int exportFmuCommand(const std::vector<std::string>& args, const std::vector<Par
 
 int check(const std::string& name, const std::vector<ParameterOverride>& overrides) {
   LoadedModel lm = loadAny(name, overrides);
+  for (const std::string& w : lm.warnings) std::cout << "warning: " << w << "\n";
   auto& model = lm.model;
   Workspace ws(*model);
   State s = model->initialState();
@@ -212,58 +222,14 @@ int check(const std::string& name, const std::vector<ParameterOverride>& overrid
   std::cout << "model: " << name << "\n"
             << "assembled in " << r.iterations << " iterations, max |Phi| = " << r.residual << "\n"
             << r.dof.str();
+  if (const std::string w = assemblyWarning(r); !w.empty()) std::cout << "warning: " << w << "\n";
   return kExitOk;
 }
 
-int kinematics(const std::string& name, const std::string& outDir, double tEnd, double dt) {
-  auto model = loadModel(name);
-  Workspace ws(*model);
-  State s = model->initialState();
-  AssemblyResult r = assemblePositions(*model, s, ws);
-  if (r.dof.dof != 0)
-    throw AnalysisError("kinematic analysis needs a fully driven model; '" + name + "' has " +
-                        std::to_string(r.dof.dof) + " degrees of freedom");
-  std::filesystem::create_directories(outDir);
-  std::vector<Channel> ch{{"time", "s"}};
-  for (const auto& b : model->bodies()) {
-    if (b->isGround()) continue;
-    for (const char* c : {"x", "y", "z"}) ch.push_back({b->name() + "." + c, "m"});
-    ch.push_back({b->name() + ".yaw", "rad"});
-    for (const char* c : {"vx", "vy", "vz"}) ch.push_back({b->name() + "." + c, "m/s"});
-    for (const char* c : {"ax", "ay", "az"}) ch.push_back({b->name() + "." + c, "m/s^2"});
-  }
-  for (const auto& c : model->constraints())
-    for (const char* k : {"fx", "fy", "fz"}) ch.push_back({c->name() + "." + k, "N"});
-  const std::string path = outDir + "/" + name + "_kinematics.csv";
-  CsvWriter csv(path, ch);
-  auto solver = makeAugmentedSolver(LinearAlgebra::Sparse);
-  Vec vdot, lambda;
-  const auto start = std::chrono::steady_clock::now();
-  const int steps = static_cast<int>(std::llround(tEnd / dt));
-  for (int k = 0; k <= steps; ++k) {
-    s.t = k * dt;
-    assemblePositions(*model, s, ws);
-    solveVelocities(*model, s, ws);
-    solveAccelerations(*model, s, ws, *solver, vdot, lambda);
-    const auto reactions = computeReactions(*model, ws, lambda);
-    std::vector<double> row{s.t};
-    for (const auto& b : model->bodies()) {
-      if (b->isGround()) continue;
-      const int oq = b->coordinateOffset(), ov = b->velocityOffset();
-      for (int i = 0; i < 3; ++i) row.push_back(s.q[oq + i]);
-      const Mat3 A = b->rotates() ? rotationMatrix(s.q.segment<4>(oq + 3)) : Mat3::Identity();
-      row.push_back(std::atan2(A(1, 0), A(0, 0)));
-      for (int i = 0; i < 3; ++i) row.push_back(s.v[ov + i]);
-      for (int i = 0; i < 3; ++i) row.push_back(vdot[ov + i]);
-    }
-    for (const auto& rc : reactions)
-      for (int i = 0; i < 3; ++i) row.push_back(rc.forceGlobal[i]);
-    csv.write(row);
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "wrote " << csv.rows() << " rows to " << path << " in " << wall << " s\n";
-  return kExitOk;
-}
+// Kinematic analysis of a fully driven model: at each output time the pose (assembly), the
+// velocities and, with eq. 7, the accelerations and the reactions that make that motion (the
+// inverse dynamics), written as the standard channels in the run's formats.
+int kinematics(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides);
 
 // The registered element kinds, or one kind's schema (a kind may exist in several sections).
 int schema(const std::string& kind, bool extra) {
@@ -383,10 +349,37 @@ std::function<void(double)> progressDisplay(double tEnd, std::chrono::steady_clo
   };
 }
 
+// Each row to the results and, when asked, to the animation's pose history.
+class RowFanOut final : public OutputSink {
+ public:
+  RowFanOut(OutputSink& results, OutputSink* poses) : results_(results), poses_(poses) {}
+  void output(const State& s, DynamicSystem& sys) override {
+    results_.output(s, sys);
+    if (poses_) poses_->output(s, sys);
+  }
+
+ private:
+  OutputSink& results_;
+  OutputSink* poses_;
+};
+
+std::string generatorName() { return std::string("odyn ") + ODYN_VERSION; }
+
+// The animation of the rows written, also after a failed or interrupted run.
+void writeAnimation(const std::string& path, const Model& model, const PoseRecorder& poses) {
+  if (poses.history().frames() == 0) {
+    std::cout << "  no animation: no rows were written\n";
+    return;
+  }
+  writeGltfAnimation(path, model, poses.history(), generatorName());
+  std::cout << "  animation (" << poses.history().frames() << " frames) in " << path << "\n";
+}
+
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
         double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
         std::unique_ptr<Model> model, RunProvenance provenance, const InputSignal* signal = nullptr,
-        const LoadedModel::Inputs& inputs = {}) {
+        const LoadedModel::Inputs& inputs = {}, const std::string& animationPath = "", ResultOptions results = {}) {
+  results.modelName = name;
   std::filesystem::create_directories(outDir);
   const std::unique_ptr<Integrator> integ = makeIntegrator(integrator, opt);
   DynamicSystem sys(*model, LinearAlgebra::Sparse);
@@ -397,8 +390,14 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
               << start.equilibrium.residual << "\n";
   if (start.rolling) std::cout << "rolling start at " << initialSpeed << " m/s\n";
   const std::string stem = safeFileStem(name);
-  const std::string csvPath = outDir + "/" + stem + ".csv";
-  ResultWriter writer(csvPath, *model);
+  const std::string csvPath = outDir + "/" + stem + resultExtension(results.format);
+  std::unique_ptr<ResultWriter> writerOwner;
+  try {
+    writerOwner = std::make_unique<ResultWriter>(csvPath, *model, results);
+  } catch (const std::invalid_argument& e) {  // a --channels pattern that matches nothing
+    throw UsageError(e.what());
+  }
+  ResultWriter& writer = *writerOwner;
   const bool tty = !quiet && isatty(2);
   if (!quiet) writer.onRow = progressDisplay(tEnd, std::chrono::steady_clock::now(), tty);
   provenance.settled = start.settled;
@@ -406,11 +405,13 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   provenance.settleResidual = start.settled ? start.equilibrium.residual : 0.0;
   provenance.rollingStart = start.rolling;
   provenance.initialSpeed = start.rolling ? initialSpeed : 0.0;
+  PoseRecorder poses(*model);
+  RowFanOut rows(writer, animationPath.empty() ? nullptr : &poses);
   clearStopRequest();
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   const RunResult r =
-      signal ? runWithSignal(*integ, sys, s, tEnd, dt, writer, *signal, inputs) : integ->run(sys, s, tEnd, dt, &writer, {});
+      signal ? runWithSignal(*integ, sys, s, tEnd, dt, rows, *signal, inputs) : integ->run(sys, s, tEnd, dt, &rows, {});
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
@@ -428,6 +429,8 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
               << st.mean * 1e6 << " us, 99th percentile " << st.p99 * 1e6 << " us, max " << st.max * 1e6 << " us; "
               << st.overDeadline << " over the " << opt.fixedStep * 1e3 << " ms deadline\n";
   }
+  writer.flush();
+  if (!animationPath.empty()) writeAnimation(animationPath, *model, poses);
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   if (r.warningCount > static_cast<long>(r.warnings.size()))
     std::cout << "  (" << r.warningCount - static_cast<long>(r.warnings.size()) << " more warnings)\n";
@@ -435,6 +438,14 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   return r.completed ? kExitOk : kExitAnalysisFailed;
 }
 
+
+ResultFormat resultFormatOption(const std::string& text) {
+  try {
+    return parseResultFormat(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--format: ") + e.what());
+  }
+}
 
 // Splits "a,b,c" (empty: none).
 std::vector<std::string> splitList(const std::string& text) {
@@ -486,7 +497,7 @@ LinearizeRequest parseLinearize(const std::vector<std::string>& args, const Load
       r.points = static_cast<int>(n);
     } else if (args[i] == "--settle") r.start.settle = true;
     else if (args[i] == "--no-settle") r.start.settle = false;
-    else throw UsageError("unknown option '" + args[i] + "'");
+    else badOption(args[i], {"-o", "--at", "--speed", "--integrator", "--rtol", "--atol", "--inputs", "--outputs", "--step", "--bode", "--settle", "--no-settle", "--set"});
   }
   if (!(r.linear.relativeStep > 0 && r.linear.relativeStep < 0.1)) throw UsageError("--step must be in (0, 0.1)");
   if (!(r.integration.rtol >= 0) || !(r.integration.atol >= 0)) throw UsageError("--rtol and --atol must be > 0");
@@ -544,6 +555,164 @@ int linearizeCommand(const std::vector<std::string>& args, const std::vector<Par
   return kExitOk;
 }
 
+int kinematics(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
+  std::string out = "out", animationPath;
+  double tEnd = 1.0, dt = 0.01;
+  ResultOptions results;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "-o" && hasValue) out = args[++i];
+    else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
+    else if (args[i] == "--animation" && hasValue) animationPath = args[++i];
+    else if (args[i] == "--format" && hasValue) results.format = resultFormatOption(args[++i]);
+    else if (args[i] == "--channels" && hasValue) results.channels = splitList(args[++i]);
+    else badOption(args[i], {"-o", "--t-end", "--dt", "--animation", "--format", "--channels", "--set"});
+  }
+  if (!(dt > 0) || !(tEnd >= 0) || tEnd / dt > 1e8) throw UsageError("--dt must be > 0, --t-end >= 0, at most 1e8 rows");
+  LoadedModel lm = loadAny(args[1], overrides);
+  Model& model = *lm.model;
+  Workspace ws(model);
+  State s = model.initialState();
+  const AssemblyResult r = assemblePositions(model, s, ws);
+  if (r.dof.dof != 0)
+    throw AnalysisError("kinematic analysis needs a fully driven model; '" + lm.name + "' has " + std::to_string(r.dof.dof) +
+                        " degrees of freedom (odyn check lists them)");
+  std::filesystem::create_directories(out);
+  const std::string path = out + "/" + safeFileStem(lm.name) + "_kinematics" + resultExtension(results.format);
+  results.modelName = lm.name;
+  std::unique_ptr<ResultWriter> writer;
+  try {
+    writer = std::make_unique<ResultWriter>(path, model, results);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  PoseRecorder poses(model);
+  DynamicSystem sys(model, LinearAlgebra::Sparse);
+  const auto start = std::chrono::steady_clock::now();
+  const long steps = std::lround(tEnd / dt);
+  for (long k = 0; k <= steps; ++k) {
+    s.t = static_cast<double>(k) * dt;
+    assemblePositions(model, s, ws);  // throws, naming the equation, where the drive cannot be followed
+    solveVelocities(model, s, ws);
+    writer->output(s, sys);
+    poses.output(s, sys);
+  }
+  writer->flush();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "wrote " << writer->rows() << " rows to " << path << " in " << wall << " s\n";
+  if (!animationPath.empty()) writeAnimation(animationPath, model, poses);
+  return kExitOk;
+}
+
+// `odyn animate RESULTS.csv -o F.glb`: the model is the one the run's summary names (with
+// its overrides), unless --model gives it.
+int animateCommand(const std::vector<std::string>& args, std::vector<ParameterOverride> overrides) {
+  std::string out, modelPath;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "-o" && hasValue) out = args[++i];
+    else if (args[i] == "--model" && hasValue) modelPath = args[++i];
+    else badOption(args[i], {"-o", "--model", "--set"});
+  }
+  const std::string csv = args[1];
+  if (out.empty()) throw UsageError("animate needs -o FILE.glb");
+  if (modelPath.empty()) {
+    std::filesystem::path summary = csv;
+    summary.replace_extension();
+    summary += "_summary.json";
+    const RunProvenance p = readRunProvenance(summary.string());
+    if (p.modelFile.empty())
+      throw UsageError("the summary " + summary.string() + " names no model file (a built-in model): give --model FILE");
+    modelPath = p.modelFile;
+    if (overrides.empty())
+      for (const std::string& o : p.overrides) overrides.push_back(ParameterOverride::parse(o));
+  }
+  const LoadedModel lm = loadAny(modelPath, overrides);
+  const PoseHistory h = readPoseHistory(csv, *lm.model);
+  writeGltfAnimation(out, *lm.model, h, generatorName());
+  std::cout << "wrote " << out << ": " << h.frames() << " frames of " << lm.model->numBodies() << " bodies from " << csv
+            << " (model " << modelPath << ")\n";
+  return kExitOk;
+}
+
+// The animation of one run for its report: the model its summary names (file, else a
+// built-in model's name from the command line), with the run's overrides. The GLB is also
+// written beside the results. "" and the reason in `note` when the model cannot be had.
+std::string reportAnimation(const std::filesystem::path& csv, const std::filesystem::path& summary, std::string& note) {
+  try {
+    const RunProvenance p = readRunProvenance(summary.string());
+    std::string model = p.modelFile;
+    if (model.empty()) {  // "odyn run NAME ...": a built-in model
+      std::istringstream words(p.commandLine);
+      std::string w;
+      for (int k = 0; k < 3 && words >> w; ++k) model = w;
+    }
+    std::vector<ParameterOverride> overrides;
+    for (const std::string& o : p.overrides) overrides.push_back(ParameterOverride::parse(o));
+    const LoadedModel lm = loadAny(model, overrides);
+    const PoseHistory h = readPoseHistory(csv.string(), *lm.model);
+    if (h.frames() == 0) throw Error("the results hold no rows");
+    std::filesystem::path glb = csv;
+    glb.replace_extension(".glb");
+    writeGltfAnimation(glb.string(), *lm.model, h, generatorName());
+    std::ifstream in(glb, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  } catch (const std::exception& e) {
+    note = e.what();
+    return "";
+  }
+}
+
+// `odyn report DIR`: DIR/report.html, one section per run summary in DIR (its results CSV
+// beside it), with the summary, plots and the animation.
+int reportCommand(const std::vector<std::string>& args) {
+  const std::filesystem::path dir = args[1];
+  std::string out;
+  std::vector<std::string> channels;
+  bool animate = true;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const bool hasValue = i + 1 < args.size();
+    if (args[i] == "-o" && hasValue) out = args[++i];
+    else if (args[i] == "--channels" && hasValue) channels = splitList(args[++i]);
+    else if (args[i] == "--no-animation") animate = false;
+    else badOption(args[i], {"-o", "--channels", "--no-animation"});
+  }
+  if (!std::filesystem::is_directory(dir)) throw UsageError("report needs a results folder, '" + dir.string() + "' is not one");
+  std::vector<std::filesystem::path> summaries;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    if (f.size() > 13 && f.compare(f.size() - 13, 13, "_summary.json") == 0) summaries.push_back(e.path());
+  }
+  std::sort(summaries.begin(), summaries.end());
+  if (summaries.empty()) throw InputError(dir.string(), 0, 0, "no run summary (*_summary.json) in this folder");
+  std::vector<ReportRun> runs;
+  for (const auto& summary : summaries) {
+    const std::string f = summary.filename().string();
+    ReportRun run;
+    run.title = f.substr(0, f.size() - 13);
+    run.summaryPath = summary.string();
+    const std::filesystem::path csv = dir / (run.title + ".csv");
+    if (!std::filesystem::exists(csv))
+      throw InputError(summary.string(), 0, 0, "no results CSV '" + csv.string() + "' beside it (odyn report reads CSV results; "
+                                               "an HDF5 run's report needs the run again with --format csv)");
+    run.resultsPath = csv.string();
+    run.results = readResultCsv(csv.string());
+    if (animate) run.glb = reportAnimation(csv, summary, run.animationNote);
+    else run.animationNote = "--no-animation";
+    if (run.glb.empty()) std::cout << "warning: " << run.title << ": no animation: " << run.animationNote << "\n";
+    runs.push_back(std::move(run));
+  }
+  if (out.empty()) out = (dir / "report.html").string();
+  try {
+    writeHtmlReport(out, runs, channels, generatorName());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  std::cout << "wrote " << out << ": " << runs.size() << " run(s)\n";
+  return kExitOk;
+}
+
 // `odyn study` is the Python package's (Dask lives there): hand the arguments to
 // `python3 -m odyn study` (ODYN_PYTHON names another interpreter).
 int studyCommand(const std::vector<std::string>& args) {
@@ -594,6 +763,8 @@ int main(int argc, char** argv) {
     if (cmd == "export-fmu" && args.size() >= 2) return exportFmuCommand(args, overrides);
     if (cmd == "linearize" && args.size() >= 2) return linearizeCommand(args, overrides);
     if (cmd == "study" && args.size() >= 2) return studyCommand(args);
+    if (cmd == "animate" && args.size() >= 2) return animateCommand(args, overrides);
+    if (cmd == "report" && args.size() >= 2) return reportCommand(args);
     if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
     if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
     if (cmd == "info" && args.size() == 2) return info(args[1], overrides);
@@ -602,7 +773,8 @@ int main(int argc, char** argv) {
       std::string out = "out", integrator = lm.simulation.integrator;
       double tEnd = lm.simulation.tEnd, dt = lm.simulation.outputInterval;
       bool quiet = false, settle = lm.simulation.settle;
-      std::string signalPath;
+      std::string signalPath, animationPath;
+      ResultOptions results;
       IntegratorOptions opt;
       opt.rtol = lm.simulation.rtol;
       opt.atol = lm.simulation.atol;
@@ -629,13 +801,18 @@ int main(int argc, char** argv) {
         else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;
         else if (args[i] == "--inputs" && hasValue) signalPath = args[++i];
+        else if (args[i] == "--animation" && hasValue) animationPath = args[++i];
+        else if (args[i] == "--format" && hasValue) results.format = resultFormatOption(args[++i]);
+        else if (args[i] == "--channels" && hasValue) {
+          for (const std::string& p : splitList(args[++i])) results.channels.push_back(p);
+          if (results.channels.empty()) throw UsageError("--channels needs at least one pattern");
+        }
         else if (args[i] == "--quiet") quiet = true;
         else if (args[i] == "--settle") settle = true;
         else if (args[i] == "--no-settle") settle = false;
-        else {
-          std::cerr << "odyn: unknown option '" << args[i] << "'\n";
-          return kExitUsage;
-        }
+        else badOption(args[i], {"-o", "--integrator", "--t-end", "--dt", "--rtol", "--atol", "--fixed-step", "--jacobian-refresh",
+                                 "--max-step", "--initial-step", "--max-wall-time", "--inputs", "--animation", "--format",
+                                 "--channels", "--quiet", "--settle", "--no-settle", "--set"});
       }
       // Tolerances the file and the command line leave open: the integrator's default.
       if (opt.rtol == 0) opt.rtol = defaultTolerance(integrator);
@@ -661,31 +838,16 @@ int main(int argc, char** argv) {
       if (std::filesystem::is_regular_file(args[1])) provenance.modelFile = args[1];
       provenance.overrides = overrideTexts;
       provenance.inputsFile = signalPath;
+      provenance.modelWarnings = lm.warnings;
+      for (const std::string& w : lm.warnings) std::cout << "warning: " << w << "\n";
       return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model),
-                 provenance, signal ? &*signal : nullptr, lm.inputs);
+                 provenance, signal ? &*signal : nullptr, lm.inputs, animationPath, results);
     }
-    if (cmd == "kinematics" && args.size() >= 2) {
-      std::string out = "out";
-      double tEnd = 1.0, dt = 0.01;
-      for (std::size_t i = 2; i < args.size(); ++i) {
-        const bool hasValue = i + 1 < args.size();
-        if (args[i] == "-o" && hasValue) out = args[++i];
-        else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
-        else {
-          std::cerr << "odyn: unknown option '" << args[i] << "'\n";
-          return kExitUsage;
-        }
-      }
-      if (!(dt > 0) || !(tEnd >= 0)) {
-        std::cerr << "odyn: --dt must be > 0 and --t-end >= 0\n";
-        return kExitUsage;
-      }
-      return kinematics(args[1], out, tEnd, dt);
-    }
-    std::cerr << "odyn: bad command line\n";
-    usage(std::cerr);
-    return kExitUsage;
+    if (cmd == "kinematics" && args.size() >= 2) return kinematics(args, overrides);
+    const std::vector<std::string> commands = {"check", "info", "run", "animate", "report", "export-fmu", "linearize", "study", "kinematics"};
+    if (std::find(commands.begin(), commands.end(), cmd) == commands.end())
+      throw UsageError("unknown command '" + cmd + "'" + didYouMean(cmd, commands) + " (odyn --help lists them)");
+    throw UsageError("'" + cmd + "' needs a model or a results file (odyn --help)");
   } catch (const UsageError& e) {
     std::cerr << "odyn: " << e.what() << "\n";
     return kExitUsage;

@@ -38,7 +38,7 @@ set(ODYN_BELOW_models core math elements multibody powertrain vehicle system)
 set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators linear)
 set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
 
-set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp core/StopRequest.cpp)
+set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp core/StopRequest.cpp core/Spelling.cpp)
 set(ODYN_SOURCES_math math/Rotation.cpp math/ConditionEstimate.cpp math/SparseLu.cpp math/TimeFunction.cpp math/Tables.cpp)
 set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
 set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp
@@ -58,7 +58,15 @@ set(ODYN_SOURCES_integrators integrators/Integrator.cpp integrators/RunScaffold.
     integrators/IdaIntegrator.cpp integrators/FixedStepIntegrator.cpp)
 set(ODYN_SOURCES_linear linear/Linearize.cpp linear/Modes.cpp linear/FrequencyResponse.cpp)
 set(ODYN_SOURCES_models models/ReferenceModels.cpp models/CvtPowertrain.cpp)
-set(ODYN_SOURCES_io io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp io/LinearWriter.cpp)
+# The report's player script is compiled in (a raw string literal; player.js never holds its
+# closing delimiter), regenerated when player.js changes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/io/report/player.js ODYN_REPORT_PLAYER_JS)
+if(ODYN_REPORT_PLAYER_JS MATCHES "\\)odyn_player_js")
+  message(FATAL_ERROR "io/report/player.js contains the raw-string delimiter )odyn_player_js")
+endif()
+configure_file(io/report/ReportPlayer.cpp.in ${PROJECT_BINARY_DIR}/generated/ReportPlayer.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/report/player.js)
+set(ODYN_SOURCES_io io/ObjMesh.cpp io/ResultTable.cpp io/SvgPlot.cpp io/HtmlReport.cpp ${PROJECT_BINARY_DIR}/generated/ReportPlayer.cpp io/GltfAnimation.cpp io/ChannelSelection.cpp io/ResultFile.cpp io/Hdf5Writer.cpp io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp io/LinearWriter.cpp)
 
 set(ODYN_LAYER_OBJECTS "")
 foreach(layer IN LISTS ODYN_LAYERS)
@@ -71,7 +79,7 @@ foreach(layer IN LISTS ODYN_LAYERS)
   list(APPEND ODYN_LAYER_OBJECTS $<TARGET_OBJECTS:odyn_layer_${layer}>)
 endforeach()
 target_link_libraries(odyn_layer_system PRIVATE KLU::KLU)
-target_link_libraries(odyn_layer_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(odyn_layer_io PRIVATE nlohmann_json::nlohmann_json PkgConfig::HDF5)
 target_link_libraries(odyn_layer_integrators PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                       SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU)
 
@@ -84,7 +92,7 @@ target_include_directories(odyn PUBLIC
 target_compile_features(odyn PUBLIC cxx_std_20)
 target_link_libraries(odyn PUBLIC Eigen3::Eigen
   PRIVATE KLU::KLU SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-          SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu)
+          SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu PkgConfig::HDF5)
 set_target_properties(odyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Model files: a separate target, so the core never sees yaml-cpp.

@@ -34,8 +34,12 @@ add_executable(odyn_unit_tests
   unit/test_urdf_joint_data.cpp
   unit/test_vehicle_modes.cpp
   unit/test_sparse_lu.cpp
+  unit/test_results_and_shapes.cpp
+  unit/test_spelling.cpp
+  unit/test_report.cpp
 )
-target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_fmi odyn_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(odyn_unit_tests PRIVATE odyn odyn_modelfile odyn_fmi odyn_warnings GTest::gtest GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(odyn_unit_tests PRIVATE ODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ODYN_FMU_BINARY="$<TARGET_FILE:odyn_fmu2>")
 add_dependencies(odyn_unit_tests odyn_fmu2)
@@ -44,7 +48,9 @@ if(ODYN_SANITIZE)
 endif()
 gtest_discover_tests(odyn_unit_tests DISCOVERY_TIMEOUT 60)
 
-# The installed package works for a downstream project.
+# The installed package works for a downstream project, and the installed odyn, models and
+# plot tool work as the README uses them (the plot tool with Debian's python3-matplotlib).
+set(ODYN_PLOT_PYTHON /usr/bin/python3)
 set(_consumer_flags "")
 if(ODYN_SANITIZE)
   set(_consumer_flags "-fsanitize=address,undefined")
@@ -54,7 +60,7 @@ add_test(NAME install_consumer
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test
                  -DMODEL_FILE=${PROJECT_SOURCE_DIR}/models/four_bar.yaml
-                 -DCXX_FLAGS=${_consumer_flags} -DLINK_FLAGS=${_consumer_flags}
+                 -DCXX_FLAGS=${_consumer_flags} -DLINK_FLAGS=${_consumer_flags} -DPLOT_PYTHON=${ODYN_PLOT_PYTHON}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 
@@ -168,11 +174,11 @@ odyn_integrator_pair(cvt_powertrain_pece_vs_ida cvt_powertrain.yaml
 # tools/make_vehicle_references.py only where PECE and IDA at rtol 1e-9 agree to a tenth of
 # the tolerances below; the physics is checked against independent predictions in
 # test_vehicle_maneuvers (bicycle model, wheel hop) and docs/vehicle.md (launch).
-set(_steer_channels "vehicle.speed=1e-4;vehicle.yaw_rate=2e-5;vehicle.ay=2e-4;vehicle.roll=2e-4;vehicle.slip_angle=2e-4;tire_fl.Fz=0.2;tire_fr.Fz=0.2;tire_fl.Fy=0.2;tire_rl.Fy=0.2")
+set(_steer_channels "vehicle.speed=1e-4;vehicle.yaw_rate=2e-5;vehicle.ay=2e-4;vehicle.roll=3.49e-6;vehicle.slip_angle=3.49e-6;tire_fl.Fz=0.2;tire_fr.Fz=0.2;tire_fl.Fy=0.2;tire_rl.Fy=0.2")
 odyn_model_regression(vehicle14_step_steer vehicle14_step_steer.yaml vehicle14_step_steer_reference.csv "${_steer_channels}" --dt 0.05)
 odyn_model_regression(vehicle14_step_steer_ida vehicle14_step_steer.yaml vehicle14_step_steer_reference.csv "${_steer_channels}"
                       --dt 0.05 --integrator ida)
-set(_launch_channels "engine.speed_rpm=0.5;engine.torque=0.05;clutch.locked=0;cvt.ratio=1e-4;vehicle.speed=1e-4;vehicle.ax=2e-3;vehicle.pitch=2e-4;tire_fl.Fz=0.5;tire_rl.Fz=0.5;tire_fl.slip_ratio=2e-5")
+set(_launch_channels "engine.speed_rpm=0.5;engine.torque=0.05;clutch.locked=0;cvt.ratio=1e-4;vehicle.speed=1e-4;vehicle.ax=2e-3;vehicle.pitch=3.49e-6;tire_fl.Fz=0.5;tire_rl.Fz=0.5;tire_fl.slip_ratio=2e-5")
 odyn_model_regression(vehicle14_cvt_launch vehicle14_cvt.yaml vehicle14_cvt_launch_reference.csv "${_launch_channels}"
                       --t-end 10 --dt 0.05)
 if(NOT ODYN_SANITIZE)  # IDA on the coupled car takes minutes under ASan; the unit tests cover IDA coupling there
@@ -186,7 +192,7 @@ add_test(NAME vehicle14_coupling_a_vs_b
                  -DMODEL_A=${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_halfshafts.yaml -DNAME_A=vehicle14_cvt_halfshafts
                  -DMODEL_B=${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml -DNAME_B=vehicle14_cvt
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_runs/coupling_a_vs_b
-                 "-DCHANNELS=vehicle.speed=1e-2;engine.speed_rpm=15;vehicle.pitch=2e-2;tire_fl.Fz=20;cvt.ratio=1e-3"
+                 "-DCHANNELS=vehicle.speed=1e-2;engine.speed_rpm=15;vehicle.pitch=3.49e-4;tire_fl.Fz=20;cvt.ratio=1e-3"
                  "-DOPTIONS=--t-end 10 --dt 0.05"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_model_pair.cmake)
 add_test(NAME vehicle14_cvt_check COMMAND odyn_cli check ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml)
@@ -289,6 +295,30 @@ foreach(sig TERM INT KILL)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_test.sh $<TARGET_FILE:odyn_cli>
                    ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/killed_${sig} ${sig})
 endforeach()
+# CSV and HDF5 hold the same values; --channels selects; a stopped run's HDF5 file reads (issue 17).
+add_test(NAME results_formats_and_channels
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/run_formats.sh $<TARGET_FILE:odyn_cli>
+                 ${PROJECT_SOURCE_DIR}/models/vehicle14_step_steer.yaml ${CMAKE_CURRENT_BINARY_DIR}/results_formats
+                 ${CMAKE_CURRENT_SOURCE_DIR}/results/check_hdf5.py)
+odyn_expect(cli_channels_no_match 2 "--channels: 'chasis.x' matches no channel \\(near: chassis.x"
+            $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_step_steer.yaml -o out --channels chasis.x)
+odyn_expect(cli_unknown_command_suggests 2 "unknown command 'rn'; did you mean 'run'\\?"
+            $<TARGET_FILE:odyn_cli> rn ${_cvt})
+odyn_expect(cli_unknown_option_suggests 2 "unknown option '--tend'; did you mean '--t-end'\\?"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --tend 2)
+odyn_expect(cli_option_without_value 2 "option '--dt' needs a value"
+            $<TARGET_FILE:odyn_cli> kinematics ${PROJECT_SOURCE_DIR}/models/four_bar.yaml --dt)
+odyn_expect(cli_newer_format_version_warns 0 "warning: .*newer_format_version.yaml:2: format version 2 is newer than this reader's \\(1\\)"
+            $<TARGET_FILE:odyn_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/newer_format_version.yaml)
+odyn_expect(cli_format_unknown 2 "--format: the result format must be csv or hdf5, got 'xls'"
+            $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --format xls)
+# The same with HDF5 results: the file stays readable up to its last append (SWMR mode).
+foreach(sig TERM KILL)
+  add_test(NAME cli_killed_run_keeps_readable_hdf5_${sig}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_test.sh $<TARGET_FILE:odyn_cli>
+                   ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt.yaml ${CMAKE_CURRENT_BINARY_DIR}/killed_h5_${sig} ${sig}
+                   hdf5 ${CMAKE_CURRENT_SOURCE_DIR}/results/check_hdf5.py)
+endforeach()
 # The model's name is an absolute path with non-ASCII characters.
 add_test(NAME cli_output_absolute_name_stays_inside
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:odyn_cli>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/cli/absolute_name.yaml;-o;out;--quiet"
@@ -359,6 +389,24 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME source_functions_at_most_80_lines
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py 80)
 set_tests_properties(source_functions_at_most_80_lines PROPERTIES LABELS layering)
+
+# Animations and report pages checked by real clients (issue 17): the Khronos glTF validator,
+# three.js in Debian's headless Chromium, the report page's console. The npm packages come
+# pinned (tests/visual/package-lock.json) into the build tree, never into the source tree;
+# selftest proves each check fails on broken samples. Release only: Chromium under the
+# sanitizers' build would test nothing more.
+if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
+  set(_visual_deps ${CMAKE_BINARY_DIR}/visual-deps)
+  add_test(NAME visual_environment COMMAND bash ${PROJECT_SOURCE_DIR}/tests/visual/setup.sh ${_visual_deps})
+  set_tests_properties(visual_environment PROPERTIES FIXTURES_SETUP visual LABELS visual TIMEOUT 600)
+  add_test(NAME visual_checks_fail_on_broken_samples
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/visual/selftest.sh ${_visual_deps} ${CMAKE_CURRENT_BINARY_DIR}/visual/selftest)
+  add_test(NAME visual_coupled_car_animation_and_report
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/visual/check_car.sh $<TARGET_FILE:odyn_cli> ${_visual_deps}
+                   ${CMAKE_CURRENT_BINARY_DIR}/visual/car)
+  set_tests_properties(visual_checks_fail_on_broken_samples visual_coupled_car_animation_and_report
+                       PROPERTIES FIXTURES_REQUIRED visual LABELS visual TIMEOUT 600 RESOURCE_LOCK chromium)
+endif()
 
 # Exported FMUs checked by a real importer, FMPy from PyPI in a virtual environment of the
 # build tree (issue 13): validation, a pedal signal and a parameter against `odyn run`,

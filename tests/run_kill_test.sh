@@ -1,10 +1,23 @@
 #!/usr/bin/env bash
 # Kills a running simulation with a signal and checks that every row of its CSV that was
 # written is complete (issue 18): rows are handed to the OS whole, so a kill leaves no torn
-# row. Usage: run_kill_test.sh ODYN MODEL OUTDIR SIGNAL
+# row. Usage: run_kill_test.sh ODYN MODEL OUTDIR SIGNAL [hdf5 CHECKER]
+# With hdf5, the results are HDF5 and CHECKER (tests/results/check_hdf5.py) must read them
+# after the kill: every dataset the same length, time increasing (issue 17).
 set -u
-odyn=$1 model=$2 out=$3 sig=$4
+odyn=$1 model=$2 out=$3 sig=$4 format=${5:-csv} checker=${6:-}
 rm -rf "$out"
+if [[ $format == hdf5 ]]; then
+  "$odyn" run "$model" -o "$out" --quiet --format hdf5 >/dev/null 2>&1 &
+  pid=$!
+  # HDF5 rows are appended every 0.25 s: wait for the file, then for a few appends.
+  for _ in $(seq 1 1200); do [[ -n $(ls "$out"/*.h5 2>/dev/null) ]] && break; sleep 0.05; done
+  sleep 2
+  kill "-$sig" "$pid" 2>/dev/null
+  wait "$pid"
+  echo "killed with SIG$sig (exit $?)"
+  exec /usr/bin/python3 "$checker" readable "$(ls "$out"/*.h5 | head -1)" 2
+fi
 "$odyn" run "$model" -o "$out" --quiet >/dev/null 2>&1 &
 pid=$!
 # Wait for some rows (up to 60 s: a sanitizer build on a loaded machine is slow), then kill.

@@ -13,7 +13,7 @@
 
 namespace {
 struct Table {
-  std::vector<std::string> names;
+  std::vector<std::string> names, units;
   std::vector<std::vector<double>> rows;
 };
 
@@ -24,7 +24,11 @@ Table read(const std::string& path) {
   std::string line;
   std::getline(f, line);
   std::stringstream h(line);
-  for (std::string c; std::getline(h, c, ',');) t.names.push_back(c.substr(0, c.find(" [")));
+  for (std::string c; std::getline(h, c, ',');) {
+    const std::size_t open = c.find(" [");
+    t.names.push_back(c.substr(0, open));
+    t.units.push_back(open == std::string::npos ? "" : c.substr(open + 2, c.size() - open - 3));
+  }
   while (std::getline(f, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::stringstream r(line);
@@ -57,6 +61,10 @@ int main(int argc, char** argv) {
       const std::string ch = spec.substr(0, eq);
       const double tol = std::stod(spec.substr(eq + 1));
       const int cRes = column(res, ch, argv[1]), cRef = column(ref, ch, argv[2]);
+      // A value in another unit is another value: never compare rad with deg.
+      if (res.units[static_cast<std::size_t>(cRes)] != ref.units[static_cast<std::size_t>(cRef)])
+        throw std::runtime_error(ch + ": unit [" + res.units[static_cast<std::size_t>(cRes)] + "] in the result, [" +
+                                 ref.units[static_cast<std::size_t>(cRef)] + "] in the reference");
       double worst = 0;
       for (const auto& rr : ref.rows) {
         const std::vector<double>* hit = nullptr;

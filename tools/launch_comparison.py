@@ -45,7 +45,7 @@ class Run:
             self.ax = d["vehicle.ax"]
             x0 = d["vehicle.x"][0]
             self.disp = [x - x0 for x in d["vehicle.x"]]
-            self.pitch = d["vehicle.pitch"]
+            self.pitch = [math.degrees(p) for p in d["vehicle.pitch"]]  # results are in rad
             self.fz_front = d["tire_fl.Fz"]
             self.fz_rear = d["tire_rl.Fz"]
             self.slip_front = d["tire_fl.slip_ratio"]

@@ -27,11 +27,11 @@ ROOT = os.path.dirname(HERE)
 # model, t_end, output interval, {channel: regression tolerance}
 CASES = {
     "vehicle14_step_steer": ("vehicle14_step_steer.yaml", 4.0, 0.05, {
-        "vehicle.speed": 1e-4, "vehicle.yaw_rate": 2e-5, "vehicle.ay": 2e-4, "vehicle.roll": 2e-4,
-        "vehicle.slip_angle": 2e-4, "tire_fl.Fz": 0.2, "tire_fr.Fz": 0.2, "tire_fl.Fy": 0.2, "tire_rl.Fy": 0.2}),
+        "vehicle.speed": 1e-4, "vehicle.yaw_rate": 2e-5, "vehicle.ay": 2e-4, "vehicle.roll": 3.49e-6,
+        "vehicle.slip_angle": 3.49e-6, "tire_fl.Fz": 0.2, "tire_fr.Fz": 0.2, "tire_fl.Fy": 0.2, "tire_rl.Fy": 0.2}),
     "vehicle14_cvt_launch": ("vehicle14_cvt.yaml", 10.0, 0.05, {
         "engine.speed_rpm": 0.5, "engine.torque": 0.05, "clutch.locked": 0.0, "cvt.ratio": 1e-4,
-        "vehicle.speed": 1e-4, "vehicle.ax": 2e-3, "vehicle.pitch": 2e-4, "tire_fl.Fz": 0.5, "tire_rl.Fz": 0.5,
+        "vehicle.speed": 1e-4, "vehicle.ax": 2e-3, "vehicle.pitch": 3.49e-6, "tire_fl.Fz": 0.5, "tire_rl.Fz": 0.5,
         "tire_fl.slip_ratio": 2e-5}),
 }
 

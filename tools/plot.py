@@ -2,14 +2,16 @@
 """Plot named channels of odyn CSV results against time.
 
 Usage:
-  tools/plot.py RESULTS.csv [MORE.csv ...] -c CHANNEL [-c CHANNEL ...] -o OUT.png [--title T]
+  tools/plot.py RESULTS.csv [MORE.csv ...] -c CHANNEL [-c CHANNEL ...] -o OUT.png [--title T] [--degrees]
 
 Each channel is a column name without its unit (for example "slider.x"); every CSV is overlaid
-in the same axes, one subplot per channel. Run with Debian's /usr/bin/python3 (it has
+in the same axes, one subplot per channel. Results hold angles in rad and rates in rad/s;
+--degrees plots those channels in deg and deg/s. Run with Debian's /usr/bin/python3 (it has
 python3-matplotlib); the script depends on nothing else.
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -38,6 +40,7 @@ def main(argv):
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--title", default="")
     ap.add_argument("--time", default="time", help="abscissa channel (default: time)")
+    ap.add_argument("--degrees", action="store_true", help="plot rad and rad/s channels in deg and deg/s")
     a = ap.parse_args(argv)
     data = [(p, read_csv(p)) for p in a.csv]
     fig, axes = plt.subplots(len(a.channel), 1, figsize=(8, 2.6 * len(a.channel)), sharex=True, squeeze=False)
@@ -46,6 +49,9 @@ def main(argv):
             if ch not in d:
                 raise SystemExit(f"plot.py: {path}: no channel '{ch}' (have: {', '.join(d)})")
             unit, y = d[ch]
+            if a.degrees and unit in ("rad", "rad/s", "rad/s^2"):
+                y = [v * 180.0 / math.pi for v in y]
+                unit = "deg" + unit[3:]
             ax.plot(d[a.time][1], y, label=os.path.join(os.path.basename(os.path.dirname(path)), os.path.basename(path)))
             ax.set_ylabel(f"{ch} [{unit}]")
         ax.grid(True, alpha=0.3)

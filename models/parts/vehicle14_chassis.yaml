@@ -29,6 +29,10 @@ bodies:
       - {name: rear_l, point_global: [-2.57, 0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
       - {name: rear_r, point_global: [-2.57, -0.73, 0.3277], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}
       - {name: sensor, point_global: [-1.0186, 0, 0.550], z_axis: [0, 0, 1], x_axis: [1, 0, 0]}   # vehicle channels at the chassis CG
+    shapes:                       # drawn only (animations): the body between the wheels, the upper body above them, the cabin
+      - {type: box, size: [4.1, 1.2, 0.4], point_global: [-1.25, 0, 0.55], color: [0.70, 0.12, 0.10]}
+      - {type: box, size: [4.1, 1.75, 0.25], point_global: [-1.25, 0, 0.82], color: [0.70, 0.12, 0.10]}
+      - {type: box, size: [2.0, 1.45, 0.42], point_global: [-1.55, 0, 1.155], color: [0.35, 0.45, 0.55]}
   # ---- front left corner (vehicle.md section 2) ----
   - name: lca_l
     mass: 4.5

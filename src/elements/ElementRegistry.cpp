@@ -46,6 +46,12 @@ std::vector<const ElementKind*> ElementRegistry::all() const {
   return out;
 }
 
+std::vector<std::string> ElementRegistry::kindNames(const std::string& section) const {
+  std::vector<std::string> out;
+  for (const ElementKind* k : kinds(section)) out.push_back(k->kind);
+  return out;
+}
+
 std::string ElementRegistry::kindList(const std::string& section) const {
   std::string out;
   for (const ElementKind* k : kinds(section)) out += (out.empty() ? "" : ", ") + k->kind;

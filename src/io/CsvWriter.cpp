@@ -21,39 +21,52 @@ std::string csvField(const std::string& s) {
 }  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<Channel>& channels)
-    : out_(path), path_(path), columns_(channels.size()) {
+    : path_(path), columns_(channels.size()), lastFlush_(std::chrono::steady_clock::now()) {
+  // Unbuffered: each flush is one write of whole rows, never a row split by a full buffer.
+  out_.rdbuf()->pubsetbuf(nullptr, 0);
+  out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw OutputError("cannot open '" + path + "' for writing");
-  std::string header;
   for (std::size_t k = 0; k < channels.size(); ++k) {
-    if (k) header += ',';
-    header += csvField(channels[k].name + " [" + channels[k].unit + "]");
+    if (k) pending_ += ',';
+    pending_ += csvField(channels[k].name + " [" + channels[k].unit + "]");
   }
-  header += '\n';
-  out_.write(header.data(), static_cast<std::streamsize>(header.size()));
-  out_.flush();
-  if (!out_) throw OutputError("write to '" + path_ + "' failed (disk full or not writable)");
+  pending_ += '\n';
+  flush();
+}
+
+CsvWriter::~CsvWriter() {
+  try {
+    flush();
+  } catch (const OutputError&) {
+    // Reported by the writes that failed before; a destructor cannot report it again.
+  }
 }
 
 void CsvWriter::write(const std::vector<double>& values) {
   if (values.size() != columns_)
     throw Error("CSV row for '" + path_ + "' has " + std::to_string(values.size()) +
                 " values, expected " + std::to_string(columns_));
-  // The whole row is formatted first and handed over in one write: a run killed mid-way
-  // leaves complete rows (at most a last partial one from the operating system's buffer).
-  row_.clear();
   // The shortest text that reads back as the same double (std::to_chars): exact, and never
-  // longer than %.17g (issue 17; a result of the car is 3 % smaller, most values need 17 digits).
+  // longer than %.17g.
   char buf[32];
   for (std::size_t k = 0; k < values.size(); ++k) {
-    if (k) row_ += ',';
+    if (k) pending_ += ',';
     const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, values[k]);
-    row_.append(buf, ec == std::errc() ? end : buf);
+    pending_.append(buf, ec == std::errc() ? end : buf);
   }
-  row_ += '\n';
-  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
-  out_.flush();
-  if (!out_) throw OutputError("write to '" + path_ + "' failed (disk full or not writable)");
+  pending_ += '\n';
   ++rows_;
+  const auto now = std::chrono::steady_clock::now();
+  if (pending_.size() > (1u << 20) || std::chrono::duration<double>(now - lastFlush_).count() >= kFlushSeconds) flush();
+}
+
+void CsvWriter::flush() {
+  lastFlush_ = std::chrono::steady_clock::now();
+  if (pending_.empty()) return;
+  out_.write(pending_.data(), static_cast<std::streamsize>(pending_.size()));
+  out_.flush();
+  pending_.clear();
+  if (!out_) throw OutputError("write to '" + path_ + "' failed (disk full or not writable)");
 }
 
 }  // namespace odyn

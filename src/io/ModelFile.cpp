@@ -2,7 +2,10 @@
 // checked (unknown keys get a suggestion), values are type-checked, and every error names
 // the file, line, column and element.
 #include "odyn/io/ModelFile.h"
+
+#include "odyn/core/Spelling.h"
 #include "odyn/io/UrdfImport.h"
+#include "odyn/io/ObjMesh.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -48,20 +51,6 @@ std::string singularOf(const std::string& section) {
   return "powertrain element";
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> d(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t prev = d[0]++;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cur = d[j];
-      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      prev = cur;
-    }
-  }
-  return d[b.size()];
-}
-
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -91,20 +80,7 @@ class Reader {
       // YAML keeps the first of two equal keys and drops the second without a word.
       if (!seen.insert(k).second) fail(kv.first, who + ": duplicate key '" + k + "'");
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-      // Nearest by edit distance; ties go to the longer common prefix ("bodys" -> "bodies").
-      std::string best;
-      std::size_t bestD = 1000, bestPrefix = 0;
-      for (const auto& c : known) {
-        const std::size_t d = editDistance(k, c);
-        std::size_t prefix = 0;
-        while (prefix < k.size() && prefix < c.size() && k[prefix] == c[prefix]) ++prefix;
-        if (d < bestD || (d == bestD && prefix > bestPrefix)) {
-          bestD = d;
-          bestPrefix = prefix;
-          best = c;
-        }
-      }
-      fail(kv.first, who + ": unknown key '" + k + "'" + (bestD <= 3 ? "; did you mean '" + best + "'?" : ""));
+      fail(kv.first, who + ": unknown key '" + k + "'" + didYouMean(k, known));
     }
   }
 
@@ -479,9 +455,24 @@ YAML::Node seq3(const Vec3& v) {
   return n;
 }
 
+// Where each part file was included from ("model.yaml:12:5"), to name the include chain
+// of an error inside a part.
+using IncludeSites = std::map<std::string, std::string>;
+
+std::string includeChain(const IncludeSites& sites, std::string file) {
+  std::string note;
+  for (int depth = 0; depth < 64; ++depth) {
+    const auto it = sites.find(file);
+    if (it == sites.end()) break;
+    note += (note.empty() ? " (included from " : ", from ") + it->second;
+    file = it->second.substr(0, it->second.rfind(':', it->second.rfind(':') - 1));
+  }
+  return note.empty() ? note : note + ")";
+}
+
 class Composer {
  public:
-  Composer(const Reader& r) : r_(r) {}
+  explicit Composer(const Reader& r, IncludeSites* sites = nullptr) : r_(r), sites_(sites) {}
 
   // Expands root's `include` entries (recursively) into its sections.
   void expand(YAML::Node root, const std::string& file, std::vector<std::string>& stack) {
@@ -501,6 +492,10 @@ class Composer {
           return c + f.filename().string();
         }() + ")");
       if (!std::filesystem::exists(f)) here.fail(entry["file"], "include entry: '" + f.string() + "' does not exist");
+      if (sites_) {
+        const YAML::Mark m = entry.Mark();
+        sites_->emplace(f.string(), file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1));
+      }
       YAML::Node part = loadYaml(f.string());
       if (!part.IsMap()) Reader(f.string()).fail(part, "an included part must be a map");
       Reader(f.string()).checkKeys(part, "included part", {"odyn", "name", "ground", "bodies", "external_markers", "urdf",
@@ -532,37 +527,46 @@ class Composer {
         transform(part, pl);
         r_ = including;
       }
-      for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "sensors", "powertrain"}) {
-        if (!part[section]) continue;
-        if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
-        for (const auto& e : part[section]) {
-          YAML::Node copy(e);
-          if (copy.IsMap() && !copy[kSourceKey]) copy[kSourceKey] = f.string();  // nested parts set theirs first
-          // Files the part refers to are relative to the part, not to the including model.
-          for (const std::string& key : fileKeys(section, copy))
-            if (copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
-              copy[key] = std::filesystem::absolute(std::filesystem::path(f).parent_path() / copy[key].Scalar())
-                              .lexically_normal()
-                              .string();
-          root[section].push_back(copy);
-        }
-      }
-      if (part["ground"] && part["ground"]["markers"]) {
-        YAML::Node gm = part["ground"]["markers"];
-        for (const auto& mk : gm) {
-          YAML::Node em;
-          em["body"] = "ground";
-          em["marker"] = YAML::Node(mk);
-          em[kSourceKey] = f.string();
-          if (!root["external_markers"]) root["external_markers"] = YAML::Node(YAML::NodeType::Sequence);
-          root["external_markers"].push_back(em);
-        }
-      }
+      mergeSections(root, part, f);
     }
     root.remove("include");
   }
 
  private:
+  // Appends the expanded part's sections to root's, each entry tagged with its source file
+  // and with the files it refers to made absolute (they are relative to the part).
+  static void mergeSections(YAML::Node root, const YAML::Node& part, const std::filesystem::path& f) {
+    for (const char* section : {"bodies", "external_markers", "urdf", "joints", "drivers", "forces", "sensors", "powertrain"}) {
+      if (!part[section]) continue;
+      if (!root[section]) root[section] = YAML::Node(YAML::NodeType::Sequence);
+      for (const auto& e : part[section]) {
+        YAML::Node copy(e);
+        if (copy.IsMap() && !copy[kSourceKey]) copy[kSourceKey] = f.string();  // nested parts set theirs first
+        // Files the part refers to are relative to the part, not to the including model.
+        if (std::string(section) == "bodies" && copy.IsMap() && copy["shapes"] && copy["shapes"].IsSequence())
+          for (YAML::Node sh : copy["shapes"])
+            if (sh.IsMap() && sh["file"] && sh["file"].IsScalar() && std::filesystem::path(sh["file"].Scalar()).is_relative())
+              sh["file"] = (std::filesystem::absolute(f.parent_path()) / sh["file"].Scalar()).lexically_normal().string();
+        for (const std::string& key : fileKeys(section, copy))
+          if (copy[key] && copy[key].IsScalar() && std::filesystem::path(copy[key].Scalar()).is_relative())
+            copy[key] = std::filesystem::absolute(std::filesystem::path(f).parent_path() / copy[key].Scalar())
+                            .lexically_normal()
+                            .string();
+        root[section].push_back(copy);
+      }
+    }
+    if (part["ground"] && part["ground"]["markers"]) {
+      YAML::Node gm = part["ground"]["markers"];
+      for (const auto& mk : gm) {
+        YAML::Node em;
+        em["body"] = "ground";
+        em["marker"] = YAML::Node(mk);
+        em[kSourceKey] = f.string();
+        if (!root["external_markers"]) root["external_markers"] = YAML::Node(YAML::NodeType::Sequence);
+        root["external_markers"].push_back(em);
+      }
+    }
+  }
   Vec3 mirror(const Placement& pl, const Vec3& v) const { return pl.mirror ? Vec3(v.x(), -v.y(), v.z()) : v; }
   Vec3 point(const Placement& pl, const Vec3& v) const { return pl.R * mirror(pl, v) + pl.p; }
   Vec3 direction(const Placement& pl, const Vec3& v) const { return pl.R * mirror(pl, v); }
@@ -638,6 +642,13 @@ class Composer {
           b["angular_velocity"] = seq3(-(M * r_.vec3(b, "angular_velocity", "body")));
         if (b["markers"])
           for (YAML::Node mk : b["markers"]) transformMarker(mk, pl, false);
+        if (b["shapes"] && b["shapes"].IsSequence())
+          for (YAML::Node sh : b["shapes"]) {
+            if (!sh.IsMap()) continue;  // reported by the reader
+            transformMarker(sh, pl, false);
+            if (pl.mirror && sh["type"] && sh["type"].IsScalar() && sh["type"].Scalar() == "mesh")
+              sh["mirror_y"] = !r_.boolean(sh, "mirror_y", "shape", false);
+          }
       }
     if (part["ground"] && part["ground"]["markers"])
       for (YAML::Node mk : part["ground"]["markers"]) transformMarker(mk, pl, true);
@@ -712,6 +723,7 @@ class Composer {
   }
 
   Reader r_;
+  IncludeSites* sites_;
 };
 
 }  // namespace
@@ -804,15 +816,18 @@ std::vector<ModelParameter> listParameters(const std::string& path, const std::v
 }
 
 namespace {
-LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides);
+LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides, IncludeSites& sites);
 }  // namespace
 
 // The one translation layer between the libraries the reader uses and the user: whatever
 // escapes the reader (yaml-cpp's "bad conversion" or "invalid node", an allocation that
 // fails) becomes an InputError naming the file, so no raw library text reaches a user.
 LoadedModel loadModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+  IncludeSites sites;
   try {
-    return readModelFile(path, overrides);
+    return readModelFile(path, overrides, sites);
+  } catch (const InputError& e) {
+    throw e.withNote(includeChain(sites, e.file()));  // an error inside a part: how it was reached
   } catch (const Error&) {
     throw;  // odyn's own, already placed
   } catch (const YAML::Exception& e) {
@@ -898,6 +913,91 @@ class ModelBuilder {
       }
     }
   }
+  // A body's `shapes` (docs/model-format.md, "Shapes"): geometry for animations only.
+  void addShapes(const Reader& er, Body& b, const YAML::Node& list, const std::string& who) const {
+    if (!list) return;
+    if (!list.IsSequence()) er.fail(list, who + ": 'shapes' must be a list");
+    int index = 0;
+    for (const auto& sh : list) {
+      const std::string sw = who + " shape " + std::to_string(++index);
+      const std::string type = er.text(sh, "type", sw);
+      std::vector<std::string> keys = {"type", "point", "point_global", "z_axis", "x_axis", "color"};
+      const std::map<std::string, std::vector<std::string>> own = {{"box", {"size"}}, {"cylinder", {"radius", "length"}},
+          {"sphere", {"radius"}}, {"link", {"from", "to", "radius"}}, {"mesh", {"file", "scale", "mirror_y"}}};
+      const auto it = own.find(type);
+      if (it == own.end()) er.fail(sh["type"], sw + ": unknown shape type '" + type + "'" +
+                                             didYouMean(type, {"box", "cylinder", "sphere", "link", "mesh"}) + " (box, cylinder, sphere, link, mesh)");
+      keys.insert(keys.end(), it->second.begin(), it->second.end());
+      er.checkKeys(sh, sw + " (" + type + ")", keys);
+      if (sh["point"] && sh["point_global"]) er.fail(sh, sw + ": give 'point' or 'point_global', not both");
+      VisualShape v;
+      // With point_global the axes are global too, as for markers.
+      const Mat3 A = b.rotates() ? rotationMatrix(b.properties().orientation.normalized()) : Mat3::Identity();
+      const bool global = bool(sh["point_global"]);
+      v.position = global ? Vec3(A.transpose() * (er.vec3(sh, "point_global", sw) - b.properties().position))
+                          : er.vec3(sh, "point", sw, Vec3::Zero());
+      v.axes = global ? Mat3(A.transpose() * frameOf(er, sh, sw)) : frameOf(er, sh, sw);
+      if (sh["color"]) {
+        v.color = er.vec3(sh, "color", sw);
+        if (v.color.minCoeff() < 0 || v.color.maxCoeff() > 1) er.fail(sh["color"], sw + ": color components must be in [0, 1]");
+      }
+      const auto positive = [&](const char* key, std::optional<double> def = {}) {
+        const double x = er.number(sh, key, sw, def);
+        if (!(x > 0)) er.fail(sh[key] ? sh[key] : sh, sw + ": '" + key + "' must be positive");
+        return x;
+      };
+      if (type == "box") {
+        v.size = er.vec3(sh, "size", sw);
+        if (!(v.size.minCoeff() > 0)) er.fail(sh["size"], sw + ": box sizes must be positive");
+      } else if (type == "cylinder") {
+        v.type = VisualShape::Type::Cylinder;
+        const double r = positive("radius");
+        v.size = Vec3(r, r, positive("length"));
+      } else if (type == "sphere") {
+        v.type = VisualShape::Type::Sphere;
+        v.size = Vec3::Constant(positive("radius"));
+      } else if (type == "link") {
+        linkShape(er, b, sh, sw, positive("radius"), v);
+      } else {
+        meshShape(er, sh, sw, positive("scale", 1.0), v);
+      }
+      b.addShape(v);
+    }
+  }
+  // A rod of radius r between two of the body's markers.
+  void linkShape(const Reader& er, const Body& b, const YAML::Node& sh, const std::string& sw, double r, VisualShape& v) const {
+    if (sh["point"] || sh["point_global"] || sh["z_axis"])
+      er.fail(sh, sw + ": a link lies between its markers 'from' and 'to'; it takes no point or axes");
+    Vec3 end[2];
+    for (int k = 0; k < 2; ++k) {
+      const char* key = k == 0 ? "from" : "to";
+      const std::string mk = er.text(sh, key, sw);
+      const Marker* marker = b.findMarker(mk);
+      if (!marker) er.fail(sh[key], sw + ": '" + key + "' names no marker of this body: '" + mk + "'");
+      end[k] = marker->point;
+    }
+    const Vec3 d = end[1] - end[0];
+    if (!(d.norm() > 1e-9)) er.fail(sh, sw + ": the link's markers are at the same point");
+    v.type = VisualShape::Type::Cylinder;
+    v.size = Vec3(r, r, d.norm());
+    v.position = 0.5 * (end[0] + end[1]);
+    v.axes = frameFromZ(d);
+  }
+  void meshShape(const Reader& er, const YAML::Node& sh, const std::string& sw, double scale, VisualShape& v) const {
+    v.type = VisualShape::Type::Mesh;
+    std::filesystem::path f = er.text(sh, "file", sw);
+    if (f.is_relative()) f = std::filesystem::path(er.file()).parent_path() / f;
+    ObjMesh mesh;
+    try {
+      mesh = readObjMesh(f.string());
+    } catch (const InputError& e) {
+      er.fail(sh["file"], sw + ": " + e.what());
+    }
+    for (Vec3& p : mesh.vertices) p *= scale;
+    v.vertices = std::move(mesh.vertices);
+    v.triangles = std::move(mesh.triangles);
+    if (er.boolean(sh, "mirror_y", sw, false)) v.axes = Vec3(1, -1, 1).asDiagonal() * v.axes;
+  }
   void readBodies() {
     if (root["ground"]) {
       r.checkKeys(root["ground"], "ground", {"markers"});
@@ -915,7 +1015,7 @@ class ModelBuilder {
           continue;
         }
         if (type != "rigid") er.fail(b["type"], who + ": unknown body type '" + type + "' (rigid, point_mass)");
-        er.checkKeys(b, who, {"name", "type", "mass", "inertia", "position", "orientation", "velocity", "angular_velocity", "markers"});
+        er.checkKeys(b, who, {"name", "type", "mass", "inertia", "position", "orientation", "velocity", "angular_velocity", "markers", "shapes"});
         BodyProperties p;
         p.mass = er.number(b, "mass", who);
         p.inertia = inertiaOf(er, b, who);
@@ -925,6 +1025,7 @@ class ModelBuilder {
         p.angularVelocity = er.vec3(b, "angular_velocity", who, Vec3::Zero());
         Body& body = m.addBody(n, p);
         addMarkers(er, body, b["markers"], who);
+        addShapes(er, body, b["shapes"], who);
       }
   }
   // {type: point_mass}: mass, position, velocity and markers at its centre (a marker may
@@ -933,13 +1034,14 @@ class ModelBuilder {
     const std::string who = "point mass '" + n + "'";
     for (const char* key : {"inertia", "orientation", "angular_velocity"})
       if (b[key]) er.fail(b[key], who + ": a point mass has no " + std::string(key) + " (type: rigid for a rigid body)");
-    er.checkKeys(b, who, {"name", "type", "mass", "position", "velocity", "markers"});
+    er.checkKeys(b, who, {"name", "type", "mass", "position", "velocity", "markers", "shapes"});
     PointMassProperties p;
     p.mass = er.number(b, "mass", who);
     p.position = er.vec3(b, "position", who, Vec3::Zero());
     p.velocity = er.vec3(b, "velocity", who, Vec3::Zero());
     Body& body = m.addPointMass(n, p);
     addMarkers(er, body, b["markers"], who);
+    addShapes(er, body, b["shapes"], who);
   }
   // Markers a part puts on bodies it does not own (hardpoints on the chassis, ground points).
   void readExternalMarkers() {
@@ -1040,7 +1142,8 @@ class ModelBuilder {
             if (registry.find(other, type))
               er.fail(e["type"], singular + " '" + n + "': '" + type + "' is a " + singularOf(other) + ": list it under '" +
                                      other + "'");
-          er.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "' (" + registry.kindList(section) + ")");
+          er.fail(e["type"], singular + " '" + n + "': unknown type '" + type + "'" + didYouMean(type, registry.kindNames(section)) + " (" +
+                                 registry.kindList(section) + ")");
         }
         const std::string who = type + (std::string(section) == "drivers" ? " driver" : "") + " '" + n + "'";
         std::vector<std::string> keys{"name", "type"};
@@ -1087,13 +1190,13 @@ class ModelBuilder {
   std::set<std::string> names;
 };
 
-LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides) {
+LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides, IncludeSites& sites) {
   YAML::Node root = loadYaml(path);
   Reader r(path);
   if (!root.IsMap()) r.fail(root, "the model file must be a map with keys such as bodies, joints, forces");
   {
     std::vector<std::string> stack{std::filesystem::weakly_canonical(path).string()};
-    Composer(r).expand(root, path, stack);
+    Composer(r, &sites).expand(root, path, stack);
   }
   r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
                               "drivers", "forces", "sensors", "powertrain", "simulation"});
@@ -1104,6 +1207,16 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
   applyOverrides(root, overrides);
   builder.build(out.simulation);
   out.inputs = r.inputs();
+  if (const YAML::Node v = root["odyn"]) {
+    const int version = r.integer(root, "odyn", "model", kModelFormatVersion);
+    if (version < 1) r.fail(v, "model: format version 'odyn' must be 1 or more, got " + v.Scalar());
+    if (version > kModelFormatVersion)
+      out.warnings.push_back(path + ":" + std::to_string(v.Mark().line + 1) + ": format version " + std::to_string(version) +
+                             " is newer than this reader's (" + std::to_string(kModelFormatVersion) +
+                             "): keys it added are refused, and a meaning it changed is not known");
+  }
+  const auto& data = out.model->dataWarnings();
+  out.warnings.insert(out.warnings.end(), data.begin(), data.end());
   return out;
 }
 }  // namespace

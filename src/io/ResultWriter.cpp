@@ -3,22 +3,33 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/InputFile.h"
+#include "odyn/io/ChannelSelection.h"
 #include "odyn/version.h"
 
 namespace odyn {
 
-ResultWriter::ResultWriter(const std::string& path, const Model& model) : channels_(model) {
-  csv_ = std::make_unique<CsvWriter>(path, channels_.channels());
-  row_.reserve(channels_.channels().size());
+ResultWriter::ResultWriter(const std::string& path, const Model& model, const ResultOptions& options) : channels_(model) {
+  const std::vector<Channel>& all = channels_.channels();
+  if (options.channels.empty())
+    for (std::size_t k = 0; k < all.size(); ++k) columns_.push_back(k);
+  else
+    columns_ = selectChannels(all, options.channels);
+  for (std::size_t k : columns_) selected_.push_back(all[k]);
+  file_ = openResultFile(path, selected_, options.format, options.modelName);
+  row_.reserve(all.size());
+  written_.resize(columns_.size());
 }
 
 void ResultWriter::output(const State& s, DynamicSystem& sys) {
   channels_.evaluate(s, sys, row_);
-  csv_->write(row_);
+  for (std::size_t k = 0; k < columns_.size(); ++k) written_[k] = row_[columns_[k]];
+  file_->write(written_);
   if (onRow) onRow(s.t);
 }
 
@@ -39,6 +50,28 @@ std::string fileFingerprint(const std::string& path) {
   return hex;
 }
 
+RunProvenance readRunProvenance(const std::string& summaryPath) {
+  checkInputFile(summaryPath, "run summary");
+  std::ifstream in(summaryPath);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summaryPath, 0, 0, std::string("not a valid run summary: ") + e.what());
+  }
+  RunProvenance p;
+  const auto text = [&](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string(); };
+  p.modelFile = text("model_file");
+  const std::string absolute = text("model_file_absolute");
+  if (!p.modelFile.empty() && !std::filesystem::exists(p.modelFile) && !absolute.empty()) p.modelFile = absolute;
+  if (j.contains("overrides") && j["overrides"].is_array())
+    for (const auto& o : j["overrides"])
+      if (o.is_string()) p.overrides.push_back(o.get<std::string>());
+  p.commandLine = text("command_line");
+  p.inputsFile = text("inputs_file");
+  return p;
+}
+
 namespace {
 // A finite number, or null (JSON has no NaN or infinity).
 nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
@@ -55,6 +88,8 @@ void writeRunSummary(const std::string& path, const std::string& modelName,
   j["model"] = modelName;
   j["model_file"] = p.modelFile.empty() ? json(nullptr) : json(p.modelFile);
   j["model_file_fnv1a64"] = p.modelFile.empty() ? json(nullptr) : json(fileFingerprint(p.modelFile));
+  // Absolute too, so that `odyn animate` finds the model from any folder.
+  j["model_file_absolute"] = p.modelFile.empty() ? json(nullptr) : json(std::filesystem::absolute(p.modelFile).lexically_normal().string());
   j["overrides"] = p.overrides;
   j["inputs_file"] = p.inputsFile.empty() ? json(nullptr) : json(p.inputsFile);
   j["integrator"] = integratorName;
@@ -99,6 +134,7 @@ void writeRunSummary(const std::string& path, const std::string& modelName,
   }
   j["warning_count"] = r.warningCount;
   j["warnings"] = r.warnings;
+  j["model_warnings"] = p.modelWarnings;
   j["redundant_row_switch_count"] = r.rowSwitchCount;
   j["redundant_row_switches"] = r.rowSwitches;
   std::ofstream f(path);

@@ -106,4 +106,14 @@ double wrapToPi(double angle) {
   return a - std::numbers::pi;
 }
 
+Vec3 rollPitchYaw(const Mat3& A) {
+  // Pitch from atan2 rather than asin(-A(2,0)): as well conditioned near +-90 degrees as
+  // anywhere else.
+  const double cosPitch = std::hypot(A(2, 1), A(2, 2));
+  const double pitch = std::atan2(-A(2, 0), cosPitch);
+  if (cosPitch < 1e-12)  // gimbal lock: only yaw -+ roll is defined
+    return Vec3(0.0, pitch, std::atan2(-A(0, 1), A(1, 1)));
+  return Vec3(std::atan2(A(2, 1), A(2, 2)), pitch, std::atan2(A(1, 0), A(0, 0)));
+}
+
 }  // namespace odyn

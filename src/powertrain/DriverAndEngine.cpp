@@ -68,6 +68,20 @@ double Driver::pedal(const PowertrainContext& ctx) const {
   return sat01(rawPi(ctx));
 }
 
+std::string Driver::channelName(int k) const {
+  static const char* const n[] = {"pedal", "brake", "target_speed", "followed_speed"};
+  return n[k];
+}
+
+double Driver::channelValue(const PowertrainContext& ctx, int k) const {
+  switch (k) {
+    case 0: return pedal(ctx);
+    case 1: return brake(ctx);
+    case 2: return p_.speedTarget->value(ctx.t);
+    default: return vehicleSpeed(ctx);
+  }
+}
+
 double Driver::brake(const PowertrainContext& ctx) const { return p_.brake ? sat01(p_.brake->value(ctx.t)) : 0.0; }
 
 void Driver::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {

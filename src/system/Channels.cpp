@@ -1,5 +1,6 @@
 #include "odyn/system/Channels.h"
 
+#include "odyn/math/Rotation.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/system/KinematicAnalysis.h"
 
@@ -17,6 +18,10 @@ ChannelSet::ChannelSet(const Model& model) : model_(model) {
     if (b->rotates())
       for (const char* c : {"wx", "wy", "wz"}) channels_.push_back({n + c + std::string("_body"), "rad/s"});
     for (const char* c : {"ax", "ay", "az"}) channels_.push_back({n + c, "m/s^2"});
+    if (b->rotates()) {
+      for (const char* c : {"alphax_body", "alphay_body", "alphaz_body"}) channels_.push_back({n + c, "rad/s^2"});
+      for (const char* c : {"roll", "pitch", "yaw"}) channels_.push_back({n + c, "rad"});
+    }
   }
   for (const auto& c : model.constraints()) {
     const std::string n = c->name() + ".";
@@ -32,6 +37,8 @@ ChannelSet::ChannelSet(const Model& model) : model_(model) {
       channels_.push_back({n + "_rate", angle ? "rad/s" : "m/s"});
       channels_.push_back({n + "_acceleration", angle ? "rad/s^2" : "m/s^2"});
     }
+  for (const auto& c : model.constraints())
+    for (int k = 0; k < c->numImposedValues(); ++k) channels_.push_back({c->name() + "." + c->imposedName(k), c->imposedUnit(k)});
   for (const auto& f : model.forces())
     for (int k = 0; k < f->numChannels(); ++k) channels_.push_back({f->name() + "." + f->channelName(k), f->channelUnit(k)});
   for (const auto& s : model.sensors())
@@ -86,6 +93,11 @@ void ChannelSet::evaluate(const State& s, DynamicSystem& sys, std::vector<double
     for (int i = 0; i < b->numCoordinates(); ++i) row.push_back(s.q[oq + i]);
     for (int i = 0; i < b->numVelocities(); ++i) row.push_back(s.v[ov + i]);
     for (int i = 0; i < 3; ++i) row.push_back(vdot_[ov + i]);
+    if (b->rotates()) {
+      for (int i = 3; i < 6; ++i) row.push_back(vdot_[ov + i]);
+      const Vec3 rpy = rollPitchYaw(rotationMatrix(Quat(s.q.segment<4>(oq + 3))));
+      for (int i = 0; i < 3; ++i) row.push_back(rpy[i]);
+    }
   }
   // Reactions of redundant rows: the minimum-norm distribution, continuous when the rows
   // are chosen anew during a run (KinematicAnalysis.h).
@@ -95,6 +107,8 @@ void ChannelSet::evaluate(const State& s, DynamicSystem& sys, std::vector<double
     for (int i = 0; i < 3; ++i) row.push_back(r.torqueGlobal[i]);
   }
   appendJointCoordinates(ws, row);
+  for (const auto& c : model_.constraints())
+    for (int k = 0; k < c->numImposedValues(); ++k) row.push_back(c->imposedValue(s.t, k));
   {
     KinematicsView kin(ws.kin, ws.modes);
     kin.setAccelerations(&vdot_);

@@ -150,6 +150,16 @@ void Model::finalize() {
   for (const auto& f : forces_) f->initialize();
   for (const auto& s : sensors_) s->initialize();
   for (const auto& e : powertrain_) e->initialize();
+  dataWarnings_.clear();
+  const auto note = [&](const PObject& o) {
+    const std::string w = o.dataWarning();
+    if (!w.empty()) dataWarnings_.push_back(std::string(o.kind()) + " '" + o.name() + "': " + w);
+  };
+  for (const auto& b : bodies_) note(*b);
+  for (const auto& c : constraints_) note(*c);
+  for (const auto& f : forces_) note(*f);
+  for (const auto& s : sensors_) note(*s);
+  for (const auto& e : powertrain_) note(*e);
   finalized_ = true;
 }
 

@@ -61,6 +61,7 @@ void storeValue(const LineRef& at, const std::string& section, const std::string
   if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; return; }
   if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; return; }
   if (key == "QSY1") { out.rollingResistance = value; return; }
+  if (key == "WIDTH") { out.width = value; return; }
   if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
   const auto it = fields.find(key);
   if (it != fields.end()) {

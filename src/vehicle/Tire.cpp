@@ -21,8 +21,19 @@ void Tire::resolveReferences(const ElementDirectory& model) {
   if (hub_->body->isGround()) fail("the hub marker must be on a wheel body, not on ground");
 }
 
+std::vector<BodyShape> Tire::visualShapes() const {
+  VisualShape s;
+  s.type = VisualShape::Type::Cylinder;
+  s.size = Vec3(p_.freeRadius, p_.freeRadius, p_.width);
+  s.position = hub_->point;
+  s.axes = hub_->frame;
+  s.color = Vec3(0.08, 0.08, 0.09);
+  return {{hub_->body, s}};
+}
+
 void Tire::initialize() {
   if (!(p_.freeRadius > 0)) fail("free radius must be positive");
+  if (!(p_.width > 0)) fail("width must be positive");
   requireRotating(*hub_);
   if (!(p_.verticalStiffness > 0)) fail("vertical stiffness must be positive");
   if (p_.verticalDamping < 0) fail("vertical damping must be >= 0");
@@ -120,6 +131,7 @@ void registerTireKinds(ElementRegistry& r) {
          {{"hub", KeyType::Marker, "", "", "wheel-centre marker, its z axis the spin axis"},
           {"tir", KeyType::File, "", "none", "a TIR file (MF-Tyre 5.2/6.x coefficients); the keys below override it"},
           {"free_radius", KeyType::Number, "m", defaultText(d.freeRadius), std::string("unloaded radius") + fromTir},
+          {"width", KeyType::Number, "m", defaultText(d.width), std::string("the tread width, drawn in animations only") + fromTir},
           {"vertical_stiffness", KeyType::Number, "N/m", defaultText(d.verticalStiffness), fromTir + 2},
           {"vertical_damping", KeyType::Number, "N s/m", defaultText(d.verticalDamping), fromTir + 2},
           {"rolling_resistance", KeyType::Number, "", defaultText(d.rollingResistance), std::string("coefficient") + fromTir},
@@ -141,6 +153,7 @@ void registerTireKinds(ElementRegistry& r) {
              }
              p.mf = data.mf;
              if (data.unloadedRadius) p.freeRadius = *data.unloadedRadius;
+             if (data.width) p.width = *data.width;
              tirRightSide = data.rightSide;
              if (in.has("road_mu")) {
                const double mu = in.number("road_mu");
@@ -155,6 +168,7 @@ void registerTireKinds(ElementRegistry& r) {
            }
            // Given keys override the TIR file; absent ones keep its values.
            if (in.has("free_radius")) p.freeRadius = in.number("free_radius");
+           if (in.has("width")) p.width = in.number("width");
            if (in.has("vertical_stiffness")) p.verticalStiffness = in.number("vertical_stiffness");
            if (in.has("vertical_damping")) p.verticalDamping = in.number("vertical_damping");
            if (in.has("rolling_resistance")) p.rollingResistance = in.number("rolling_resistance");

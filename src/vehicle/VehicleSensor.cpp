@@ -21,14 +21,13 @@ constexpr std::array<Channel, 13> kChannels{{{"speed", "m/s"},
                                               {"ax", "m/s^2"},
                                               {"ay", "m/s^2"},
                                               {"yaw_rate", "rad/s"},
-                                              {"yaw", "deg"},
-                                              {"pitch", "deg"},
-                                              {"roll", "deg"},
-                                              {"slip_angle", "deg"},
+                                              {"yaw", "rad"},
+                                              {"pitch", "rad"},
+                                              {"roll", "rad"},
+                                              {"slip_angle", "rad"},
                                               {"x", "m"},
                                               {"y", "m"},
                                               {"z", "m"}}};
-constexpr double kDeg = 180.0 / M_PI;
 }  // namespace
 
 VehicleSensor::VehicleSensor(std::string name, MarkerRef marker) : Sensor(std::move(name)), ref_(std::move(marker)) {}
@@ -61,12 +60,12 @@ double VehicleSensor::channelValue(const KinematicsView& kin, double, int k) con
       return a.dot(k == 3 ? hx : hy);
     }
     case 5: return b.omegaGlobal().dot(hz);
-    case 6: return std::atan2(fx.y(), fx.x()) * kDeg;
-    case 7: return -std::asin(std::clamp(fx.z(), -1.0, 1.0)) * kDeg;  // ISO 8855: nose down positive
-    case 8: return std::atan2(fy.z(), fz.z()) * kDeg;                 // right side down positive
+    case 6: return std::atan2(fx.y(), fx.x());
+    case 7: return -std::asin(std::clamp(fx.z(), -1.0, 1.0));  // ISO 8855: nose down positive
+    case 8: return std::atan2(fy.z(), fz.z());                 // right side down positive
     case 9: {
       const double vx = v.dot(hx), vy = v.dot(hy);
-      return std::hypot(vx, vy) > 0.1 ? std::atan2(vy, vx) * kDeg : 0.0;
+      return std::hypot(vx, vy) > 0.1 ? std::atan2(vy, vx) : 0.0;
     }
     default: return b.pointPosition(m_->point)[k - 10];
   }

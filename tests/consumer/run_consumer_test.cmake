@@ -31,3 +31,20 @@ file(READ "${exported}" targets)
 if(targets MATCHES "/usr/lib[^;\"]*\\.so")
   message(FATAL_ERROR "the exported targets name a library path: ${CMAKE_MATCH_0}")
 endif()
+# The README's commands from the installed prefix: the installed odyn runs an installed model
+# (its parts and tire file found beside it), and the installed plot tool plots the results.
+set(prefix "${WORK_DIR}/prefix")
+execute_process(COMMAND "${prefix}/bin/odyn" run "${prefix}/share/odyn/models/vehicle14_step_steer.yaml"
+                        -o "${WORK_DIR}/steer" --t-end 0.2 --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT EXISTS "${WORK_DIR}/steer/vehicle14_step_steer.csv")
+  message(FATAL_ERROR "the installed odyn could not run the installed car model (${rc}):\n${out}${err}")
+endif()
+if(PLOT_PYTHON)
+  execute_process(COMMAND "${PLOT_PYTHON}" "${prefix}/share/odyn/tools/plot.py" "${WORK_DIR}/steer/vehicle14_step_steer.csv"
+                          -c vehicle.yaw_rate -c vehicle.roll --degrees -o "${WORK_DIR}/steer.png"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT EXISTS "${WORK_DIR}/steer.png")
+    message(FATAL_ERROR "the installed plot tool failed (${rc}):\n${out}${err}")
+  endif()
+endif()

@@ -6,6 +6,8 @@
 // integrators.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -25,11 +27,7 @@ namespace {
 
 constexpr double g0 = 9.80665;
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_coupler_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("coupler", name, text); }
 
 // The channels at every output, and the energy (kinetic + potential) of each state.
 struct Record final : OutputSink {

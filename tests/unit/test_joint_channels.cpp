@@ -4,6 +4,8 @@
 // acceleration -k x / m; the channels have their units.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <fstream>
 
@@ -17,11 +19,7 @@ namespace {
 
 constexpr double g0 = 9.80665;
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_joint_channels_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("joint_channels", name, text); }
 
 struct Rows final : OutputSink {
   explicit Rows(const Model& m) : set(m) {}
@@ -71,6 +69,8 @@ TEST(JointChannels, ACompoundPendulumReportsItsHingeAngleRateAndAcceleration) {
   EXPECT_EQ(rows.unit("hinge.angle"), "rad");
   EXPECT_EQ(rows.unit("hinge.angle_rate"), "rad/s");
   EXPECT_EQ(rows.unit("hinge.angle_acceleration"), "rad/s^2");
+  EXPECT_EQ(rows.unit("arm.pitch"), "rad");
+  EXPECT_EQ(rows.unit("arm.alphay_body"), "rad/s^2");
   EXPECT_NEAR(rows.at(0, "hinge.angle"), theta0, 1e-6);  // the file's data rounded to 1e-6
   double swing = 0;
   for (std::size_t r = 0; r < rows.rows.size(); ++r) {
@@ -81,6 +81,13 @@ TEST(JointChannels, ACompoundPendulumReportsItsHingeAngleRateAndAcceleration) {
     // The rate is the arm's angular velocity about -y (body frame = about the pivot's axis).
     EXPECT_NEAR(rows.at(r, "hinge.angle_rate"), -rows.at(r, "arm.wy_body"), 1e-8);
     EXPECT_NEAR(rows.at(r, "hinge.angle_acceleration"), -(m * g0 * l / J) * std::sin(th), 1e-7);
+    // The body's own channels see the same motion: a turn by -th about y is pitch -th (no
+    // roll, no yaw), and its angular acceleration about y is minus the hinge's.
+    EXPECT_NEAR(rows.at(r, "arm.pitch"), -th, 1e-8);
+    EXPECT_NEAR(rows.at(r, "arm.roll"), 0.0, 1e-8);
+    EXPECT_NEAR(rows.at(r, "arm.yaw"), 0.0, 1e-8);
+    EXPECT_NEAR(rows.at(r, "arm.alphay_body"), -rows.at(r, "hinge.angle_acceleration"), 1e-7);
+    EXPECT_NEAR(rows.at(r, "arm.alphax_body"), 0.0, 1e-8);
     swing = std::max(swing, std::abs(th - theta0));
   }
   EXPECT_GT(swing, 1.5);  // it swings through the bottom
@@ -107,5 +114,37 @@ TEST(JointChannels, ABlockOnARailReportsItsTravel) {
     EXPECT_NEAR(rows.at(r, "rail.travel"), x0 * std::cos(w * t), 1e-7);
     EXPECT_NEAR(rows.at(r, "rail.travel_rate"), -x0 * w * std::sin(w * t), 1e-6);
     EXPECT_NEAR(rows.at(r, "rail.travel_acceleration"), -(k / mass) * rows.at(r, "rail.travel"), 1e-8);
+  }
+}
+
+// A crank driven at theta_d(t) = 0.5 t + 0.2 t^2 reports the imposed angle and rate beside the
+// measured joint angle, which follows it.
+TEST(JointChannels, ADriverReportsItsTargetBesideTheMeasuredAngle) {
+  const std::string path = writeModel("driven",
+      "odyn: 1\nname: driven\ngravity: [0, 0, -9.80665]\n"
+      "ground:\n  markers: [{name: P, point: [0, 0, 0]}]\n"
+      "bodies:\n  - {name: crank, mass: 1.0, inertia: [0.1, 0.1, 0.1], position: [0.5, 0, 0],\n"
+      "     markers: [{name: pivot, point: [-0.5, 0, 0]}]}\n"
+      "joints:\n  - {name: hinge, type: revolute, i: ground.P, j: crank.pivot}\n"
+      "drivers:\n  - {name: motor, type: rotation, i: ground.P, j: crank.pivot,\n"
+      "     function: {polynomial: [0, 0.5, 0.2]}}\n");
+  LoadedModel lm = loadModelFile(path);
+  DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+  Rows rows(*lm.model);
+  EXPECT_EQ(rows.unit("motor.target"), "rad");
+  EXPECT_EQ(rows.unit("motor.target_rate"), "rad/s");
+  State s = lm.model->initialState();
+  for (double t : {0.0, 0.7, 1.5}) {
+    s.t = t;
+    const double target = 0.5 * t + 0.2 * t * t;
+    s.q.segment<3>(0) = Vec3(0.5 * std::cos(target), 0.5 * std::sin(target), 0);
+    s.q.segment<4>(3) = Quat(std::cos(target / 2), 0, 0, std::sin(target / 2));
+    s.v.segment<3>(0) = (0.5 + 0.4 * t) * Vec3(-0.5 * std::sin(target), 0.5 * std::cos(target), 0);
+    s.v.segment<3>(3) = Vec3(0, 0, 0.5 + 0.4 * t);
+    rows.output(s, sys);
+    EXPECT_NEAR(rows.rows.back()[static_cast<std::size_t>(rows.set.find("motor.target"))], target, 1e-14);
+    EXPECT_NEAR(rows.rows.back()[static_cast<std::size_t>(rows.set.find("motor.target_rate"))], 0.5 + 0.4 * t, 1e-14);
+    EXPECT_NEAR(rows.rows.back()[static_cast<std::size_t>(rows.set.find("hinge.angle"))], target, 1e-12);
+    EXPECT_NEAR(rows.rows.back()[static_cast<std::size_t>(rows.set.find("crank.yaw"))], target, 1e-12);
   }
 }

@@ -4,6 +4,8 @@
 // contact and the release are events of the run. Both integrators.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <fstream>
 
@@ -17,11 +19,7 @@ namespace {
 
 constexpr double g0 = 9.80665;
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_stop_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("stop", name, text); }
 
 // The smallest value of a channel after time t0, and the events of the run.
 struct Watch final : OutputSink {

@@ -4,6 +4,8 @@
 // derivation, and a second linearization equal bit for bit to the first.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <complex>
 #include <cstring>
@@ -23,11 +25,7 @@ namespace {
 
 constexpr double g0 = 9.80665;
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_linear_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("linear", name, text); }
 
 // A block of mass m on a rail along z, on a spring k with damper c, pushed by an input force.
 std::string oscillator(double m, double k, double c) {

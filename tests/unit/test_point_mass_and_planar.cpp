@@ -6,6 +6,8 @@
 // joints equal to the same on revolutes.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -23,11 +25,7 @@ namespace {
 
 constexpr double g0 = 9.80665;
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_pm_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("pm", name, text); }
 
 // A number written so that it reads back exactly.
 std::string exact(double x) {

@@ -33,6 +33,31 @@ TEST(Rotation, ExponentialAndLogarithmAreInverse) {
   EXPECT_LT((rotationMatrix(quatFromRotationVector(small)) - (Mat3::Identity() + skew(small))).norm(), 1e-17);
 }
 
+// Roll, pitch, yaw recover the angles of A = Rz(yaw) Ry(pitch) Rx(roll), each built as an
+// axis-angle rotation (independent of the extraction's formulas), and at gimbal lock the
+// matrix they give is the same.
+TEST(Rotation, RollPitchYawOfTheZYXSequence) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> turn(-3.1, 3.1), half(-1.55, 1.55);
+  const auto compose = [](double roll, double pitch, double yaw) {
+    return Mat3(rotationMatrix(quatFromAxisAngle(Vec3::UnitZ(), yaw)) * rotationMatrix(quatFromAxisAngle(Vec3::UnitY(), pitch)) *
+                rotationMatrix(quatFromAxisAngle(Vec3::UnitX(), roll)));
+  };
+  for (int k = 0; k < 50; ++k) {
+    const double roll = turn(rng), pitch = half(rng), yaw = turn(rng);
+    const Vec3 rpy = rollPitchYaw(compose(roll, pitch, yaw));
+    EXPECT_NEAR(rpy[0], roll, 1e-10);
+    EXPECT_NEAR(rpy[1], pitch, 1e-12);
+    EXPECT_NEAR(rpy[2], yaw, 1e-10);
+  }
+  for (const double pitch : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
+    const Mat3 A = compose(0.3, pitch, -1.1);
+    const Vec3 rpy = rollPitchYaw(A);
+    EXPECT_NEAR(rpy[0], 0.0, 0.0);
+    EXPECT_LT((compose(rpy[0], rpy[1], rpy[2]) - A).norm(), 1e-9);
+  }
+}
+
 TEST(Rotation, WrapToPi) {
   EXPECT_NEAR(wrapToPi(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-15);
   EXPECT_NEAR(wrapToPi(-7.0), -7.0 + 2 * std::numbers::pi, 1e-14);

@@ -6,6 +6,8 @@
 // that move as the arm alone.
 #include <gtest/gtest.h>
 
+#include "TestFiles.h"
+
 #include <cmath>
 #include <fstream>
 
@@ -17,11 +19,7 @@ using namespace odyn;
 
 namespace {
 
-std::string writeModel(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "odyn_friction_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeModel(const std::string& name, const std::string& text) { return test::writeTestModel("friction", name, text); }
 
 struct Rows final : OutputSink {
   explicit Rows(const Model& m) : set(m) {}

@@ -125,10 +125,10 @@ TEST(VehicleSensor, ChannelsInTheHeadingFrame) {
   EXPECT_NEAR(ch("ax"), 2.0, 1e-12);
   EXPECT_NEAR(ch("ay"), -3.0, 1e-12);
   EXPECT_NEAR(ch("yaw_rate"), 0.5, 1e-12);
-  EXPECT_NEAR(ch("yaw"), 30.0, 1e-10);
-  EXPECT_NEAR(ch("pitch"), 2.0, 1e-10);  // ISO: nose down positive
-  EXPECT_NEAR(ch("roll"), 0.0, 1e-10);
-  EXPECT_NEAR(ch("slip_angle"), std::atan(0.1) * 180 / M_PI, 1e-10);
+  EXPECT_NEAR(ch("yaw"), 30.0 * M_PI / 180, 1e-12);  // radians, as every angle in the results
+  EXPECT_NEAR(ch("pitch"), 2.0 * M_PI / 180, 1e-12);  // ISO: nose down positive
+  EXPECT_NEAR(ch("roll"), 0.0, 1e-12);
+  EXPECT_NEAR(ch("slip_angle"), std::atan(0.1), 1e-12);
   EXPECT_NEAR(ch("x"), 3.0, 1e-15);
   EXPECT_NEAR(ch("y"), 4.0, 1e-15);
 }

@@ -118,7 +118,7 @@ TEST_P(StepSteer, SteadyStateMatchesTheLinearBicycleModel) {
   std::printf("step steer (%s): yaw rate %.5f rad/s (bicycle %.5f, %+.1f %%), ay %.4f m/s^2 (bicycle %.4f, %+.1f %%), "
               "understeer %.3f deg/g, roll gradient %.2f deg/g\n",
               GetParam() ? "ida" : "pece", r3, rBicycle, 100 * (r3 / rBicycle - 1), ay3, ayBicycle,
-              100 * (ay3 / ayBicycle - 1), Kus, rec.at("vehicle.roll", 3.0) / (ay3 / g));
+              100 * (ay3 / ayBicycle - 1), Kus, rec.at("vehicle.roll", 3.0) * 180 / M_PI / (ay3 / g));
 }
 
 INSTANTIATE_TEST_SUITE_P(Both, StepSteer, ::testing::Values(false, true),
@@ -246,9 +246,9 @@ TEST(Braking, DecelerationMatchesTheBrakeTorquesAndTheCarPitchesNoseDown) {
   // Load transfer m a h / L to the front axle (h = 0.530 m, L = 2.57 m; vehicle.md section 3).
   const double dF = m * a * 0.530 / 2.57 / 2;
   EXPECT_NEAR(rec.at("tire_fl.Fz", t) - 4279.1, dF, 0.1 * dF);
-  EXPECT_GT(rec.at("vehicle.pitch", t), 0.3);      // ISO: nose down positive (deg)
+  EXPECT_GT(rec.at("vehicle.pitch", t), 0.3 * M_PI / 180);  // ISO: nose down positive (rad)
   EXPECT_LT(rec.at("tire_fl.slip_ratio", t), 0.0);  // braking slip
   EXPECT_GT(rec.at("tire_fl.slip_ratio", t), -0.1); // well below the friction peak: no lock
   std::printf("braking: ax %.4f m/s^2 (predicted %.4f), front load %+.0f N (predicted %+.0f), pitch %.2f deg\n",
-              rec.at("vehicle.ax", t), -a, rec.at("tire_fl.Fz", t) - 4279.1, dF, rec.at("vehicle.pitch", t));
+              rec.at("vehicle.ax", t), -a, rec.at("tire_fl.Fz", t) - 4279.1, dF, rec.at("vehicle.pitch", t) * 180 / M_PI);
 }

@@ -34,8 +34,11 @@ class InputError : public Error {
         file_(file), line_(line) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
+  /// The same error with a note after its message (the include chain of a part's error).
+  InputError withNote(const std::string& note) const { return InputError(std::string(what()) + note, file_, line_); }
 
  private:
+  InputError(const std::string& message, const std::string& file, int line) : Error(message), file_(file), line_(line) {}
   std::string file_;
   int line_;
 };

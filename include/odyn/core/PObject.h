@@ -34,6 +34,9 @@ class PObject {
   virtual void initialModes(int* modes) const {
     for (int k = 0; k < numModes(); ++k) modes[k] = 0;
   }
+  /// Data that is legal but probably a mistake (a spring of zero free length), as one
+  /// sentence for the user; "" when there is none. Asked after initialize().
+  virtual std::string dataWarning() const { return ""; }
   /// First slot of this element's modes, -1 when it has none.
   int modeOffset() const { return modeOffset_; }
 

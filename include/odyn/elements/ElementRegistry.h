@@ -121,6 +121,8 @@ class ElementRegistry {
   std::vector<const ElementKind*> all() const;
   /// "a, b, c": the kinds of a section, for messages.
   std::string kindList(const std::string& section) const;
+  /// The `type` names of a section's kinds (for "did you mean").
+  std::vector<std::string> kindNames(const std::string& section) const;
   /// A kind's keys as a table (odyn info --schema KIND).
   static std::string describe(const ElementKind& kind);
 

@@ -43,7 +43,13 @@ struct LoadedModel {
   /// one input may drive several elements.
   using Inputs = std::map<std::string, std::shared_ptr<ExternalInput>>;
   Inputs inputs;
+  /// What is legal but probably wrong: a format version newer than this reader's, the
+  /// elements' Model::dataWarnings(). Printed by the CLI and kept in the run summary.
+  std::vector<std::string> warnings;
 };
+
+/// The model-file format version this reader writes and reads (the top-level key `odyn`).
+inline constexpr int kModelFormatVersion = 1;
 
 /// A "element.key=value" override applied to the file before it is read.
 struct ParameterOverride {

@@ -1,31 +1,46 @@
 #pragma once
 // ResultWriter: an OutputSink that writes the standard channels of a model
-// (system/Channels.h) to CSV as the run goes (every row flushed, so a run that fails keeps
-// its rows).
+// (system/Channels.h), all or those chosen by name patterns, to CSV or HDF5 as the run goes
+// (rows reach the disk at least every kFlushSeconds and all of them when the writer is
+// flushed or destroyed, so a run that fails keeps its rows).
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "odyn/integrators/Integrator.h"
-#include "odyn/io/CsvWriter.h"
+#include "odyn/io/ResultFile.h"
 #include "odyn/system/Channels.h"
 
 namespace odyn {
 
+struct ResultOptions {
+  ResultFormat format = ResultFormat::Csv;
+  /// Glob patterns of the channels written (ChannelSelection.h); empty: every channel.
+  std::vector<std::string> channels;
+  std::string modelName;  ///< recorded in the file where the format has a place for it
+};
+
 class ResultWriter final : public OutputSink {
  public:
-  ResultWriter(const std::string& path, const Model& model);
+  /// Throws std::invalid_argument for a pattern that matches no channel, OutputError when
+  /// the file cannot be created.
+  ResultWriter(const std::string& path, const Model& model, const ResultOptions& options = {});
   void output(const State& state, DynamicSystem& system) override;
-  std::size_t rows() const { return csv_->rows(); }
-  const std::vector<Channel>& channels() const { return channels_.channels(); }
+  /// Writes every row so far (the destructor does too).
+  void flush() { file_->flush(); }
+  std::size_t rows() const { return file_->rows(); }
+  /// The channels written, in column order.
+  const std::vector<Channel>& channels() const { return selected_; }
   /// Called with (t, fraction done) after each row, for progress displays.
   std::function<void(double)> onRow;
 
  private:
   ChannelSet channels_;
-  std::unique_ptr<CsvWriter> csv_;
-  std::vector<double> row_;
+  std::vector<std::size_t> columns_;  // of channels_, written
+  std::vector<Channel> selected_;
+  std::unique_ptr<ResultFile> file_;
+  std::vector<double> row_, written_;
 };
 
 /// What a run's summary records so that the run can be repeated and checked.
@@ -39,7 +54,14 @@ struct RunProvenance {
   double settleResidual = 0;
   bool rollingStart = false;
   double initialSpeed = 0;             ///< m/s, of a rolling start
+  /// What the model reader found legal but probably wrong (LoadedModel::warnings).
+  std::vector<std::string> modelWarnings;
 };
+
+/// The model file (absolute when the one as given is not found from here), the overrides,
+/// the command line and the inputs file of a summary writeRunSummary wrote. Throws
+/// InputError when the file is missing or not JSON.
+RunProvenance readRunProvenance(const std::string& summaryPath);
 
 /// A 64-bit FNV-1a fingerprint of a file's bytes, as 16 hex digits ("" if unreadable): tells
 /// whether a model file is the one a summary was made from (not a cryptographic hash).

@@ -24,6 +24,10 @@ Quat applyBodyRotation(const Quat& p, const Vec3& dpi_body);
 Mat3 frameFromZ(const Vec3& z);
 /// Orthonormal frame with third axis along z and first axis along x made orthogonal to z.
 Mat3 frameFromZX(const Vec3& z, const Vec3& x);
+/// Roll phi, pitch theta, yaw psi of A = Rz(psi) Ry(theta) Rx(phi): the z-y'-x'' (yaw, then
+/// pitch, then roll) sequence of ISO 8855 and SAE J670. phi, psi in (-pi, pi], theta in
+/// [-pi/2, pi/2]; at theta = +-pi/2 (gimbal lock) roll is 0 and yaw takes the whole turn.
+Vec3 rollPitchYaw(const Mat3& A);
 /// Wraps an angle into (-pi, pi].
 double wrapToPi(double angle);
 

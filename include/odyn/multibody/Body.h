@@ -3,10 +3,12 @@
 // point mass (r only: no orientation, no inertia).
 #include <map>
 #include <string>
+#include <vector>
 
 #include "odyn/core/PObject.h"
 #include "odyn/core/Types.h"
 #include "odyn/multibody/Marker.h"
+#include "odyn/multibody/VisualShape.h"
 
 namespace odyn {
 
@@ -56,6 +58,10 @@ class Body : public PObject {
   const Marker* findMarker(const std::string& name) const;
   const std::map<std::string, Marker>& markers() const { return markers_; }
 
+  /// Geometry drawn for the body (animations, reports); none: the writer draws its markers.
+  void addShape(const VisualShape& shape) { shapes_.push_back(shape); }
+  const std::vector<VisualShape>& shapes() const { return shapes_; }
+
   const BodyProperties& properties() const { return props_; }
   double mass() const { return props_.mass; }
   const Mat3& inertia() const { return props_.inertia; }
@@ -85,6 +91,7 @@ class Body : public PObject {
   int index_ = -1;
   int coordinateOffset_ = -1, velocityOffset_ = -1, normalizationIndex_ = -1;
   std::map<std::string, Marker> markers_;
+  std::vector<VisualShape> shapes_;
 };
 
 }  // namespace odyn

@@ -84,6 +84,13 @@ class Constraint : public PObject {
   virtual bool jointCoordinateIsAngle(int /*k*/) const { return false; }
   virtual JointCoordinate jointCoordinate(const ConstraintContext& /*ctx*/, int /*k*/) const { return {}; }
 
+  /// What the element imposes as a function of time, as result channels "<name>.<imposed>"
+  /// (a driver's target and its rate): none by default.
+  virtual int numImposedValues() const { return 0; }
+  virtual std::string imposedName(int /*k*/) const { return ""; }
+  virtual std::string imposedUnit(int /*k*/) const { return ""; }
+  virtual double imposedValue(double /*t*/, int /*k*/) const { return 0.0; }
+
   /// Switching functions whose sign changes the integrators locate as events ("<name>#k");
   /// handleEvent() then updates the element's modes (a revolution count). chooseModes()
   /// sets the modes from a configuration (the start), so that none is at its switching point.

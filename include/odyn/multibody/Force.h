@@ -9,6 +9,7 @@
 #include "odyn/core/Types.h"
 #include "odyn/multibody/BodyKinematics.h"
 #include "odyn/multibody/Marker.h"
+#include "odyn/multibody/VisualShape.h"
 
 namespace odyn {
 
@@ -69,6 +70,9 @@ class Force : public PObject {
   virtual std::string channelName(int /*k*/) const { return ""; }
   virtual std::string channelUnit(int /*k*/) const { return ""; }
   virtual double channelValue(const KinematicsView& /*kin*/, double /*t*/, int /*k*/) const { return 0.0; }
+
+  /// Geometry the element draws (a tire its wheel), for animations; nothing by default.
+  virtual std::vector<BodyShape> visualShapes() const { return {}; }
 
   /// Switching functions the integrators locate as events and restart at (a stop's contact
   /// and release): a sign change of switchingFunction(kin, t, k) is an event named

@@ -34,10 +34,11 @@ class Driver final : public PowertrainElement, public DriverCommand {
   std::string stateUnit(int) const override { return "m"; }
   void computeRates(const PowertrainContext& ctx, RateAccumulator& f) const override;
   std::vector<const Body*> bodiesRead() const override;
-  int numChannels() const override { return 2; }
-  std::string channelName(int k) const override { return k == 0 ? "pedal" : "brake"; }
-  std::string channelUnit(int) const override { return "-"; }
-  double channelValue(const PowertrainContext& ctx, int k) const override { return k == 0 ? pedal(ctx) : brake(ctx); }
+  /// pedal, brake; when following a speed also its target and the speed followed.
+  int numChannels() const override { return followsSpeed() ? 4 : 2; }
+  std::string channelName(int k) const override;
+  std::string channelUnit(int k) const override { return k < 2 ? "-" : "m/s"; }
+  double channelValue(const PowertrainContext& ctx, int k) const override;
 
   double pedal(const PowertrainContext& ctx) const override;
   double brake(const PowertrainContext& ctx) const override;

@@ -75,6 +75,8 @@ class Model final : public ElementDirectory {
   const std::vector<std::unique_ptr<Body>>& bodies() const override { return bodies_; }
   const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<Force>>& forces() const override { return forces_; }
+  /// The elements' dataWarning()s, as "<kind> '<name>': <warning>", after finalize().
+  const std::vector<std::string>& dataWarnings() const { return dataWarnings_; }
   const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
   /// First global row of constraint c's equations.
   int rowOffset(std::size_t c) const { return rowOffsets_[c]; }
@@ -111,6 +113,7 @@ class Model final : public ElementDirectory {
   int numEquations_ = 0;
   int numModes_ = 0;
   bool finalized_ = false;
+  std::vector<std::string> dataWarnings_;
   std::vector<TimeFeature> inputFeatures_;
 };
 

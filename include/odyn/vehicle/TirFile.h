@@ -18,6 +18,7 @@ namespace odyn {
 
 struct TirData {
   MagicFormulaCoefficients mf;
+  std::optional<double> width;  ///< WIDTH (m), drawn only
   std::optional<double> unloadedRadius, verticalStiffness, verticalDamping, rollingResistance;  ///< QSY1
   bool rightSide = false;  ///< TYRESIDE = 'RIGHT': the data describe a right-side tire
 };

@@ -19,6 +19,7 @@ namespace odyn {
 struct TireParameters {
   MagicFormulaCoefficients mf = pacejka2006_205_60R15(0.85);
   double freeRadius = 0.3414;        ///< R0, m
+  double width = 0.205;              ///< m, drawn only (the contact is a point)
   double verticalStiffness = 200e3;  ///< N/m
   double verticalDamping = 300;      ///< N s/m
   double rollingResistance = 0.01144053;
@@ -45,6 +46,8 @@ class Tire final : public Force, public RollingContact {
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   /// Vertical spring energy (J).
   double potentialEnergy(const KinematicsView& kin, double t) const override;
+  /// The wheel: a cylinder of the free radius and the width about the spin axis.
+  std::vector<BodyShape> visualShapes() const override;
 
   /// Contact quantities at the current state (for outputs and tests).
   struct Contact {

@@ -14,6 +14,11 @@ void FunctionDriver::initialize() {
   if (!function_) fail(std::string("no ") + what_ + " function given");
 }
 
+std::string FunctionDriver::imposedUnit(int k) const {
+  const bool angle = std::string_view(what_) == "angle";
+  return std::string(angle ? "rad" : "m") + (k == 0 ? "" : "/s");
+}
+
 void RotationDriver::evaluatePair(const BodyKinematics& ki, const BodyKinematics& kj, double t,
                               ConstraintEquations& out) const {
   const ScalarKin th = relativeAngle(ki, markerI(), kj, markerJ());

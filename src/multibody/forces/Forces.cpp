@@ -59,6 +59,13 @@ void SpringDamper::initialize() {
   if (!std::isfinite(p_.freeLength) || p_.freeLength < 0) fail("free length must be >= 0 m");
 }
 
+std::string SpringDamper::dataWarning() const {
+  if (p_.stiffness > 0 && p_.freeLength == 0)
+    return "free length 0 m with stiffness " + (std::ostringstream() << p_.stiffness).str() +
+           " N/m: the spring pulls its markers together (give free_length unless that is meant)";
+  return "";
+}
+
 SpringDamper::Values SpringDamper::values(const KinematicsView& kin, double t) const {
   const BodyKinematics &ki = kin.of(*markerI().body), &kj = kin.of(*markerJ().body);
   const Vec3 d = kj.pointPosition(markerJ().point) - ki.pointPosition(markerI().point);

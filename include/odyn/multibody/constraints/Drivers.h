@@ -14,6 +14,11 @@ class FunctionDriver : public MarkerConstraint {
   int numEquations() const override { return 1; }
   bool isDriver() const override { return true; }
   void initialize() override;
+  /// target (the function's value) and target_rate, in rad or m.
+  int numImposedValues() const override { return 2; }
+  std::string imposedName(int k) const override { return k == 0 ? "target" : "target_rate"; }
+  std::string imposedUnit(int k) const override;
+  double imposedValue(double t, int k) const override { return k == 0 ? function_->value(t) : function_->derivative(t); }
 
  protected:
   TimeFunctionPtr function_;

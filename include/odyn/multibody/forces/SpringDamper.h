@@ -26,6 +26,8 @@ class SpringDamper final : public MarkerPairForce {
                SpringDamperParameters parameters);
   std::string_view kind() const override { return "spring_damper"; }
   void initialize() override;
+  /// A stiff spring of zero free length pulls its markers together: usually a forgotten key.
+  std::string dataWarning() const override;
   void addForces(const KinematicsView& kin, double t, ForceAccumulator& acc) const override;
   /// 1/2 k (L - L0)^2 (table springs are not counted).
   double potentialEnergy(const KinematicsView& kin, double t) const override;

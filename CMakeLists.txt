@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(KLU REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the run summary (io), header-only
+find_package(CLI11 2 CONFIG REQUIRED)     # the command line of odyn (apps), header-only
 # Results as HDF5 (io, Hdf5Writer): Debian's serial library through pkg-config (CMake's
 # FindHDF5 would need the C language enabled here and in every consumer).
 find_package(PkgConfig REQUIRED)

@@ -18,6 +18,8 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include "odyn/core/Error.h"
 #include "odyn/core/Spelling.h"
 #include "odyn/core/StopRequest.h"
@@ -59,13 +61,6 @@ struct UsageError : std::runtime_error {
 };
 
 // A finite number for an option, or a usage error naming the option.
-// An argument no option took: a known option without its value, or an unknown one (with
-// the nearest known option suggested).
-[[noreturn]] void badOption(const std::string& arg, const std::vector<std::string>& known) {
-  if (std::find(known.begin(), known.end(), arg) != known.end()) throw UsageError("option '" + arg + "' needs a value");
-  throw UsageError("unknown option '" + arg + "'" + didYouMean(arg, known));
-}
-
 double optionNumber(const std::string& option, const std::string& text) {
   std::size_t used = 0;
   double x = 0;
@@ -162,6 +157,7 @@ void usage(std::ostream& os) {
         "  kinematics MODEL -o DIR     kinematic analysis over time of a fully driven MODEL: poses,\n"
         "                              velocities, accelerations and the reactions that drive them\n"
         "      --t-end T (1)  --dt DT (0.01)  --format  --channels  --animation (as for run)\n"
+        "  COMMAND --help              one command's options\n"
         "  --version                   print the version\n"
         "  --help                      this text\n\n"
         "MODEL is a YAML model file (docs/model-format.md) or a built-in model; with a file,\n"
@@ -181,30 +177,46 @@ std::string defaultFmuBinary() {
   return (exe.parent_path().parent_path() / ODYN_INSTALLED_FMU_BINARY).string();
 }
 
-int exportFmuCommand(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
-  FmuExportOptions o;
-  o.overrides = overrides;
-  o.binary = defaultFmuBinary();
-  std::string out;
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const bool hasValue = i + 1 < args.size();
-    if (args[i] == "-o" && hasValue) out = args[++i];
-    else if (args[i] == "--integrator" && hasValue) o.integrator = args[++i];
-    else if (args[i] == "--rtol" && hasValue) o.rtol = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--atol" && hasValue) o.atol = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--fmu-binary" && hasValue) o.binary = args[++i];
-    else if (args[i] == "--fixed-step" && hasValue) o.fixedStep = optionNumber(args[i], args[i + 1]), o.integrator = "fixed", ++i;
-    else badOption(args[i], {"-o", "--integrator", "--rtol", "--atol", "--fmu-binary", "--fixed-step", "--set"});
+// What a command that loads a model is given: the model and the --set overrides.
+struct ModelArgs {
+  std::string model;
+  std::vector<std::string> sets;  ///< as given
+  std::vector<ParameterOverride> overrides() const {
+    std::vector<ParameterOverride> out;
+    for (const std::string& text : sets) {
+      try {
+        out.push_back(ParameterOverride::parse(text));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--set: ") + e.what());
+      }
+    }
+    return out;
   }
-  if (out.empty()) throw UsageError("export-fmu needs -o FILE.fmu");
+};
+
+struct ExportArgs {
+  ModelArgs m;
+  std::string out, binary = defaultFmuBinary();
+  std::string integrator;
+  std::optional<double> rtol, atol, fixedStep;
+};
+
+int exportFmuCommand(const ExportArgs& a) {
+  FmuExportOptions o;
+  o.overrides = a.m.overrides();
+  o.binary = a.binary;
+  o.integrator = a.fixedStep ? "fixed" : a.integrator;
+  o.rtol = a.rtol.value_or(o.rtol);
+  o.atol = a.atol.value_or(o.atol);
+  o.fixedStep = a.fixedStep.value_or(o.fixedStep);
   const auto& known = integratorNames();
   if (!o.integrator.empty() && std::find(known.begin(), known.end(), o.integrator) == known.end())
     throw UsageError("--integrator must be pece, ida, ida-dense or fixed, got '" + o.integrator + "'");
   if (o.rtol < 0 || o.atol < 0 || o.fixedStep < 0) throw UsageError("--rtol, --atol and --fixed-step must be > 0");
-  const FmuExportReport r = exportFmu(args[1], out, o);
+  const FmuExportReport r = exportFmu(a.m.model, a.out, o);
   int counts[3] = {0, 0, 0};
   for (const FmuVariable& v : r.manifest.variables) ++counts[static_cast<int>(v.kind)];
-  std::cout << "wrote " << out << " (FMI 2.0 co-simulation, model identifier " << r.manifest.modelIdentifier << ")\n"
+  std::cout << "wrote " << a.out << " (FMI 2.0 co-simulation, model identifier " << r.manifest.modelIdentifier << ")\n"
             << "  " << counts[0] << " inputs, " << counts[1] << " outputs, " << counts[2] << " parameters; integrator "
             << r.manifest.integrator << "\n  resources:";
   for (const std::string& f : r.resources) std::cout << " " << f;
@@ -226,14 +238,8 @@ int check(const std::string& name, const std::vector<ParameterOverride>& overrid
   return kExitOk;
 }
 
-// Kinematic analysis of a fully driven model: at each output time the pose (assembly), the
-// velocities and, with eq. 7, the accelerations and the reactions that make that motion (the
-// inverse dynamics), written as the standard channels in the run's formats.
-int kinematics(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides);
-
 // The registered element kinds, or one kind's schema (a kind may exist in several sections).
-int schema(const std::string& kind, bool extra) {
-  if (extra) throw UsageError("info --schema takes at most one kind");
+int schema(const std::string& kind) {
   const ElementRegistry& registry = ElementRegistry::builtin();
   if (kind.empty()) {
     for (const char* section : {"joints", "drivers", "forces", "sensors", "powertrain"})
@@ -246,7 +252,11 @@ int schema(const std::string& kind, bool extra) {
       std::cout << ElementRegistry::describe(*k);
       found = true;
     }
-  if (!found) throw UsageError("no element kind '" + kind + "' (odyn info --schema lists them)");
+  if (!found) {
+    std::vector<std::string> kinds;
+    for (const ElementKind* k : registry.all()) kinds.push_back(k->kind);
+    throw UsageError("no element kind '" + kind + "'" + didYouMean(kind, kinds) + " (odyn info --schema lists them)");
+  }
   return 0;
 }
 
@@ -470,34 +480,32 @@ struct LinearizeRequest {
   int points = 200;
 };
 
-LinearizeRequest parseLinearize(const std::vector<std::string>& args, const LoadedModel& lm) {
+struct LinearizeArgs {
+  ModelArgs m;
+  std::string out = "out", integrator, inputs, outputs, bode;
+  std::optional<double> at, speed, rtol, atol, step;
+  std::optional<bool> settle;
+};
+
+LinearizeRequest linearizeRequest(const LinearizeArgs& a, const LoadedModel& lm) {
   LinearizeRequest r;
-  r.integrator = lm.simulation.integrator;
-  r.integration.rtol = lm.simulation.rtol;
-  r.integration.atol = lm.simulation.atol;
-  r.start = StartOptions{lm.simulation.settle, lm.simulation.initialSpeed};
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const bool hasValue = i + 1 < args.size();
-    if (args[i] == "-o" && hasValue) r.out = args[++i];
-    else if (args[i] == "--at" && hasValue) r.at = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--speed" && hasValue) r.start.initialSpeed = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--integrator" && hasValue) r.integrator = args[++i];
-    else if (args[i] == "--rtol" && hasValue) r.integration.rtol = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--atol" && hasValue) r.integration.atol = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--inputs" && hasValue) r.linear.inputs = splitList(args[++i]);
-    else if (args[i] == "--outputs" && hasValue) r.linear.outputs = splitList(args[++i]);
-    else if (args[i] == "--step" && hasValue) r.linear.relativeStep = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--bode" && hasValue) {
-      const std::vector<std::string> grid = splitList(args[++i]);
-      if (grid.size() != 3) throw UsageError("--bode needs FMIN,FMAX,N");
-      r.fMin = optionNumber("--bode", grid[0]), r.fMax = optionNumber("--bode", grid[1]);
-      const double n = optionNumber("--bode", grid[2]);
-      if (!(r.fMin > 0 && r.fMax > r.fMin && n >= 2 && n <= 1e5 && n == std::floor(n)))
-        throw UsageError("--bode needs 0 < FMIN < FMAX and a whole N from 2 to 1e5");
-      r.points = static_cast<int>(n);
-    } else if (args[i] == "--settle") r.start.settle = true;
-    else if (args[i] == "--no-settle") r.start.settle = false;
-    else badOption(args[i], {"-o", "--at", "--speed", "--integrator", "--rtol", "--atol", "--inputs", "--outputs", "--step", "--bode", "--settle", "--no-settle", "--set"});
+  r.out = a.out;
+  r.at = a.at.value_or(-1);
+  r.integrator = a.integrator.empty() ? lm.simulation.integrator : a.integrator;
+  r.integration.rtol = a.rtol.value_or(lm.simulation.rtol);
+  r.integration.atol = a.atol.value_or(lm.simulation.atol);
+  r.start = StartOptions{a.settle.value_or(lm.simulation.settle), a.speed.value_or(lm.simulation.initialSpeed)};
+  if (!a.inputs.empty()) r.linear.inputs = splitList(a.inputs);
+  if (!a.outputs.empty()) r.linear.outputs = splitList(a.outputs);
+  r.linear.relativeStep = a.step.value_or(r.linear.relativeStep);
+  if (!a.bode.empty()) {
+    const std::vector<std::string> grid = splitList(a.bode);
+    if (grid.size() != 3) throw UsageError("--bode needs FMIN,FMAX,N");
+    r.fMin = optionNumber("--bode", grid[0]), r.fMax = optionNumber("--bode", grid[1]);
+    const double n = optionNumber("--bode", grid[2]);
+    if (!(r.fMin > 0 && r.fMax > r.fMin && n >= 2 && n <= 1e5 && n == std::floor(n)))
+      throw UsageError("--bode needs 0 < FMIN < FMAX and a whole N from 2 to 1e5");
+    r.points = static_cast<int>(n);
   }
   if (!(r.linear.relativeStep > 0 && r.linear.relativeStep < 0.1)) throw UsageError("--step must be in (0, 0.1)");
   if (!(r.integration.rtol >= 0) || !(r.integration.atol >= 0)) throw UsageError("--rtol and --atol must be > 0");
@@ -524,9 +532,9 @@ State operatingPoint(const LoadedModel& lm, const LinearizeRequest& r) {
   return sim.state();
 }
 
-int linearizeCommand(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
-  LoadedModel lm = loadAny(args[1], overrides);
-  const LinearizeRequest r = parseLinearize(args, lm);
+int linearizeCommand(const LinearizeArgs& a) {
+  LoadedModel lm = loadAny(a.m.model, a.m.overrides());
+  const LinearizeRequest r = linearizeRequest(a, lm);
   const State op = operatingPoint(lm, r);
   const LinearModel lin = linearize(*lm.model, op, lm.inputs, r.linear);
   const std::vector<Mode> modes = modalAnalysis(lin);
@@ -555,22 +563,24 @@ int linearizeCommand(const std::vector<std::string>& args, const std::vector<Par
   return kExitOk;
 }
 
-int kinematics(const std::vector<std::string>& args, const std::vector<ParameterOverride>& overrides) {
-  std::string out = "out", animationPath;
-  double tEnd = 1.0, dt = 0.01;
+struct KinematicsArgs {
+  ModelArgs m;
+  std::string out = "out", animation, format = "csv", channels;
+  std::optional<double> tEnd, dt;
+};
+
+// Kinematic analysis of a fully driven model: at each output time the pose (assembly), the
+// velocities and, with eq. 7, the accelerations and the reactions that make that motion (the
+// inverse dynamics), written as the standard channels in the run's formats.
+int kinematics(const KinematicsArgs& a) {
+  const std::string& out = a.out;
+  const std::string& animationPath = a.animation;
+  const double tEnd = a.tEnd.value_or(1.0), dt = a.dt.value_or(0.01);
   ResultOptions results;
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const bool hasValue = i + 1 < args.size();
-    if (args[i] == "-o" && hasValue) out = args[++i];
-    else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
-    else if (args[i] == "--animation" && hasValue) animationPath = args[++i];
-    else if (args[i] == "--format" && hasValue) results.format = resultFormatOption(args[++i]);
-    else if (args[i] == "--channels" && hasValue) results.channels = splitList(args[++i]);
-    else badOption(args[i], {"-o", "--t-end", "--dt", "--animation", "--format", "--channels", "--set"});
-  }
+  results.format = resultFormatOption(a.format);
+  results.channels = splitList(a.channels);
   if (!(dt > 0) || !(tEnd >= 0) || tEnd / dt > 1e8) throw UsageError("--dt must be > 0, --t-end >= 0, at most 1e8 rows");
-  LoadedModel lm = loadAny(args[1], overrides);
+  LoadedModel lm = loadAny(a.m.model, a.m.overrides());
   Model& model = *lm.model;
   Workspace ws(model);
   State s = model.initialState();
@@ -607,16 +617,16 @@ int kinematics(const std::vector<std::string>& args, const std::vector<Parameter
 
 // `odyn animate RESULTS.csv -o F.glb`: the model is the one the run's summary names (with
 // its overrides), unless --model gives it.
-int animateCommand(const std::vector<std::string>& args, std::vector<ParameterOverride> overrides) {
-  std::string out, modelPath;
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const bool hasValue = i + 1 < args.size();
-    if (args[i] == "-o" && hasValue) out = args[++i];
-    else if (args[i] == "--model" && hasValue) modelPath = args[++i];
-    else badOption(args[i], {"-o", "--model", "--set"});
-  }
-  const std::string csv = args[1];
-  if (out.empty()) throw UsageError("animate needs -o FILE.glb");
+struct AnimateArgs {
+  std::string results, out, model;
+  std::vector<std::string> sets;
+};
+
+int animateCommand(const AnimateArgs& a) {
+  std::string modelPath = a.model;
+  std::vector<ParameterOverride> overrides = ModelArgs{"", a.sets}.overrides();
+  const std::string& csv = a.results;
+  const std::string& out = a.out;
   if (modelPath.empty()) {
     std::filesystem::path summary = csv;
     summary.replace_extension();
@@ -666,18 +676,16 @@ std::string reportAnimation(const std::filesystem::path& csv, const std::filesys
 
 // `odyn report DIR`: DIR/report.html, one section per run summary in DIR (its results CSV
 // beside it), with the summary, plots and the animation.
-int reportCommand(const std::vector<std::string>& args) {
-  const std::filesystem::path dir = args[1];
-  std::string out;
-  std::vector<std::string> channels;
-  bool animate = true;
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const bool hasValue = i + 1 < args.size();
-    if (args[i] == "-o" && hasValue) out = args[++i];
-    else if (args[i] == "--channels" && hasValue) channels = splitList(args[++i]);
-    else if (args[i] == "--no-animation") animate = false;
-    else badOption(args[i], {"-o", "--channels", "--no-animation"});
-  }
+struct ReportArgs {
+  std::string dir, out, channels;
+  bool noAnimation = false;
+};
+
+int reportCommand(const ReportArgs& a) {
+  const std::filesystem::path dir = a.dir;
+  std::string out = a.out;
+  const std::vector<std::string> channels = splitList(a.channels);
+  const bool animate = !a.noAnimation;
   if (!std::filesystem::is_directory(dir)) throw UsageError("report needs a results folder, '" + dir.string() + "' is not one");
   std::vector<std::filesystem::path> summaries;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
@@ -729,6 +737,219 @@ int studyCommand(const std::vector<std::string>& args) {
   return kExitUsage;
 }
 
+
+
+struct RunArgs {
+  ModelArgs m;
+  std::string out = "out", integrator, inputs, animation, format = "csv", channels;
+  std::optional<double> tEnd, dt, rtol, atol, maxStep, initialStep, maxWallTime, fixedStep, jacobianRefresh;
+  std::optional<bool> settle;
+  bool quiet = false;
+  std::vector<std::string> commandLine;
+};
+
+// `odyn run`: the model file's simulation settings, each overridden by its option.
+int runCommand(const RunArgs& a) {
+  LoadedModel lm = loadAny(a.m.model, a.m.overrides());
+  const std::string integrator = a.fixedStep ? "fixed" : !a.integrator.empty() ? a.integrator : lm.simulation.integrator;
+  const double tEnd = a.tEnd.value_or(lm.simulation.tEnd), dt = a.dt.value_or(lm.simulation.outputInterval);
+  IntegratorOptions opt;
+  opt.rtol = a.rtol.value_or(lm.simulation.rtol);
+  opt.atol = a.atol.value_or(lm.simulation.atol);
+  opt.maxStep = a.maxStep.value_or(lm.simulation.maxStep);
+  opt.initialStep = a.initialStep.value_or(lm.simulation.initialStep);
+  opt.maxWallSeconds = a.maxWallTime.value_or(lm.simulation.maxWallTime);
+  opt.fixedStep = a.fixedStep.value_or(lm.simulation.fixedStep);
+  if (a.jacobianRefresh) {
+    const double n = *a.jacobianRefresh;
+    if (!(n >= 1 && n <= 1e6) || n != std::floor(n)) throw UsageError("--jacobian-refresh needs a whole number from 1 to 1e6");
+    opt.fixedStepRefresh = static_cast<int>(n);
+  }
+  ResultOptions results;
+  results.format = resultFormatOption(a.format);
+  results.channels = splitList(a.channels);
+  if (!a.channels.empty() && results.channels.empty()) throw UsageError("--channels needs at least one pattern");
+  // Tolerances the file and the command line leave open: the integrator's default.
+  if (opt.rtol == 0) opt.rtol = defaultTolerance(integrator);
+  if (opt.atol == 0) opt.atol = defaultTolerance(integrator);
+  if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) || !(opt.fixedStep > 0) ||
+      !(opt.initialStep >= 0) || !(opt.maxWallSeconds >= 0))
+    throw UsageError("--dt, --rtol, --atol and --max-step, --fixed-step must be > 0, --t-end, --initial-step and --max-wall-time >= 0");
+  if (tEnd / dt > 1e8) throw UsageError("--t-end / --dt asks for more than 1e8 output rows");
+  std::optional<InputSignal> signal;
+  if (!a.inputs.empty()) {
+    signal = InputSignal::readCsv(a.inputs);
+    checkSignal(*signal, a.inputs, lm.inputs);
+  }
+  RunProvenance provenance;
+  provenance.commandLine = "odyn";
+  for (const std::string& w : a.commandLine) provenance.commandLine += " " + w;
+  if (std::filesystem::is_regular_file(a.m.model)) provenance.modelFile = a.m.model;
+  provenance.overrides = a.m.sets;
+  provenance.inputsFile = a.inputs;
+  provenance.modelWarnings = lm.warnings;
+  for (const std::string& w : lm.warnings) std::cout << "warning: " << w << "\n";
+  return run(lm.name, a.out, integrator, tEnd, dt, opt, a.quiet, a.settle.value_or(lm.simulation.settle), lm.simulation.initialSpeed,
+             std::move(lm.model), provenance, signal ? &*signal : nullptr, lm.inputs, a.animation, results);
+}
+
+// A number option: parsed by optionNumber (finite, the option named in the error).
+void numberOption(CLI::App* command, const std::string& name, std::optional<double>& into, const std::string& help) {
+  command->add_option_function<std::string>(name, [&into, name](const std::string& text) { into = optionNumber(name, text); }, help)
+      ->type_name("NUMBER");
+}
+
+void modelOptions(CLI::App* command, ModelArgs& m) {
+  command->add_option("MODEL", m.model, "a model file (docs/model-format.md) or a built-in model")->required();
+  command->add_option("--set", m.sets, "element.key=value: override a model-file parameter (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("ELEMENT.KEY=VALUE");
+}
+
+void settleOptions(CLI::App* command, std::optional<bool>& settle) {
+  command->add_flag_callback("--settle", [&settle] { settle = true; }, "static equilibrium first");
+  command->add_flag_callback("--no-settle", [&settle] { settle = false; }, "no static equilibrium first");
+}
+
+// Every command's arguments, parsed by CLI11 into the command's structure.
+struct CommandLine {
+  CLI::App app{"odyn: full-vehicle dynamics in one DAE (odyn --help for the commands)", "odyn"};
+  ModelArgs check, info;
+  bool schema = false;
+  RunArgs run;
+  KinematicsArgs kinematics;
+  AnimateArgs animate;
+  ReportArgs report;
+  ExportArgs exportFmu;
+  LinearizeArgs linearize;
+
+  CommandLine() {
+    app.require_subcommand(1);
+    modelOptions(app.add_subcommand("check", "assemble MODEL and report its degrees of freedom"), check);
+    CLI::App* i = app.add_subcommand("info", "the elements, their states and the output channels; --schema: element kinds");
+    i->add_option("MODEL", info.model, "a model file or a built-in model; with --schema an element kind");
+    i->add_option("--set", info.sets, "element.key=value")->allow_extra_args(false);
+    i->add_flag("--schema", schema, "the model-file element kinds, or one kind's keys with units and defaults");
+    addRun();
+    addKinematics();
+    CLI::App* a = app.add_subcommand("animate", "the glTF 2.0 animation of a run's results");
+    a->add_option("RESULTS", animate.results, "a results CSV of odyn run")->required();
+    a->add_option("-o", animate.out, "the .glb to write")->required();
+    a->add_option("--model", animate.model, "the model (default: the one the run's summary names)");
+    a->add_option("--set", animate.sets, "element.key=value")->allow_extra_args(false);
+    CLI::App* r = app.add_subcommand("report", "DIR/report.html: each run's summary, plots and animation");
+    r->add_option("DIR", report.dir, "a folder of run results")->required();
+    r->add_option("-o", report.out, "the page to write (DIR/report.html)");
+    r->add_option("--channels", report.channels, "the channels to plot, globs P,...");
+    r->add_flag("--no-animation", report.noAnimation, "no animation");
+    addExport();
+    addLinearize();
+  }
+
+  void addRun() {
+    CLI::App* c = app.add_subcommand("run", "dynamic simulation: DIR/MODEL.csv and DIR/MODEL_summary.json");
+    modelOptions(c, run.m);
+    c->add_option("-o", run.out, "output folder (out)");
+    c->add_option("--integrator", run.integrator, "pece, ida, ida-dense or fixed (the file's, else pece)");
+    numberOption(c, "--t-end", run.tEnd, "end time, s");
+    numberOption(c, "--dt", run.dt, "output interval, s");
+    numberOption(c, "--rtol", run.rtol, "relative tolerance");
+    numberOption(c, "--atol", run.atol, "absolute tolerance");
+    numberOption(c, "--max-step", run.maxStep, "largest step, s");
+    numberOption(c, "--initial-step", run.initialStep, "first step, s");
+    numberOption(c, "--max-wall-time", run.maxWallTime, "stop after this wall time, s");
+    numberOption(c, "--fixed-step", run.fixedStep, "the fixed-step real-time integrator with this step, s");
+    numberOption(c, "--jacobian-refresh", run.jacobianRefresh, "fixed step: the Jacobian refreshed over N steps (10)");
+    c->add_option("--inputs", run.inputs, "the model's inputs over time, a CSV time,name,...");
+    c->add_option("--animation", run.animation, "the bodies' motion as a glTF 2.0 binary (.glb)");
+    c->add_option("--format", run.format, "csv or hdf5 (csv)");
+    c->add_option("--channels", run.channels, "only the channels matching these globs, P,...");
+    c->add_flag("--quiet", run.quiet, "no progress display");
+    settleOptions(c, run.settle);
+  }
+
+  void addKinematics() {
+    CLI::App* c = app.add_subcommand("kinematics", "kinematic analysis over time of a fully driven MODEL");
+    modelOptions(c, kinematics.m);
+    c->add_option("-o", kinematics.out, "output folder (out)");
+    numberOption(c, "--t-end", kinematics.tEnd, "end time, s (1)");
+    numberOption(c, "--dt", kinematics.dt, "output interval, s (0.01)");
+    c->add_option("--format", kinematics.format, "csv or hdf5 (csv)");
+    c->add_option("--channels", kinematics.channels, "only the channels matching these globs, P,...");
+    c->add_option("--animation", kinematics.animation, "the motion as a glTF 2.0 binary (.glb)");
+  }
+
+  void addExport() {
+    CLI::App* c = app.add_subcommand("export-fmu", "an FMI 2.0 co-simulation FMU of MODEL");
+    modelOptions(c, exportFmu.m);
+    c->add_option("-o", exportFmu.out, "the .fmu to write")->required();
+    c->add_option("--integrator", exportFmu.integrator, "pece, ida, ida-dense or fixed (the file's)");
+    numberOption(c, "--rtol", exportFmu.rtol, "relative tolerance");
+    numberOption(c, "--atol", exportFmu.atol, "absolute tolerance");
+    numberOption(c, "--fixed-step", exportFmu.fixedStep, "the fixed-step integrator with this step, s");
+    c->add_option("--fmu-binary", exportFmu.binary, "the FMU binary to pack (odyn_fmu2.so beside odyn)");
+  }
+
+  void addLinearize() {
+    CLI::App* c = app.add_subcommand("linearize", "A, B, C, D, the modes and the frequency responses");
+    modelOptions(c, linearize.m);
+    c->add_option("-o", linearize.out, "output folder (out)");
+    numberOption(c, "--at", linearize.at, "at time T of a run from the start, s");
+    numberOption(c, "--speed", linearize.speed, "rolling start, m/s");
+    c->add_option("--integrator", linearize.integrator, "the integrator of that run");
+    numberOption(c, "--rtol", linearize.rtol, "relative tolerance of that run");
+    numberOption(c, "--atol", linearize.atol, "absolute tolerance of that run");
+    c->add_option("--inputs", linearize.inputs, "model inputs for B, D, a,b (all)");
+    c->add_option("--outputs", linearize.outputs, "result channels for C, D, c,d");
+    numberOption(c, "--step", linearize.step, "central-difference step relative to max(1, |value|) (1e-5)");
+    c->add_option("--bode", linearize.bode, "frequency grid in Hz, FMIN,FMAX,N (0.1,100,200)");
+    settleOptions(c, linearize.settle);
+  }
+
+  // The command's names, for a mistyped one.
+  std::vector<std::string> commandNames() const {
+    std::vector<std::string> out = {"study"};
+    for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) out.push_back(c->get_name());
+    return out;
+  }
+};
+
+// A CLI11 parse error as odyn reports it: the option named, with the nearest one for an
+// unknown option.
+std::string parseErrorMessage(const CLI::ParseError& e, const CLI::App& app) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) return e.what();
+  for (const CLI::App* c : app.get_subcommands()) {
+    const std::vector<std::string> extras = c->remaining();
+    if (extras.empty()) continue;
+    std::vector<std::string> known;
+    for (const CLI::Option* o : c->get_options()) {
+      for (const std::string& n : o->get_lnames()) known.push_back("--" + n);
+      for (const std::string& n : o->get_snames()) known.push_back("-" + n);
+    }
+    const std::string& word = extras.front();
+    if (!word.empty() && word[0] == '-') return "unknown option '" + word + "'" + didYouMean(word, known) + " (odyn " + c->get_name() + " --help)";
+    return "unexpected argument '" + word + "' (odyn " + c->get_name() + " --help)";
+  }
+  return e.what();
+}
+
+int dispatch(const CommandLine& cl) {
+  const CLI::App* c = cl.app.get_subcommands().front();
+  const std::string name = c->get_name();
+  if (name == "check") return check(cl.check.model, cl.check.overrides());
+  if (name == "info" && cl.schema) return schema(cl.info.model);
+  if (name == "info") {
+    if (cl.info.model.empty()) throw UsageError("info needs MODEL (or --schema)");
+    return info(cl.info.model, cl.info.overrides());
+  }
+  if (name == "run") return runCommand(cl.run);
+  if (name == "kinematics") return kinematics(cl.kinematics);
+  if (name == "animate") return animateCommand(cl.animate);
+  if (name == "report") return reportCommand(cl.report);
+  if (name == "export-fmu") return exportFmuCommand(cl.exportFmu);
+  return linearizeCommand(cl.linearize);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -742,112 +963,20 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   try {
-    const std::string cmd = args[0];
-    // Options shared by the commands: parameter overrides.
-    std::vector<ParameterOverride> overrides;
-    std::vector<std::string> overrideTexts;
-    const std::vector<std::string> commandLine = args;
-    for (std::size_t i = 2; i + 1 < args.size();) {
-      if (args[i] == "--set") {
-        overrideTexts.push_back(args[i + 1]);
-        try {
-          overrides.push_back(ParameterOverride::parse(args[i + 1]));
-        } catch (const std::invalid_argument& e) {
-          throw UsageError(std::string("--set: ") + e.what());
-        }
-        args.erase(args.begin() + static_cast<std::ptrdiff_t>(i), args.begin() + static_cast<std::ptrdiff_t>(i) + 2);
-      } else {
-        ++i;
-      }
+    if (args[0] == "study") return studyCommand(args);  // Python's own parser
+    CommandLine cl;
+    const std::vector<std::string> commands = cl.commandNames();
+    if (std::find(commands.begin(), commands.end(), args[0]) == commands.end())
+      throw UsageError("unknown command '" + args[0] + "'" + didYouMean(args[0], commands) + " (odyn --help lists them)");
+    cl.run.commandLine = args;
+    try {
+      cl.app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return cl.app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      throw UsageError(parseErrorMessage(e, cl.app));
     }
-    if (cmd == "export-fmu" && args.size() >= 2) return exportFmuCommand(args, overrides);
-    if (cmd == "linearize" && args.size() >= 2) return linearizeCommand(args, overrides);
-    if (cmd == "study" && args.size() >= 2) return studyCommand(args);
-    if (cmd == "animate" && args.size() >= 2) return animateCommand(args, overrides);
-    if (cmd == "report" && args.size() >= 2) return reportCommand(args);
-    if (cmd == "check" && args.size() == 2) return check(args[1], overrides);
-    if (cmd == "info" && args.size() >= 2 && args[1] == "--schema") return schema(args.size() == 3 ? args[2] : "", args.size() > 3);
-    if (cmd == "info" && args.size() == 2) return info(args[1], overrides);
-    if (cmd == "run" && args.size() >= 2) {
-      LoadedModel lm = loadAny(args[1], overrides);
-      std::string out = "out", integrator = lm.simulation.integrator;
-      double tEnd = lm.simulation.tEnd, dt = lm.simulation.outputInterval;
-      bool quiet = false, settle = lm.simulation.settle;
-      std::string signalPath, animationPath;
-      ResultOptions results;
-      IntegratorOptions opt;
-      opt.rtol = lm.simulation.rtol;
-      opt.atol = lm.simulation.atol;
-      opt.maxStep = lm.simulation.maxStep;
-      opt.initialStep = lm.simulation.initialStep;
-      opt.maxWallSeconds = lm.simulation.maxWallTime;
-      opt.fixedStep = lm.simulation.fixedStep;
-      for (std::size_t i = 2; i < args.size(); ++i) {
-        const bool hasValue = i + 1 < args.size();
-        if (args[i] == "-o" && hasValue) out = args[++i];
-        else if (args[i] == "--integrator" && hasValue) integrator = args[++i];
-        else if (args[i] == "--t-end" && hasValue) tEnd = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--dt" && hasValue) dt = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--rtol" && hasValue) opt.rtol = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--atol" && hasValue) opt.atol = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--fixed-step" && hasValue) opt.fixedStep = optionNumber(args[i], args[i + 1]), integrator = "fixed", ++i;
-        else if (args[i] == "--jacobian-refresh" && hasValue) {
-          const double n = optionNumber(args[i], args[i + 1]);
-          if (!(n >= 1 && n <= 1e6) || n != std::floor(n)) throw UsageError("--jacobian-refresh needs a whole number from 1 to 1e6");
-          opt.fixedStepRefresh = static_cast<int>(n);
-          ++i;
-        }
-        else if (args[i] == "--max-step" && hasValue) opt.maxStep = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--initial-step" && hasValue) opt.initialStep = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--max-wall-time" && hasValue) opt.maxWallSeconds = optionNumber(args[i], args[i + 1]), ++i;
-        else if (args[i] == "--inputs" && hasValue) signalPath = args[++i];
-        else if (args[i] == "--animation" && hasValue) animationPath = args[++i];
-        else if (args[i] == "--format" && hasValue) results.format = resultFormatOption(args[++i]);
-        else if (args[i] == "--channels" && hasValue) {
-          for (const std::string& p : splitList(args[++i])) results.channels.push_back(p);
-          if (results.channels.empty()) throw UsageError("--channels needs at least one pattern");
-        }
-        else if (args[i] == "--quiet") quiet = true;
-        else if (args[i] == "--settle") settle = true;
-        else if (args[i] == "--no-settle") settle = false;
-        else badOption(args[i], {"-o", "--integrator", "--t-end", "--dt", "--rtol", "--atol", "--fixed-step", "--jacobian-refresh",
-                                 "--max-step", "--initial-step", "--max-wall-time", "--inputs", "--animation", "--format",
-                                 "--channels", "--quiet", "--settle", "--no-settle", "--set"});
-      }
-      // Tolerances the file and the command line leave open: the integrator's default.
-      if (opt.rtol == 0) opt.rtol = defaultTolerance(integrator);
-      if (opt.atol == 0) opt.atol = defaultTolerance(integrator);
-      if (!(dt > 0) || !(tEnd >= 0) || !(opt.rtol > 0) || !(opt.atol > 0) || !(opt.maxStep > 0) || !(opt.fixedStep > 0) || opt.fixedStepRefresh < 1 ||
-          !(opt.initialStep >= 0) || !(opt.maxWallSeconds >= 0)) {
-        std::cerr << "odyn: --dt, --rtol, --atol and --max-step, --fixed-step must be > 0, --t-end, --initial-step and "
-                     "--max-wall-time >= 0\n";
-        return kExitUsage;
-      }
-      if (tEnd / dt > 1e8) {
-        std::cerr << "odyn: --t-end / --dt asks for more than 1e8 output rows\n";
-        return kExitUsage;
-      }
-      std::optional<InputSignal> signal;
-      if (!signalPath.empty()) {
-        signal = InputSignal::readCsv(signalPath);
-        checkSignal(*signal, signalPath, lm.inputs);
-      }
-      RunProvenance provenance;
-      provenance.commandLine = "odyn";
-      for (const std::string& a : commandLine) provenance.commandLine += " " + a;
-      if (std::filesystem::is_regular_file(args[1])) provenance.modelFile = args[1];
-      provenance.overrides = overrideTexts;
-      provenance.inputsFile = signalPath;
-      provenance.modelWarnings = lm.warnings;
-      for (const std::string& w : lm.warnings) std::cout << "warning: " << w << "\n";
-      return run(lm.name, out, integrator, tEnd, dt, opt, quiet, settle, lm.simulation.initialSpeed, std::move(lm.model),
-                 provenance, signal ? &*signal : nullptr, lm.inputs, animationPath, results);
-    }
-    if (cmd == "kinematics" && args.size() >= 2) return kinematics(args, overrides);
-    const std::vector<std::string> commands = {"check", "info", "run", "animate", "report", "export-fmu", "linearize", "study", "kinematics"};
-    if (std::find(commands.begin(), commands.end(), cmd) == commands.end())
-      throw UsageError("unknown command '" + cmd + "'" + didYouMean(cmd, commands) + " (odyn --help lists them)");
-    throw UsageError("'" + cmd + "' needs a model or a results file (odyn --help)");
+    return dispatch(cl);
   } catch (const UsageError& e) {
     std::cerr << "odyn: " << e.what() << "\n";
     return kExitUsage;

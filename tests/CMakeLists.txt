@@ -239,7 +239,7 @@ odyn_expect(cli_run_with_input_signal 0 "completed: completed"
 odyn_expect(cli_input_signal_names_unknown_input 3 "brake_signal.csv: input 'brake' is not an input of the model \\(its inputs: pedal\\)"
             $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --set "driver.pedal={input: pedal}"
             --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/brake_signal.csv --quiet)
-odyn_expect(cli_export_fmu_needs_output 2 "export-fmu needs -o FILE.fmu" $<TARGET_FILE:odyn_cli> export-fmu ${_cvt})
+odyn_expect(cli_export_fmu_needs_output 2 "-o is required" $<TARGET_FILE:odyn_cli> export-fmu ${_cvt})
 odyn_expect(cli_export_fmu_bad_model 3 "no_such_model.yaml: cannot open the model file"
             $<TARGET_FILE:odyn_cli> export-fmu no_such_model.yaml -o x.fmu)
 odyn_expect(cli_export_fmu_writes 0 "wrote cvt.fmu \\(FMI 2.0 co-simulation, model identifier cvt_powertrain\\).*1 inputs"
@@ -306,7 +306,7 @@ odyn_expect(cli_unknown_command_suggests 2 "unknown command 'rn'; did you mean '
             $<TARGET_FILE:odyn_cli> rn ${_cvt})
 odyn_expect(cli_unknown_option_suggests 2 "unknown option '--tend'; did you mean '--t-end'\\?"
             $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --tend 2)
-odyn_expect(cli_option_without_value 2 "option '--dt' needs a value"
+odyn_expect(cli_option_without_value 2 "--dt: 1 required NUMBER missing"
             $<TARGET_FILE:odyn_cli> kinematics ${PROJECT_SOURCE_DIR}/models/four_bar.yaml --dt)
 odyn_expect(cli_newer_format_version_warns 0 "warning: .*newer_format_version.yaml:2: format version 2 is newer than this reader's \\(1\\)"
             $<TARGET_FILE:odyn_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/newer_format_version.yaml)

@@ -206,8 +206,8 @@ class Reader {
         return std::make_shared<SmoothStep>(c[0], c[1], c[2], c[3]);
       }
       if (kind == "lookup") {  // {lookup: {input: <function>, x: [...], y: [...]}}: y(x) at x = input(t)
-        checkKeys(a, what + " lookup", {"input", "x", "y"});
-        auto table = std::make_shared<CubicSpline>(numbers(a["x"], what + " lookup x"), numbers(a["y"], what + " lookup y"));
+        checkKeys(a, what + " lookup", {"input", "x", "y", "interpolation"});
+        auto table = tableFunction(a, numbers(a["x"], what + " lookup x"), numbers(a["y"], what + " lookup y"), what + " lookup");
         return std::make_shared<Composition>(table, parseFunction(a, "input", what + " lookup"));
       }
       if (kind == "bump") {
@@ -223,8 +223,8 @@ class Reader {
                                        number(a, "duration", who), number(a, "start", who, 0.0));
       }
       if (kind == "table") {
-        checkKeys(a, what + " table", {"t", "value"});
-        return std::make_shared<CubicSpline>(numbers(a["t"], what + " table t"), numbers(a["value"], what + " table value"));
+        checkKeys(a, what + " table", {"t", "value", "interpolation"});
+        return tableFunction(a, numbers(a["t"], what + " table t"), numbers(a["value"], what + " table value"), what + " table");
       }
     } catch (const std::invalid_argument& e) {
       fail(a, what + ": " + e.what());
@@ -241,6 +241,16 @@ class Reader {
       std::make_shared<std::map<std::string, std::shared_ptr<ExternalInput>>>();
 
   // {sine: {amplitude, frequency (Hz) or omega (rad/s), phase (rad), offset}}.
+  // A table's interpolation: spline (C2 natural cubic spline, the default), linear, or
+  // monotone (C1 piecewise cubic without overshoot).
+  TimeFunctionPtr tableFunction(const YAML::Node& a, std::vector<double> x, std::vector<double> y, const std::string& who) const {
+    const std::string how = text(a, "interpolation", who, std::string("spline"));
+    if (how == "spline") return std::make_shared<CubicSpline>(std::move(x), std::move(y));
+    if (how == "linear") return std::make_shared<PiecewiseLinear>(std::move(x), std::move(y));
+    if (how == "monotone") return std::make_shared<MonotoneCubic>(std::move(x), std::move(y));
+    fail(a["interpolation"], who + ": interpolation must be spline, linear or monotone, got '" + how + "'" +
+                                 didYouMean(how, {"spline", "linear", "monotone"}));
+  }
   TimeFunctionPtr sine(const YAML::Node& a, const std::string& what) const {
     const std::string who = what + " sine";
     if (!a.IsMap()) fail(a, who + " needs {amplitude, frequency or omega, phase, offset}");

@@ -30,15 +30,109 @@ double Polynomial::secondDerivative(double t) const {
   return v;
 }
 
+namespace {
+
+// Every table: >= 2 points, as many values as abscissae, the abscissae strictly increasing.
+void checkTable(const std::vector<double>& t, const std::vector<double>& f) {
+  if (t.size() < 2 || f.size() != t.size())
+    throw std::invalid_argument("table needs at least 2 points and as many values as abscissae");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1]))
+      throw std::invalid_argument("table abscissae must increase strictly (point " + std::to_string(k + 1) + ")");
+}
+
+// The segment [t_k, t_k+1] holding x (at a knot, the one it starts; outside, the end ones).
+std::size_t tableSegment(const std::vector<double>& t, double x) {
+  auto it = std::upper_bound(t.begin(), t.end(), x);
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - t.begin(), 1)) - 1;
+  return std::min(k, t.size() - 2);
+}
+
+// A step no longer than half the shortest segment samples each one.
+void tableFeature(const std::vector<double>& t, std::vector<TimeFeature>& out) {
+  double shortest = INFINITY;
+  for (std::size_t k = 1; k < t.size(); ++k) shortest = std::min(shortest, t[k] - t[k - 1]);
+  out.push_back({t.front(), t.back(), 0.5 * shortest});
+}
+
+int sign(double x) { return (x > 0) - (x < 0); }
+
+// The end slope of a PCHIP table: the three-point formula, zero where it leaves the end
+// secant's sign, at most 3 secants where the secants change sign (SciPy's _edge_case).
+double pchipEndSlope(double h0, double h1, double m0, double m1) {
+  double d = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+  if (sign(d) != sign(m0)) d = 0;
+  else if (sign(m0) != sign(m1) && std::abs(d) > 3 * std::abs(m0)) d = 3 * m0;
+  return d;
+}
+
+}  // namespace
+
+PiecewiseLinear::PiecewiseLinear(std::vector<double> t, std::vector<double> f) : t_(std::move(t)), f_(std::move(f)) {
+  checkTable(t_, f_);
+}
+
+double PiecewiseLinear::derivative(double t) const {
+  const std::size_t k = tableSegment(t_, t);
+  return (f_[k + 1] - f_[k]) / (t_[k + 1] - t_[k]);
+}
+
+double PiecewiseLinear::value(double t) const {
+  const std::size_t k = tableSegment(t_, t);
+  return f_[k] + derivative(t) * (t - t_[k]);
+}
+
+void PiecewiseLinear::features(std::vector<TimeFeature>& out) const { tableFeature(t_, out); }
+
+MonotoneCubic::MonotoneCubic(std::vector<double> t, std::vector<double> f) : t_(std::move(t)), f_(std::move(f)) {
+  checkTable(t_, f_);
+  const std::size_t n = t_.size();
+  std::vector<double> h(n - 1), m(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) h[k] = t_[k + 1] - t_[k], m[k] = (f_[k + 1] - f_[k]) / h[k];
+  d_.assign(n, m[0]);
+  if (n == 2) return;  // a straight line
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    if (sign(m[k - 1]) * sign(m[k]) <= 0) {
+      d_[k] = 0;  // a local extremum or a flat neighbour: the table's shape says flat
+      continue;
+    }
+    const double w1 = 2 * h[k] + h[k - 1], w2 = h[k] + 2 * h[k - 1];
+    d_[k] = (w1 + w2) / (w1 / m[k - 1] + w2 / m[k]);
+  }
+  d_[0] = pchipEndSlope(h[0], h[1], m[0], m[1]);
+  d_[n - 1] = pchipEndSlope(h[n - 2], h[n - 3], m[n - 2], m[n - 3]);
+}
+
+double MonotoneCubic::value(double t) const {
+  if (t < t_.front()) return f_.front() + d_.front() * (t - t_.front());
+  if (t > t_.back()) return f_.back() + d_.back() * (t - t_.back());
+  const std::size_t k = tableSegment(t_, t);
+  const double h = t_[k + 1] - t_[k], s = (t - t_[k]) / h;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  return h00 * f_[k] + h10 * h * d_[k] + h01 * f_[k + 1] + h11 * h * d_[k + 1];
+}
+
+double MonotoneCubic::derivative(double t) const {
+  if (t < t_.front()) return d_.front();
+  if (t > t_.back()) return d_.back();
+  const std::size_t k = tableSegment(t_, t);
+  const double h = t_[k + 1] - t_[k], s = (t - t_[k]) / h;
+  return 6 * s * (1 - s) * (f_[k + 1] - f_[k]) / h + (1 - s) * (1 - 3 * s) * d_[k] + s * (3 * s - 2) * d_[k + 1];
+}
+
+double MonotoneCubic::secondDerivative(double t) const {
+  if (t < t_.front() || t > t_.back()) return 0.0;
+  const std::size_t k = tableSegment(t_, t);
+  const double h = t_[k + 1] - t_[k], s = (t - t_[k]) / h;
+  return (6 * (1 - 2 * s) * (f_[k + 1] - f_[k]) / h + (6 * s - 4) * d_[k] + (6 * s - 2) * d_[k + 1]) / h;
+}
+
+void MonotoneCubic::features(std::vector<TimeFeature>& out) const { tableFeature(t_, out); }
+
 CubicSpline::CubicSpline(std::vector<double> t, std::vector<double> f)
     : t_(std::move(t)), f_(std::move(f)) {
+  checkTable(t_, f_);
   const std::size_t n = t_.size();
-  if (n < 2 || f_.size() != n)
-    throw std::invalid_argument("table needs at least 2 points and as many values as abscissae");
-  for (std::size_t k = 1; k < n; ++k)
-    if (!(t_[k] > t_[k - 1]))
-      throw std::invalid_argument("table abscissae must increase strictly (point " +
-                                  std::to_string(k + 1) + ")");
   // Natural spline: tridiagonal system for the knot curvatures, m_0 = m_{n-1} = 0.
   m_.assign(n, 0.0);
   if (n > 2) {
@@ -55,11 +149,7 @@ CubicSpline::CubicSpline(std::vector<double> t, std::vector<double> f)
   }
 }
 
-std::size_t CubicSpline::segment(double t) const {
-  auto it = std::upper_bound(t_.begin(), t_.end(), t);
-  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - t_.begin(), 1)) - 1;
-  return std::min(k, t_.size() - 2);
-}
+std::size_t CubicSpline::segment(double t) const { return tableSegment(t_, t); }
 
 double CubicSpline::value(double t) const {
   if (t < t_.front()) return f_.front() + derivative(t_.front()) * (t - t_.front());
@@ -175,11 +265,7 @@ TimeFunctionPtr linear(double value0, double rate) {
 
 // A table: its knots bound the segments; a step no longer than half the shortest segment
 // samples each one.
-void CubicSpline::features(std::vector<TimeFeature>& out) const {
-  double shortest = INFINITY;
-  for (std::size_t k = 1; k < t_.size(); ++k) shortest = std::min(shortest, t_[k] - t_[k - 1]);
-  out.push_back({t_.front(), t_.back(), 0.5 * shortest});
-}
+void CubicSpline::features(std::vector<TimeFeature>& out) const { tableFeature(t_, out); }
 
 // A step or a bump: at least 8 steps across it.
 void SmoothStep::features(std::vector<TimeFeature>& out) const { out.push_back({t0_, t1_, (t1_ - t0_) / 8}); }

@@ -148,3 +148,35 @@ TEST(JointChannels, ADriverReportsItsTargetBesideTheMeasuredAngle) {
     EXPECT_NEAR(rows.rows.back()[static_cast<std::size_t>(rows.set.find("crank.yaw"))], target, 1e-12);
   }
 }
+
+// A table's interpolation is the model file's choice: the same points read as a linear and
+// as a monotone table give the secant and a value without overshoot at the same time.
+TEST(JointChannels, ATableDriverUsesTheInterpolationItNames) {
+  for (const std::string how : {"linear", "monotone", "spline"}) {
+    const std::string path = writeModel("table_" + how,
+        "odyn: 1\nname: table\n"
+        "ground:\n  markers: [{name: P, point: [0, 0, 0]}]\n"
+        "bodies:\n  - {name: crank, mass: 1.0, inertia: [0.1, 0.1, 0.1], position: [0.5, 0, 0],\n"
+        "     markers: [{name: pivot, point: [-0.5, 0, 0]}]}\n"
+        "joints:\n  - {name: hinge, type: revolute, i: ground.P, j: crank.pivot}\n"
+        "drivers:\n  - {name: motor, type: rotation, i: ground.P, j: crank.pivot,\n"
+        "     function: {table: {t: [0, 1, 1.2, 3], value: [0, 0, 1, 1], interpolation: " + how + "}}}\n");
+    LoadedModel lm = loadModelFile(path);
+    DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+    Rows rows(*lm.model);
+    State s = lm.model->initialState();
+    s.t = 1.1;
+    rows.output(s, sys);
+    s.t = 2.0;
+    rows.output(s, sys);
+    const double mid = rows.at(0, "motor.target"), flat = rows.at(1, "motor.target");
+    if (how == "linear") {
+      EXPECT_NEAR(mid, 0.5, 1e-14);
+    }
+    if (how == "spline") {
+      EXPECT_GT(std::abs(flat - 1.0), 1e-3) << "the natural spline was expected to overshoot";
+    } else {
+      EXPECT_NEAR(flat, 1.0, 1e-15) << how;
+    }
+  }
+}

@@ -136,3 +136,70 @@ TEST(TimeFunctions, SineAndChirpHaveTheirDerivativesAndFeatures) {
   EXPECT_NEAR(f[1].maxStep, 2 * M_PI / 4.0 / 20, 1e-15);
   EXPECT_THROW(Chirp(1, 1, 2, 0), std::invalid_argument);
 }
+
+namespace {
+// Central differences of f's value and derivative at t, against its derivatives.
+void expectConsistentDerivatives(const TimeFunction& f, double t, double tol) {
+  const double h = 1e-6;
+  EXPECT_NEAR(f.derivative(t), (f.value(t + h) - f.value(t - h)) / (2 * h), tol) << "at t = " << t;
+  EXPECT_NEAR(f.secondDerivative(t), (f.derivative(t + h) - f.derivative(t - h)) / (2 * h), 100 * tol) << "at t = " << t;
+}
+}  // namespace
+
+TEST(TimeFunction, PiecewiseLinearTableIsTheSecantOfEachSegment) {
+  PiecewiseLinear f({0, 1, 3}, {2, 4, 1});
+  EXPECT_DOUBLE_EQ(f.value(0), 2);
+  EXPECT_DOUBLE_EQ(f.value(0.25), 2.5);
+  EXPECT_DOUBLE_EQ(f.value(1), 4);
+  EXPECT_DOUBLE_EQ(f.value(2), 2.5);
+  EXPECT_DOUBLE_EQ(f.derivative(0.5), 2);
+  EXPECT_DOUBLE_EQ(f.derivative(1), -1.5);  // a knot: the next segment's slope
+  EXPECT_DOUBLE_EQ(f.derivative(2.9), -1.5);
+  EXPECT_DOUBLE_EQ(f.value(4), -0.5);   // continues with the end slope
+  EXPECT_DOUBLE_EQ(f.value(-1), 0);
+  EXPECT_EQ(f.secondDerivative(0.5), 0);
+  for (double t : {0.3, 1.7, 2.5}) expectConsistentDerivatives(f, t, 1e-8);
+  EXPECT_THROW(PiecewiseLinear({0, 0}, {1, 2}), std::invalid_argument);
+}
+
+// Against SciPy's PchipInterpolator (an independent implementation of the same method),
+// values printed by /usr/bin/python3 with scipy 1.10: x = [0, .5, 1.5, 2, 3.5, 4],
+// y = [0, .2, 1, 1.05, 3, 2.5], p(t), p'(t), p''(t).
+TEST(TimeFunction, MonotoneCubicTableMatchesScipyPchip) {
+  MonotoneCubic f({0, 0.5, 1.5, 2, 3.5, 4}, {0, 0.2, 1.0, 1.05, 3.0, 2.5});
+  const double ref[][4] = {{0.1, 0.029638095238095238, 0.3253333333333333, 0.5638095238095238},
+                           {0.5, 0.2, 0.5142857142857143, 2.4155844155844153},
+                           {0.9, 0.539948051948052, 1.0379220779220777, 0.20259740259740244},
+                           {1.7, 1.0215818181818181, 0.07236363636363644, -0.1536363636363639},
+                           {2.6, 1.7715000000000005, 1.8525000000000003, 0.8666666666666663},
+                           {3.9, 2.6528, -1.4639999999999995, -1.62}};
+  for (const auto& r : ref) {
+    EXPECT_NEAR(f.value(r[0]), r[1], 1e-13) << r[0];
+    EXPECT_NEAR(f.derivative(r[0]), r[2], 1e-12) << r[0];
+    EXPECT_NEAR(f.secondDerivative(r[0]), r[3], 1e-11) << r[0];
+  }
+  for (double t : {0.2, 1.1, 1.9, 2.8, 3.7}) expectConsistentDerivatives(f, t, 1e-7);
+}
+
+TEST(TimeFunction, MonotoneCubicTableNeitherOvershootsNorBreaksC1) {
+  // A ramp and hold, where the cubic spline overshoots: the monotone table stays in [0, 1]
+  // and flat where the data are flat, and its slope is continuous at every knot.
+  const std::vector<double> t = {0, 1, 1.2, 3, 5}, v = {0, 0, 1, 1, 1};
+  MonotoneCubic f(t, v);
+  CubicSpline spline(t, v);
+  double splineMax = 0;
+  for (double x = 0; x <= 5; x += 0.001) {
+    EXPECT_GE(f.value(x), -1e-15);
+    EXPECT_LE(f.value(x), 1 + 1e-15);
+    if (x > 1.2 || x < 1) {
+      EXPECT_NEAR(f.derivative(x), 0.0, 1e-15) << x;
+    }
+    splineMax = std::max(splineMax, spline.value(x));
+  }
+  EXPECT_GT(splineMax, 1.05) << "the spline was expected to overshoot here";
+  for (std::size_t k = 1; k + 1 < t.size(); ++k)
+    EXPECT_NEAR(f.derivative(t[k] - 1e-12), f.derivative(t[k]), 1e-9) << "slope jumps at knot " << k;
+  // Linear data are reproduced exactly.
+  MonotoneCubic line({0, 1, 3, 4}, {1, 3, 7, 9});
+  for (double x : {0.3, 1.5, 3.2}) EXPECT_NEAR(line.value(x), 1 + 2 * x, 1e-14);
+}

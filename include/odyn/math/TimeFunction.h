@@ -70,6 +70,41 @@ class CubicSpline final : public TimeFunction {
   std::vector<double> t_, f_, m_;  // m_: second derivatives at the knots
 };
 
+/// Straight lines between the points (t_k, f_k): C0, its derivative the secant of the
+/// segment (at a knot, the next segment's), no curvature. Outside the table it continues
+/// with the end segments' slopes, as the cubic spline does. For forces and targets; a
+/// driver given one has an impulsive acceleration at every knot: give it a monotone table.
+/// Throws std::invalid_argument unless there are >= 2 points with strictly increasing t.
+class PiecewiseLinear final : public TimeFunction {
+ public:
+  PiecewiseLinear(std::vector<double> t, std::vector<double> f);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  double secondDerivative(double) const override { return 0.0; }
+  void features(std::vector<TimeFeature>& out) const override;
+
+ private:
+  std::vector<double> t_, f_;
+};
+
+/// Monotone piecewise-cubic Hermite interpolation (Fritsch & Carlson 1980, with the slopes
+/// of Fritsch & Butland 1984 as in SciPy's PCHIP): C1, no overshoot between the points (a
+/// monotone table gives a monotone function, a flat stretch stays flat). Knot slopes: the
+/// weighted harmonic mean of the neighbouring secants, 0 where they differ in sign; the end
+/// slopes from the three-point formula, limited to keep the shape. Outside the table it
+/// continues linearly with the end slopes. Throws as PiecewiseLinear.
+class MonotoneCubic final : public TimeFunction {
+ public:
+  MonotoneCubic(std::vector<double> t, std::vector<double> f);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  double secondDerivative(double t) const override;
+  void features(std::vector<TimeFeature>& out) const override;
+
+ private:
+  std::vector<double> t_, f_, d_;  // d_: slopes at the knots
+};
+
 /// Smooth step (ADAMS STEP, cubic): f0 for t <= t0, f1 for t >= t1, C1 in between.
 class SmoothStep final : public TimeFunction {
  public:

@@ -10,9 +10,10 @@ rm -rf "$out"
 if [[ $format == hdf5 ]]; then
   "$odyn" run "$model" -o "$out" --quiet --format hdf5 >/dev/null 2>&1 &
   pid=$!
-  # HDF5 rows are appended every 0.25 s: wait for the file, then for a few appends.
+  # HDF5 rows are appended as each chunk of 512 rows fills and at least every 2 s: wait for
+  # the file, then for two such appends.
   for _ in $(seq 1 1200); do [[ -n $(ls "$out"/*.h5 2>/dev/null) ]] && break; sleep 0.05; done
-  sleep 2
+  sleep 4.5
   kill "-$sig" "$pid" 2>/dev/null
   wait "$pid"
   echo "killed with SIG$sig (exit $?)"

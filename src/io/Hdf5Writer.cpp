@@ -11,7 +11,12 @@ namespace odyn {
 
 namespace {
 
-constexpr hsize_t kChunkRows = 1024;
+constexpr hsize_t kChunkRows = 512;
+// A flush of a partial chunk rewrites that chunk compressed, and in SWMR mode the file space
+// of the older copy is not reused: flushing every 0.25 s made a 20 s car run's file 47 MB
+// (8x its CSV) and the run 1.4x slower. Full chunks go out as they fill; partial ones at
+// most every kPartialFlushSeconds.
+constexpr double kPartialFlushSeconds = 2.0;
 
 // A scalar UTF-8 string attribute on an object.
 bool stringAttribute(hid_t object, const char* name, const std::string& value) {
@@ -105,7 +110,7 @@ void Hdf5Writer::write(const std::vector<double>& values) {
   for (std::size_t k = 0; k < values.size(); ++k) impl_->pending[k].push_back(values[k]);
   ++impl_->rows;
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->lastFlush).count();
-  if (impl_->rows - impl_->written >= kChunkRows || waited >= kFlushSeconds) flush();
+  if (impl_->rows % kChunkRows == 0 || waited >= kPartialFlushSeconds) flush();  // a chunk filled, or time
 }
 
 void Hdf5Writer::flush() {

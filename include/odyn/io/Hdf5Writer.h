@@ -2,7 +2,8 @@
 // HDF5 time histories (docs/results.md, "HDF5"): one 1-D dataset of doubles per channel at
 // the file's root, chunked, shuffled and deflated, with attributes `unit` and `name` (the
 // channel's name as written in the CSV; a '/' in it becomes "%2F" in the dataset's name).
-// Rows are buffered and appended at least every kFlushSeconds; the file is written in
+// Rows are buffered and appended whenever a chunk fills and at least every 2 s (a partial
+// chunk appended is rewritten whole, and SWMR does not reuse its old space); the file is written in
 // HDF5's single-writer/multiple-reader mode, so it can be read while the run goes and stays
 // readable, up to the last flush, when the run is killed.
 #include <memory>

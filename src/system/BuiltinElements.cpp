@@ -17,6 +17,7 @@ const ElementRegistry& ElementRegistry::builtin() {
     registerTireKinds(r);
     registerBrakeKinds(r);
     registerAeroDragKinds(r);
+    registerAntiRollBarKinds(r);
     registerVehicleSensorKinds(r);
     registerDrivelineKinds(r);
     registerDriverAndEngineKinds(r);

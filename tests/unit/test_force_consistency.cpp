@@ -8,6 +8,7 @@
 #include "odyn/multibody/forces/PointLoads.h"
 #include "odyn/multibody/forces/RotationalSpringDamper.h"
 #include "odyn/multibody/forces/SpringDamper.h"
+#include "odyn/vehicle/AntiRollBar.h"
 #include "odyn/vehicle/Brake.h"
 #include "odyn/multibody/constraints/Joints.h"
 
@@ -192,4 +193,53 @@ TEST(ForceConsistency, BrakeOpposesTheRelativeSpin) {
   evaluateForces(m, 0, ws);
   EXPECT_NEAR(ws.Q[6 + 4], -900 * std::tanh(20 / 0.5), 1e-9);
   EXPECT_NEAR(ws.Q[4], 900 * std::tanh(20 / 0.5), 1e-9);
+}
+
+// The anti-roll bar between two random links through a random chassis is the gradient of
+// 1/2 k Delta^2 (no net force on the chassis: its moment comes from its own rotation).
+TEST(ForceConsistency, AntiRollBar) {
+  std::mt19937 rng(21);
+  TwoBodies tb(rng);
+  BodyProperties chassis;
+  chassis.position = test::randomVec(rng);
+  chassis.orientation = test::randomQuat(rng);
+  tb.m.addBody("chassis", chassis).addMarker("mount", test::randomVec(rng, 0.5), test::randomFrame(rng));
+  AntiRollBarParameters p;
+  p.stiffness = 2.0e4;
+  p.restOffset = 0.05;  // loaded in this pose
+  tb.m.add<AntiRollBar>("arb", MarkerRef{"chassis", "mount"}, MarkerRef{"one", "m"}, MarkerRef{"two", "m"}, p);
+  expectConservative(tb.m);
+}
+
+// Its twist rate is the time derivative of its twist (central differences along random
+// velocities), and the damper's force is c times it.
+TEST(ForceConsistency, AntiRollBarTwistRateIsTheTwistsDerivative) {
+  std::mt19937 rng(22);
+  TwoBodies tb(rng);
+  BodyProperties chassis;
+  chassis.position = test::randomVec(rng);
+  chassis.orientation = test::randomQuat(rng);
+  tb.m.addBody("chassis", chassis).addMarker("mount", test::randomVec(rng, 0.5), test::randomFrame(rng));
+  AntiRollBarParameters p;
+  p.stiffness = 0;
+  p.damping = 700;
+  const AntiRollBar& arb = tb.m.add<AntiRollBar>("arb", MarkerRef{"chassis", "mount"}, MarkerRef{"one", "m"}, MarkerRef{"two", "m"}, p);
+  tb.m.finalize();
+  Workspace ws(tb.m);
+  const Vec q = tb.m.initialCoordinates();
+  Vec v(tb.m.numVelocities());
+  for (int k = 0; k < v.size(); ++k) v[k] = std::uniform_real_distribution<double>(-1, 1)(rng);
+  const double h = 1e-6;
+  const auto twistAt = [&](double dt) {
+    Vec qq = q;
+    incrementCoordinates(tb.m, qq, v * dt);
+    updateKinematics(tb.m, qq, Vec::Zero(v.size()), ws);
+    return arb.channelValue(KinematicsView(ws.kin, ws.modes), 0, 0);
+  };
+  const double fd = (twistAt(h) - twistAt(-h)) / (2 * h);
+  updateKinematics(tb.m, q, v, ws);
+  const KinematicsView kin(ws.kin, ws.modes);
+  EXPECT_NEAR(arb.channelValue(kin, 0, 1), fd, 1e-7 * std::max(1.0, std::abs(fd)));
+  EXPECT_GT(std::abs(fd), 1e-2);
+  EXPECT_NEAR(arb.channelValue(kin, 0, 2), 700 * fd, 1e-4 * std::max(1.0, std::abs(700 * fd)));
 }

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "odyn/core/Error.h"
@@ -27,12 +26,22 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// The points="..." texts of an SVG's polylines. (No std::regex: GCC 12's -O2 with the
+// sanitizers warns inside it.)
+std::vector<std::string> polylines(const std::string& svg) {
+  std::vector<std::string> out;
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) {
+    const std::size_t from = svg.find("points=\"", at) + 8, to = svg.find('"', from);
+    out.push_back(svg.substr(from, to - from));
+  }
+  return out;
+}
+
 // The (x, y) pairs of every polyline of an SVG.
 std::vector<std::pair<double, double>> polylinePoints(const std::string& svg) {
   std::vector<std::pair<double, double>> out;
-  const std::regex line("<polyline[^>]*points=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it) {
-    std::istringstream pts((*it)[1].str());
+  for (const std::string& text : polylines(svg)) {
+    std::istringstream pts(text);
     double x, y;
     char comma;
     while (pts >> x >> comma >> y) out.emplace_back(x, y);
@@ -98,8 +107,7 @@ TEST(SvgPlot, NonFiniteValuesBreakTheLineAndNamesAreEscaped) {
   const std::string svg = svgPlot({0, 1, 2, 3, 4}, {0, 1, NAN, 1, 0}, "a<b>&\"c\"", "m/s");
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') - std::count(svg.begin(), svg.end(), '>'), 0);
   EXPECT_NE(svg.find("a&lt;b&gt;&amp;&quot;c&quot;"), std::string::npos);
-  const std::regex line("<polyline");
-  EXPECT_EQ(std::distance(std::sregex_iterator(svg.begin(), svg.end(), line), std::sregex_iterator()), 2);
+  EXPECT_EQ(polylines(svg).size(), 2u);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
 }
 

@@ -141,6 +141,7 @@ void registerJointRateLimitKinds(ElementRegistry& registry);   // multibody/forc
 void registerTireKinds(ElementRegistry& registry);             // vehicle/Tire.cpp
 void registerBrakeKinds(ElementRegistry& registry);            // vehicle/Brake.cpp
 void registerAeroDragKinds(ElementRegistry& registry);         // vehicle/AeroDrag.cpp
+void registerAntiRollBarKinds(ElementRegistry& registry);      // vehicle/AntiRollBar.cpp
 void registerVehicleSensorKinds(ElementRegistry& registry);    // vehicle/VehicleSensor.cpp
 void registerDrivelineKinds(ElementRegistry& registry);        // powertrain/Driveline.cpp
 void registerDriverAndEngineKinds(ElementRegistry& registry);  // powertrain/DriverAndEngine.cpp

@@ -227,10 +227,13 @@ odyn_expect(cli_empty_model_ida 0 "completed: completed"
             $<TARGET_FILE:odyn_cli> run ${CMAKE_CURRENT_SOURCE_DIR}/data/cli/empty_model.yaml -o out --integrator ida --settle --quiet)
 odyn_expect(cli_bump_quarter_car 0 "completed: completed"
             $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/quarter_car_bump.yaml -o out --quiet)
-if(NOT ODYN_SANITIZE)  # 20 s in release, many minutes under ASan
-  odyn_expect(cli_speed_follow_ida_runs_to_the_end 0 "completed: completed"
-              $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_cvt_speed_follow.yaml -o out --integrator ida --quiet)
-  set_tests_properties(cli_speed_follow_ida_runs_to_the_end PROPERTIES TIMEOUT 900)
+if(NOT ODYN_SANITIZE)  # 45 s in release, many minutes under ASan
+  # The 30 s speed follow with both integrators to the end, agreeing to 10 times the worst
+  # difference measured (PECE had stopped at the speed step's restart at t = 2 s: the rows
+  # chosen there kept a dependent one).
+  odyn_integrator_pair(vehicle14_speed_follow_pece_vs_ida vehicle14_cvt_speed_follow.yaml
+    "vehicle.speed=4e-4;driver.pedal=5e-5;engine.speed_rpm=0.4;cvt.ratio=1e-4;vehicle.pitch=3e-6;tire_fl.Fz=0.2")
+  set_tests_properties(vehicle14_speed_follow_pece_vs_ida PROPERTIES TIMEOUT 900)
 endif()
 # Input signals and FMU export (issue 13).
 odyn_expect(cli_run_with_input_signal 0 "completed: completed"

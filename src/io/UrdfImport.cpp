@@ -43,6 +43,27 @@ Frame toFrame(const urdf::Pose& pose) {
 
 Vec3 toVec(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 
+// urdfdom 3.0 passes some texts of the file to printf as the format of its error messages
+// (a value that is not a number: "0%n" wrote through a null pointer; found by
+// tests/fuzz/fuzz_urdf), so a '%' outside comments is refused before urdfdom sees the file.
+void requireNoPercentSign(const std::string& path, const std::string& text) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", i + 4);
+      const std::size_t stop = end == std::string::npos ? text.size() : end + 3;
+      for (; i + 1 < stop; ++i, ++column)
+        if (text[i] == '\n') ++line, column = 0;
+      continue;
+    }
+    if (text[i] == '%')
+      throw InputError(path, line, column,
+                       "a '%' in a URDF file (outside comments) is refused: urdfdom would print it as a format; "
+                       "write a mesh path's %20 as a space");
+    if (text[i] == '\n') ++line, column = 0;
+  }
+}
+
 // Builds the bodies, markers and joints of one URDF tree into the model.
 class UrdfBuilder {
  public:
@@ -80,8 +101,9 @@ class UrdfBuilder {
 // Parses the file and places the root: the base body's frame (if any) times the placement.
 void UrdfBuilder::parse() {
   if (!std::filesystem::exists(path_)) fail("URDF file does not exist");
-  checkInputFile(path_, "URDF file");
-  urdf_ = urdf::parseURDFFile(path_);
+  const std::string text = readTextFile(path_, "URDF file");
+  requireNoPercentSign(path_, text);
+  urdf_ = urdf::parseURDF(text);
   if (!urdf_) fail("malformed URDF: urdfdom could not parse the file");
   root_ = urdf_->getRoot();
   if (!root_) fail("URDF has no root link");

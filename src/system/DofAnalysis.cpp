@@ -15,44 +15,34 @@ namespace odyn {
 
 namespace {
 
-// Greedy Gram-Schmidt over the rows in model order: a row adds rank when what is left of it
-// after removing its projection on the accepted rows is not negligible relative to its own
-// norm (two passes keep the basis orthonormal). With R, the kept rows K satisfy K^T = Q R.
+// The rank of Phi_q and a basis of its rows from a column-pivoted Householder QR of
+// Phi_q^T with its columns (the rows of Phi_q) scaled to unit norm: a row is dependent when
+// its distance from the span of the rows chosen before it, largest distance first, is at most
+// tolerance. Pivoting makes the decision independent of the row order: in model order, a row
+// accepted with a small remainder (5e-6 on the settled car) amplifies the rounding of an
+// exactly dependent row after it past any tolerance (1e-11 at rest, 1.3e-9 two seconds later).
+// For each dependent row j, coefficients[j] holds b with u_j = sum_i b_i u_{kept[i]} (u: the
+// unit rows), its group's left null vector.
 struct RowBasis {
-  std::vector<int> kept, dependent;
-  Mat Q, R;
+  std::vector<int> kept, dependent, zero;
+  Mat coefficients;  ///< kept.size() x dependent.size()
 };
 
-RowBasis gramSchmidt(const Mat& J, double tolerance, bool keepR) {
-  const int n = static_cast<int>(J.cols()), m = static_cast<int>(J.rows());
+RowBasis pivotedRowBasis(const Mat& J, double tolerance) {
   RowBasis b;
-  const int cap = std::min(n, m);
-  b.Q.resize(n, cap);
-  if (keepR) b.R = Mat::Zero(cap, cap);
-  Vec c;
-  for (int row = 0; row < m; ++row) {
-    Vec x = J.row(row).transpose();
-    const double norm0 = x.norm();
-    const int r = static_cast<int>(b.kept.size());
-    c = Vec::Zero(r);
-    if (norm0 > 0 && r > 0) {
-      for (int pass = 0; pass < 2; ++pass) {
-        const Vec d = b.Q.leftCols(r).transpose() * x;
-        x -= b.Q.leftCols(r) * d;
-        c += d;
-      }
-    }
-    if (norm0 > 0 && x.norm() > tolerance * norm0 && r < n) {
-      b.Q.col(r) = x / x.norm();
-      if (keepR) {
-        b.R.col(r).head(r) = c;
-        b.R(r, r) = x.norm();
-      }
-      b.kept.push_back(row);
-    } else {
-      b.dependent.push_back(row);
-    }
-  }
+  std::vector<int> nonzero;
+  for (int row = 0; row < J.rows(); ++row) (J.row(row).norm() > 0 ? nonzero : b.zero).push_back(row);
+  const int m = static_cast<int>(nonzero.size());
+  if (m == 0) return b;
+  Mat U(J.cols(), m);
+  for (int k = 0; k < m; ++k) U.col(k) = J.row(nonzero[static_cast<std::size_t>(k)]).transpose().normalized();
+  Eigen::ColPivHouseholderQR<Mat> qr(U);
+  const Mat R = qr.matrixR().topRows(std::min<Eigen::Index>(U.rows(), m)).triangularView<Eigen::Upper>();
+  int r = 0;
+  while (r < std::min<int>(static_cast<int>(U.rows()), m) && std::abs(R(r, r)) > tolerance) ++r;
+  const auto& perm = qr.colsPermutation().indices();
+  for (int k = 0; k < m; ++k) (k < r ? b.kept : b.dependent).push_back(nonzero[static_cast<std::size_t>(perm[k])]);
+  b.coefficients = R.topLeftCorner(r, r).triangularView<Eigen::Upper>().solve(R.block(0, r, r, m - r));
   return b;
 }
 
@@ -172,32 +162,20 @@ DofReport analyzeDofDense(const Model& model, Workspace& ws, double tolerance) {
   requireFinite(model, Js);
   const Mat J(Js);
   const int m = rep.equations;
-  RowBasis basis = gramSchmidt(J, tolerance, false);
-  std::vector<char> keep(static_cast<std::size_t>(m), 0);
-  for (int r : basis.kept) keep[static_cast<std::size_t>(r)] = 1;
-  std::vector<int> dropped = basis.dependent;
-  if (!dropped.empty()) {
+  const RowBasis basis = pivotedRowBasis(J, tolerance);
+  std::vector<char> keep(static_cast<std::size_t>(m), 1);
+  std::vector<int> dropped = basis.zero;
+  if (!basis.dependent.empty()) {
     // Which member of a dependent group to drop is chosen from the group's left null vector
-    // n (sum_i n_i J_i = 0), not from the model order: dropping the row with the largest
-    // weight |n_i| |J_i| leaves the best-conditioned set. (In order, the last member can carry
-    // a tiny weight once the body frames have turned slightly, and keeping the others would
-    // make the solve nearly singular.) Several groups: Gaussian elimination with row pivoting
-    // on the weighted null vectors.
-    basis = gramSchmidt(J, tolerance, true);
-    const int r = static_cast<int>(basis.kept.size());
-    std::vector<int> zeroRows, groups;
-    for (int row : basis.dependent) (J.row(row).norm() > 0 ? groups : zeroRows).push_back(row);
-    const int d = static_cast<int>(groups.size());
+    // n (sum_i n_i u_i = 0 over the unit rows u), not from the pivot order: dropping the row
+    // with the largest weight |n_i| leaves the best-conditioned set. Several groups: Gaussian
+    // elimination with row pivoting on the null vectors.
+    const int r = static_cast<int>(basis.kept.size()), d = static_cast<int>(basis.dependent.size());
     Mat W = Mat::Zero(m, d);
-    const Mat R = basis.R.topLeftCorner(r, r);
     for (int k = 0; k < d; ++k) {
-      const Vec x = J.row(groups[static_cast<std::size_t>(k)]).transpose();
-      const Vec a = R.triangularView<Eigen::Upper>().solve(Vec(basis.Q.leftCols(r).transpose() * x));
-      for (int i = 0; i < r; ++i) W(basis.kept[static_cast<std::size_t>(i)], k) = a[i];
-      W(groups[static_cast<std::size_t>(k)], k) = -1.0;
+      for (int i = 0; i < r; ++i) W(basis.kept[static_cast<std::size_t>(i)], k) = basis.coefficients(i, k);
+      W(basis.dependent[static_cast<std::size_t>(k)], k) = -1.0;
     }
-    for (int i = 0; i < m; ++i) W.row(i) *= J.row(i).norm();
-    dropped = zeroRows;
     std::vector<char> used(static_cast<std::size_t>(m), 0);
     for (int k = 0; k < d; ++k) {
       // Largest weight; among near-ties the later row, so that symmetric groups resolve as
@@ -215,10 +193,9 @@ DofReport analyzeDofDense(const Model& model, Workspace& ws, double tolerance) {
       dropped.push_back(piv);
       for (int j = k + 1; j < d; ++j) W.col(j) -= (W(piv, j) / W(piv, k)) * W.col(k);
     }
-    std::sort(dropped.begin(), dropped.end());
-    std::fill(keep.begin(), keep.end(), 1);
-    for (int row : dropped) keep[static_cast<std::size_t>(row)] = 0;
   }
+  std::sort(dropped.begin(), dropped.end());
+  for (int row : dropped) keep[static_cast<std::size_t>(row)] = 0;
   for (int row : dropped) {
     const auto [c, k] = model.rowOwner(row);
     rep.redundant.push_back({c->name(), std::string(c->kind()), c->equationName(k), row});

@@ -4,9 +4,13 @@
 // whose doubled joints make rows redundant.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <cmath>
 #include <filesystem>
 
 #include "odyn/io/ModelFile.h"
+#include "odyn/math/Rotation.h"
 #include "odyn/models/ReferenceModels.h"
 #include "odyn/multibody/constraints/Joints.h"
 #include "odyn/system/DofAnalysis.h"
@@ -89,4 +93,49 @@ TEST(DofAnalysis, DoubledJointsLowerTheSparseRankByTheirRows) {
   ASSERT_EQ(r.redundant.size(), static_cast<std::size_t>(3 * doubles));
   for (const auto& e : r.redundant) EXPECT_EQ(e.element.rfind("double", 0), 0u) << e.element;
   expectSparseMatchesDense(m, "doubled chain");
+}
+
+// A shaft in two bearings on one axis (a suspension arm's two bushings): 10 equations of rank
+// 5, with the axis tilted by eps from a global axis, the shaft turned, the joints in either
+// order: rank 5 at every tilt, and the kept rows well conditioned (the projection's solve
+// needs that, not just the count). The order dependence of the former model-order analysis,
+// which stopped PECE on the settled car, is tested on the car itself
+// (vehicle14_speed_follow_pece_vs_ida in tests/CMakeLists.txt).
+TEST(DofAnalysis, RankOfTwoBearingsOnOneAxisDoesNotDependOnTheAxisTilt) {
+  for (double eps : {0.0, 1e-9, 1e-8, 1e-7, 1e-6, 5e-6, 1e-3, 0.4}) {
+    for (bool reversed : {false, true}) {
+      Model m;
+      const Mat3 frame =
+          (Eigen::AngleAxisd(eps, Vec3(0.3, 0.8, 0.5).normalized()) * Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY())).toRotationMatrix();
+      const Vec3 axis = frame.col(2), centre(0.31, 0.73, 1.17);
+      BodyProperties p;
+      p.position = centre;
+      p.orientation = quatFromAxisAngle(Vec3(0.2, -0.6, 0.9).normalized(), 0.37);
+      Body& shaft = m.addBody("shaft", p);
+      for (int k : {0, 1}) {
+        const Vec3 at = centre + (k == 0 ? -0.43 : 0.38) * axis;
+        const std::string name = "bearing" + std::to_string(k);
+        shaft.addMarkerGlobal(name, at, frame);
+        m.ground().addMarkerGlobal(name, at, frame);
+      }
+      for (int k : {0, 1}) {
+        const std::string name = "bearing" + std::to_string(reversed ? 1 - k : k);
+        m.add<RevoluteJoint>(name, MarkerRef{"shaft", name}, MarkerRef{"ground", name});
+      }
+      m.finalize();
+      Workspace ws(m);
+      const State s = m.initialState();
+      updateKinematics(m, s.q, s.v, ws);
+      evaluateConstraints(m, 0.0, ws);
+      const std::string what = "tilt " + std::to_string(eps) + (reversed ? " reversed" : "");
+      const DofReport r = analyzeDof(m, ws);
+      EXPECT_EQ(r.rank, 5) << what;
+      EXPECT_EQ(r.dof, 1) << what;
+      EXPECT_EQ(r.redundant.size(), 5u) << what;
+      const Mat J = denseConstraintJacobian(m, ws, true);
+      ASSERT_EQ(J.rows(), 5) << what;
+      const Eigen::JacobiSVD<Mat> svd(J);
+      EXPECT_GT(svd.singularValues()(4) / svd.singularValues()(0), 1e-3) << what;
+    }
+  }
 }

@@ -8,8 +8,11 @@
 #include <string>
 
 #include "odyn/core/Error.h"
+#include "odyn/core/InputFile.h"
+#include "odyn/io/UrdfImport.h"
 #include "odyn/io/ModelFile.h"
 #include "odyn/math/Tables.h"
+#include "odyn/system/Model.h"
 
 using namespace odyn;
 
@@ -93,4 +96,80 @@ TEST(UrdfLimits, LongChainLoadsWithoutStackOverflow) {
   EXPECT_EQ(lm.model->numEquations(), 5 * links);
   EXPECT_NE(lm.model->findBody("l8000"), nullptr);
   std::filesystem::remove_all(dir);
+}
+
+// TinyXML 2.6 (under urdfdom) steps a multi-byte character's whole length even past the end
+// of the text: a URDF ending in 0xE5 0xE5 made it read beyond its buffer (tests/fuzz/fuzz_urdf).
+// Every text urdfdom parses is checked as UTF-8 first; the error names the byte's line and column.
+namespace {
+
+std::string writeBytes(const std::string& name, const std::string& bytes) {
+  const std::string path = ::testing::TempDir() + "odyn_hardening_" + name + "_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+void expectNotUtf8(const std::string& bytes, int line, int column, const std::string& byteText) {
+  const std::string path = writeBytes("bad_utf8.txt", bytes);
+  try {
+    readTextFile(path, "URDF file");
+    ADD_FAILURE() << "accepted: " << byteText;
+  } catch (const InputError& e) {
+    const std::string where = ":" + std::to_string(line) + ":" + std::to_string(column) + ":";
+    EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what() << " (expected " << where << ")";
+    EXPECT_NE(std::string(e.what()).find("byte " + byteText), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(TextFiles, ValidUtf8IsReadWhole) {
+  // ASCII, 2-, 3- and 4-byte characters (é, €, U+FFFD, U+10FFFF) and a byte order mark.
+  const std::string text = "\xEF\xBB\xBFlink \xC3\xA9\n\xE2\x82\xAC \xEF\xBF\xBD \xF4\x8F\xBF\xBF end\n";
+  EXPECT_EQ(readTextFile(writeBytes("good_utf8.txt", text), "text"), text);
+}
+
+TEST(TextFiles, InvalidUtf8NamesTheLineAndColumnOfTheFirstBadByte) {
+  expectNotUtf8("<robot>\n  \xE5\xE5", 2, 3, "0xe5");             // truncated at the end of the file
+  expectNotUtf8("ab\xC3(", 1, 3, "0xc3");                          // a lead byte without its continuation
+  expectNotUtf8("\xC0\x80", 1, 1, "0xc0");                         // overlong NUL
+  expectNotUtf8("\xE0\x80\xAF", 1, 1, "0xe0");                     // overlong '/'
+  expectNotUtf8("x\n\xC3\xA9\xED\xA0\x80", 2, 2, "0xed");          // a surrogate, after a 2-byte character
+  expectNotUtf8("\xF4\x90\x80\x80", 1, 1, "0xf4");                 // beyond U+10FFFF
+  expectNotUtf8("\x80", 1, 1, "0x80");                             // a stray continuation byte
+  expectNotUtf8(std::string("a\0b", 3), 1, 2, "0x0 (NUL)");         // XML allows no NUL
+}
+
+TEST(UrdfLimits, UrdfEndingInsideAMultiByteCharacterIsAnInputError) {
+  const std::string path = writeBytes("truncated.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\"/>\n  \xE5\xE5");
+  Model m;
+  try {
+    addUrdf(m, path, UrdfPlacement{});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not UTF-8"), std::string::npos) << e.what();
+  }
+}
+
+// urdfdom 3.0 prints some texts of the file as a printf format: "0%n" in an origin wrote
+// through a null pointer (tests/fuzz/fuzz_urdf). A '%' outside comments is an input error
+// naming its line and column; inside a comment it is harmless and allowed.
+TEST(UrdfLimits, PercentSignOutsideCommentsIsAnInputError) {
+  const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n";
+  const std::string link =
+      "  <link name=\"a\"><inertial><origin xyz=\"0 0 0\"/><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n</robot>\n";
+  Model ok;
+  addUrdf(ok, writeBytes("percent_in_comment.urdf", head + "  <!-- 100% steel,\n 5%n -->\n" + link), UrdfPlacement{});
+  EXPECT_EQ(ok.numBodies(), 1);
+  Model m;
+  try {
+    addUrdf(m, writeBytes("percent_format.urdf", head + "  <!-- a -->\n  <link name=\"b\"><inertial><origin xyz=\"0 0 0%n\"/>"), UrdfPlacement{});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4:46:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'%'"), std::string::npos) << e.what();
+  }
 }

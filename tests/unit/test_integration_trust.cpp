@@ -389,7 +389,10 @@ TEST(ParallelCrankChain, IdaThroughSingularPositionsN2) {
   const int minPasses = 1;
 #else
   const double tEnd = 20.0;
-  const int minPasses = 3;  // twelve horizontal crossings in 20 s; IDA passes some by itself
+  // Twelve horizontal crossings in 20 s; IDA passes some by itself, how many depends on the
+  // rows kept (the order-independent rank analysis left dense IDA 2 handoffs where it had 3).
+  // Right answers are asserted below; this asserts that the handoff is exercised.
+  const int minPasses = 2;
 #endif
   for (LinearAlgebra la : {LinearAlgebra::Sparse, LinearAlgebra::Dense}) {
     for (double dt : {0.01, 1.0}) {

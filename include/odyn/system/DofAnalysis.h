@@ -30,16 +30,17 @@ struct DofReport {
 };
 
 /// Analyses Phi_q in ws.eqs (evaluate the constraints first) and makes the independent rows
-/// the active set of ws. The rank is that of greedy elimination in model order (a row counts
-/// when more than tolerance of its norm is independent of the rows before it); from each
-/// dependent group the row with the largest weight in the group's left null vector is
-/// dropped, which leaves the best-conditioned set (near-ties go to the later row). The rank
-/// comes from a sparse QR (linear in the model's size for chains and vehicles); only a model
-/// with redundant rows goes on to the dense analysis that chooses them.
+/// the active set of ws. A sparse QR in model order (linear in the model's size for chains and
+/// vehicles) settles the usual case, every row independent by a clear margin; a model with
+/// redundant rows, or rows near the threshold, goes on to the dense analysis that chooses them.
 DofReport analyzeDof(const Model& model, Workspace& ws, double tolerance = 1e-9);
 
-/// The same analysis, dense throughout (Gram-Schmidt on a dense Phi_q): the reference the
-/// sparse rank is tested and benchmarked against, and the chooser of redundant rows.
+/// The same analysis, dense throughout: the reference the sparse rank is tested and
+/// benchmarked against, and the chooser of redundant rows. The rank comes from a
+/// column-pivoted QR of the unit rows (a row is dependent when its distance from the span of
+/// the rows pivoted before it is at most tolerance), so it does not depend on the row order;
+/// from each dependent group the row with the largest weight in the group's left null vector
+/// is dropped, which leaves the best-conditioned set (near-ties go to the later row).
 DofReport analyzeDofDense(const Model& model, Workspace& ws, double tolerance = 1e-9);
 
 /// The rank of Phi_q (all rows, from ws.eqs) by greedy elimination in model order, from a

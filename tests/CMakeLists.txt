@@ -88,6 +88,15 @@ set_tests_properties(cli_run_cvt_powertrain_ida PROPERTIES PASS_REGULAR_EXPRESSI
 
 # Model files through the odyn binary, compared with independent reference data
 # (tests/data/*_reference.csv, written by tools/make_reference_data.py from published values).
+# odyn's Magic Formula against the independent Python implementation (tools/mf_reference.py)
+# on a grid of load, slip and slip angle, for the shipped data and supplier-style files.
+add_executable(odyn_tire_grid tire/tire_grid.cpp)
+target_link_libraries(odyn_tire_grid PRIVATE odyn odyn_warnings)
+add_test(NAME magic_formula_matches_independent_python
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tire/check_magic_formula.py $<TARGET_FILE:odyn_tire_grid> 1e-9
+                 ${PROJECT_SOURCE_DIR}/models/tires/pacejka2006_205_60R15.tir
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/all_scalings.tir
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/supplier_mf61.tir)
 add_executable(odyn_compare ${PROJECT_SOURCE_DIR}/tools/compare_csv.cpp)
 target_link_libraries(odyn_compare PRIVATE odyn_warnings)
 function(odyn_model_regression name model reference channels)

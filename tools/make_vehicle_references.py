@@ -71,7 +71,7 @@ def main(argv):
                 raise SystemExit(f"{name}: {c}: PECE and IDA disagree by {worst:.3g} > {limit:.3g}; reference not written")
         path = os.path.join(ROOT, "tests", "data", name + "_reference.csv")
         with open(path, "w", newline="") as f:
-            w = csv.writer(f)
+            w = csv.writer(f, lineterminator="\n")
             w.writerow([header[k] for k in cols])
             for a, b in zip(pece, ida):
                 w.writerow([f"{0.5 * (a[k] + b[k]):.12g}" for k in cols])

@@ -23,14 +23,15 @@ std::string trim(const std::string& s) {
 const std::set<std::string> kCamberOnly = {"PDY3", "PEY4", "PEY5", "PKY3", "PKY6", "PKY7", "PHY3", "PVY3", "PVY4",
                                            "RVY3", "RBY4", "QBZ4", "QBZ5", "QBZ6", "QDZ3", "QDZ4", "QDZ5", "QDZ8",
                                            "QDZ9", "QDZ10", "QDZ11", "QEZ5", "QHZ3", "QHZ4", "SSZ3", "SSZ4", "PDX3",
-                                           "RBX3", "PPY5", "PPZ2"};
+                                           "RBX3", "PPY5", "PPZ2", "RVY3", "LGAX", "LGAY", "LGAZ", "LKYC", "LKZC",
+                                           "PKY5", "PPMX1"};
 // Sections whose entries are Magic Formula coefficients.
 const std::set<std::string> kCoefficientSections = {"LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
                                                     "ALIGNING_COEFFICIENTS", "OVERTURNING_COEFFICIENTS",
                                                     "ROLLING_COEFFICIENTS", "SCALING_COEFFICIENTS"};
 
 // The coefficients a file may set, by key, each zeroed (a TIR file lists what it uses)
-// except the friction scalings LMUX and LMUY (1 unless given).
+// except the scaling factors (L..., 1 unless given).
 std::map<std::string, double*> coefficientFields(MagicFormulaCoefficients& c) {
   std::map<std::string, double*> fields = {
       {"FNOMIN", &c.FNOMIN}, {"UNLOADED_RADIUS", &c.UNLOADED_RADIUS},
@@ -43,10 +44,21 @@ std::map<std::string, double*> coefficientFields(MagicFormulaCoefficients& c) {
       {"RVY2", &c.RVY2}, {"RVY4", &c.RVY4}, {"RVY5", &c.RVY5}, {"RVY6", &c.RVY6}, {"QBZ1", &c.QBZ1}, {"QBZ2", &c.QBZ2},
       {"QBZ3", &c.QBZ3}, {"QBZ9", &c.QBZ9}, {"QBZ10", &c.QBZ10}, {"QCZ1", &c.QCZ1}, {"QDZ1", &c.QDZ1}, {"QDZ2", &c.QDZ2},
       {"QDZ6", &c.QDZ6}, {"QDZ7", &c.QDZ7}, {"QEZ1", &c.QEZ1}, {"QEZ2", &c.QEZ2}, {"QEZ3", &c.QEZ3}, {"QEZ4", &c.QEZ4},
-      {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2}, {"SSZ1", &c.SSZ1}, {"SSZ2", &c.SSZ2}, {"LMUX", &c.LMUX}, {"LMUY", &c.LMUY}};
-  for (auto& [k, p] : fields)
-    if (k != "LMUX" && k != "LMUY") *p = 0.0;
+      {"QHZ1", &c.QHZ1}, {"QHZ2", &c.QHZ2}, {"SSZ1", &c.SSZ1}, {"SSZ2", &c.SSZ2}, {"REX1", &c.REX1}, {"REX2", &c.REX2},
+      {"RHY2", &c.RHY2}, {"REY1", &c.REY1}, {"REY2", &c.REY2},
+      {"LFZO", &c.LFZO}, {"LCX", &c.LCX}, {"LMUX", &c.LMUX}, {"LEX", &c.LEX}, {"LKX", &c.LKX}, {"LHX", &c.LHX},
+      {"LVX", &c.LVX}, {"LCY", &c.LCY}, {"LMUY", &c.LMUY}, {"LEY", &c.LEY}, {"LKY", &c.LKY}, {"LHY", &c.LHY},
+      {"LVY", &c.LVY}, {"LXAL", &c.LXAL}, {"LYKA", &c.LYKA}, {"LVYKA", &c.LVYKA}, {"LTR", &c.LTR}, {"LRES", &c.LRES},
+      {"LS", &c.LS}, {"PKY4", &c.PKY4}, {"NOMPRES", &c.NOMPRES}, {"INFLPRES", &c.INFLPRES},
+      {"PPX1", &c.PPX1}, {"PPX2", &c.PPX2}, {"PPX3", &c.PPX3}, {"PPX4", &c.PPX4}, {"PPY1", &c.PPY1}, {"PPY2", &c.PPY2},
+      {"PPY3", &c.PPY3}, {"PPY4", &c.PPY4}, {"PPZ1", &c.PPZ1}};
+  for (auto& [k, p] : fields) *p = k.front() == 'L' ? 1.0 : 0.0;
+  c.PKY4 = 2.0;  // MF 5.2 files do not give it
   return fields;
+}
+
+int valueColumn(int col0, const std::string& line, std::size_t eq) {
+  return col0 + static_cast<int>(line.find_first_not_of(" \t", eq + 1));
 }
 
 struct LineRef {
@@ -62,6 +74,8 @@ void storeValue(const LineRef& at, const std::string& section, const std::string
   if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; return; }
   if (key == "QSY1") { out.rollingResistance = value; return; }
   if (key == "WIDTH") { out.width = value; return; }
+  if (key == "LMY") { out.rollingResistanceScale = value; return; }
+  if (key == "PFZ1") { out.verticalStiffnessPressureFactor = value; return; }
   if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
   const auto it = fields.find(key);
   if (it != fields.end()) {
@@ -72,12 +86,56 @@ void storeValue(const LineRef& at, const std::string& section, const std::string
   if (key.rfind("PTX", 0) == 0 || key.rfind("PTY", 0) == 0) return;  // relaxation lengths: steady-state slip here
   if (section == "SCALING_COEFFICIENTS") {
     if (value != 1.0)
-      throw InputError(at.path, at.line, at.column, "scaling factor " + key + " = " + text + " is not supported (only LMUX and LMUY may differ from 1)");
+      throw InputError(at.path, at.line, at.column, "scaling factor " + key + " = " + text +
+                                                        " is not supported: odyn models no overturning moment, turn slip or "
+                                                        "speed-dependent friction, so it must be 1");
     return;
   }
   if (value != 0.0)
     throw InputError(at.path, at.line, at.column, "coefficient " + key + " = " + text +
                                           " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
+}
+
+// [UNITS]: the factor of each unit name to SI, by quantity (names as MF-Tool and ADAMS
+// write them, case-insensitive).
+double unitFactor(const LineRef& at, const std::string& quantity, std::string name) {
+  for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  static const std::map<std::string, std::map<std::string, double>> units = {
+      {"LENGTH", {{"meter", 1}, {"metre", 1}, {"m", 1}, {"mm", 1e-3}, {"millimeter", 1e-3}, {"millimetre", 1e-3},
+                  {"cm", 1e-2}, {"centimeter", 1e-2}, {"km", 1e3}, {"kilometer", 1e3}, {"inch", 0.0254},
+                  {"in", 0.0254}, {"foot", 0.3048}, {"ft", 0.3048}}},
+      {"FORCE", {{"newton", 1}, {"n", 1}, {"kn", 1e3}, {"kilonewton", 1e3}, {"knewton", 1e3},
+                 {"lbf", 4.4482216152605}, {"pound_force", 4.4482216152605}}},
+      {"MASS", {{"kg", 1}, {"kilogram", 1}, {"gram", 1e-3}, {"g", 1e-3}, {"tonne", 1e3}, {"pound_mass", 0.45359237},
+                {"lbm", 0.45359237}}},
+      {"TIME", {{"second", 1}, {"sec", 1}, {"s", 1}, {"millisecond", 1e-3}, {"ms", 1e-3}, {"minute", 60}, {"hour", 3600}}},
+      {"ANGLE", {{"radian", 1}, {"radians", 1}, {"rad", 1}}}};
+  const auto q = units.find(quantity);
+  if (q == units.end()) return 1.0;  // another entry of the section: not a unit odyn converts
+  const auto u = q->second.find(name);
+  if (u != q->second.end()) return u->second;
+  if (quantity == "ANGLE")
+    throw InputError(at.path, at.line, at.column, "ANGLE = '" + name + "' is not supported: the Magic Formula's "
+                                                  "coefficients are per radian, write the file in radians");
+  std::string known;
+  for (const auto& [n, f] : q->second) known += (known.empty() ? "" : ", ") + n;
+  throw InputError(at.path, at.line, at.column, "unknown " + quantity + " unit '" + name + "' (known: " + known + ")");
+}
+
+struct Units {
+  double length = 1, force = 1, mass = 1, time = 1;
+};
+
+// The entries odyn reads that carry a dimension, to SI.
+void convertToSi(const Units& u, TirData& out) {
+  out.mf.FNOMIN *= u.force;
+  out.mf.UNLOADED_RADIUS *= u.length;
+  if (out.unloadedRadius) *out.unloadedRadius *= u.length;
+  if (out.width) *out.width *= u.length;
+  if (out.verticalStiffness) *out.verticalStiffness *= u.force / u.length;
+  if (out.verticalDamping) *out.verticalDamping *= u.force * u.time / u.length;
+  out.mf.NOMPRES *= u.force / (u.length * u.length);
+  out.mf.INFLPRES *= u.force / (u.length * u.length);
 }
 
 }  // namespace
@@ -93,6 +151,7 @@ TirData readTirFile(const std::string& path) {
   std::string line, section;
   int lineNo = 0;
   std::set<std::string> seen;
+  Units units;
   while (std::getline(f, line)) {
     ++lineNo;
     for (char mark : {'$', '!'}) {
@@ -114,7 +173,15 @@ TirData readTirFile(const std::string& path) {
     const auto eq = line.find('=');
     if (eq == std::string::npos) throw InputError(path, lineNo, col0, "expected KEY = value, got '" + line + "'");
     const std::string key = trim(line.substr(0, eq)), text = trim(line.substr(eq + 1));
-    if (!text.empty() && text.front() == '\'') {  // a string: only the tire side matters
+    if (!text.empty() && text.front() == '\'') {  // a string: the units and the tire side matter
+      const std::string unquoted = text.substr(1, text.find('\'', 1) - 1);
+      if (section == "UNITS") {
+        const double f = unitFactor({path, lineNo, valueColumn(col0, line, eq)}, key, unquoted);
+        if (key == "LENGTH") units.length = f;
+        else if (key == "FORCE") units.force = f;
+        else if (key == "MASS") units.mass = f;
+        else if (key == "TIME") units.time = f;
+      }
       if (key == "TYRESIDE") {
         std::string side = text.substr(1, text.find('\'', 1) - 1);
         for (char& ch : side) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -124,7 +191,7 @@ TirData readTirFile(const std::string& path) {
       }
       continue;
     }
-    const int valueCol = col0 + static_cast<int>(line.find_first_not_of(" \t", eq + 1));
+    const int valueCol = valueColumn(col0, line, eq);
     double value = 0;
     {
       std::istringstream is(text);
@@ -135,6 +202,8 @@ TirData readTirFile(const std::string& path) {
     if (!seen.insert(key).second) throw InputError(path, lineNo, col0, key + " is given twice");
     storeValue({path, lineNo, col0}, section, key, text, value, fields, out);
   }
+  convertToSi(units, out);
+  if (out.rollingResistance) *out.rollingResistance *= out.rollingResistanceScale;
   if (!(c.FNOMIN > 0)) throw InputError(path, 0, 0, "FNOMIN must be given and positive");
   if (!(c.UNLOADED_RADIUS > 0)) throw InputError(path, 0, 0, "UNLOADED_RADIUS must be given and positive");
   if (!(c.PDX1 != 0 && c.PDY1 != 0 && c.PCX1 != 0 && c.PCY1 != 0 && c.PKX1 != 0 && c.PKY1 != 0))

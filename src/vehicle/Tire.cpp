@@ -45,6 +45,7 @@ void Tire::initialize() {
     fail("friction scaling LMUX, LMUY (and road_mu) must be >= 0, got " + std::to_string(p_.mf.LMUX) + ", " +
          std::to_string(p_.mf.LMUY));
   if (!std::isfinite(p_.roadHeight)) fail("road height must be finite");
+  if (p_.mf.NOMPRES > 0 && !(p_.mf.INFLPRES > 0)) fail("inflation pressure must be positive (Pa)");
 }
 
 Tire::Contact Tire::contact(const KinematicsView& kin) const {
@@ -135,7 +136,8 @@ void registerTireKinds(ElementRegistry& r) {
           {"vertical_stiffness", KeyType::Number, "N/m", defaultText(d.verticalStiffness), fromTir + 2},
           {"vertical_damping", KeyType::Number, "N s/m", defaultText(d.verticalDamping), fromTir + 2},
           {"rolling_resistance", KeyType::Number, "", defaultText(d.rollingResistance), std::string("coefficient") + fromTir},
-          {"road_mu", KeyType::Number, "", "0.85", "peak friction at FNOMIN (rescales LMUX, LMUY of a TIR file)"},
+          {"inflation_pressure", KeyType::Number, "Pa", "none", "the tire pressure, overriding the TIR file INFLPRES (needs its NOMPRES)"},
+          {"road_mu", KeyType::Number, "", "0.85", "peak friction at FNOMIN: sets LMUX, LMUY (a TIR file's own LMUX, LMUY must then be 1)"},
           {"low_speed", KeyType::Number, "m/s", defaultText(d.lowSpeed), "the slip reference speed floor; forces fade in below it"},
           {"road_height", KeyType::Number, "m", defaultText(d.roadHeight), "a flat road's height"},
           {"road_profile", KeyType::Profile, "m", "none", "road height above road_height against global x"},
@@ -156,11 +158,24 @@ void registerTireKinds(ElementRegistry& r) {
              if (data.width) p.width = *data.width;
              tirRightSide = data.rightSide;
              if (in.has("road_mu")) {
+               // road_mu sets the peak friction at FNOMIN through LMUX and LMUY: a file that
+               // scales friction itself would be overridden without a word, so one or the other.
+               if (p.mf.LMUX != 1.0 || p.mf.LMUY != 1.0)
+                 in.fail("road_mu", in.who() + ": road_mu sets LMUX and LMUY, but the TIR file scales friction itself (LMUX = " +
+                                        std::to_string(p.mf.LMUX) + ", LMUY = " + std::to_string(p.mf.LMUY) +
+                                        "): give road_mu or the file's scaling, not both");
                const double mu = in.number("road_mu");
                p.mf.LMUX = mu / std::abs(p.mf.PDX1);
                p.mf.LMUY = mu / std::abs(p.mf.PDY1);
              }
-             if (data.verticalStiffness) p.verticalStiffness = *data.verticalStiffness;
+             if (in.has("inflation_pressure")) {
+               if (!(p.mf.NOMPRES > 0))
+                 in.fail("inflation_pressure", in.who() + ": inflation_pressure needs the TIR file's NOMPRES");
+               p.mf.INFLPRES = in.number("inflation_pressure");
+             }
+             // The vertical stiffness at the inflation pressure (MF 6.1: c_z0 (1 + PFZ1 dpi)).
+             if (data.verticalStiffness)
+               p.verticalStiffness = *data.verticalStiffness * (1 + data.verticalStiffnessPressureFactor * relativePressure(p.mf));
              if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
              if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
            } else {

@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include "odyn/math/Rotation.h"
 #include "odyn/system/Evaluation.h"
 #include "odyn/core/Error.h"
+#include "odyn/io/ModelFile.h"
+#include "TestFiles.h"
 #include "odyn/vehicle/Tire.h"
 #include "odyn/vehicle/TirFile.h"
 
@@ -234,7 +238,11 @@ TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
   EXPECT_NE(message("turn.tir", "PHY1 = 0\n[TURNSLIP_COEFFICIENTS]\nPDXP1 = 0.4\n[ALIGNING_COEFFICIENTS]\nQDZ10 = 0\nQBZ8 = 1.5\n")
                 .find("turn.tir:18:1: coefficient QBZ8 = 1.5 is not supported"),
             std::string::npos);
-  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\n").find("scale.tir:14:1: scaling factor LKX"),
+  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\nLMX = 0.8\n").find("scale.tir:15:1: scaling factor LMX"),
+            std::string::npos);
+  EXPECT_NE(message("unit.tir", "[UNITS]\nLENGTH = 'furlong'\n").find("unit.tir:14:10: unknown LENGTH unit 'furlong'"),
+            std::string::npos);
+  EXPECT_NE(message("deg.tir", "[UNITS]\nANGLE = 'Degrees'\n").find("deg.tir:14:9: ANGLE = 'degrees' is not supported"),
             std::string::npos);
   EXPECT_NE(message("num.tir", "PEY1 = abc\n").find("num.tir:13:8: PEY1: expected a number"), std::string::npos);
   EXPECT_NE(message("twice.tir", "PCY1 = 1.3\n").find("twice.tir:13:1: PCY1 is given twice"), std::string::npos);
@@ -269,4 +277,108 @@ TEST(TireElement, MirroredHubIsTheOtherSidesTire) {
   const Vec Qa = a.Q(), Qb = b.Q();
   // Both wheel bodies are unrotated (only the hub markers differ), so Q compares directly.
   EXPECT_LT((Qa - Qb).norm(), 1e-9 * Qa.norm()) << Qa.transpose() << "\n" << Qb.transpose();
+}
+
+// [UNITS]: the shipped file rewritten in millimetres and kilonewtons reads to the same SI
+// data (to rounding of the unit factors) and so gives the same forces.
+TEST(TirFile, UnitsSectionConvertsTheDimensionalEntriesToSi) {
+  const std::string shipped = std::string(ODYN_SOURCE_DIR) + "/models/tires/pacejka2006_205_60R15.tir";
+  std::ifstream in(shipped);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string mm = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = mm.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    mm.replace(at, from.size(), to);
+  };
+  replace("LENGTH                   ='meter'", "LENGTH = 'mm'");
+  replace("FORCE                    ='newton'", "FORCE = 'KN'");
+  replace("TIME                     ='second'", "TIME = 'millisecond'");
+  replace("UNLOADED_RADIUS          =0.313", "UNLOADED_RADIUS = 313");
+  replace("WIDTH                    =0.205", "WIDTH = 205");
+  replace("FNOMIN                   =4000", "FNOMIN = 4");
+  replace("VERTICAL_STIFFNESS       =200000", "VERTICAL_STIFFNESS = 0.2");   // kN/mm
+  replace("VERTICAL_DAMPING         =300", "VERTICAL_DAMPING = 0.3");        // kN ms/mm
+  const TirData si = readTirFile(shipped), converted = readTirFile(writeTemp("in_mm.tir", mm));
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-14 * std::abs(a); };
+  EXPECT_TRUE(same(si.mf.FNOMIN, converted.mf.FNOMIN)) << converted.mf.FNOMIN;
+  EXPECT_TRUE(same(si.mf.UNLOADED_RADIUS, converted.mf.UNLOADED_RADIUS)) << converted.mf.UNLOADED_RADIUS;
+  EXPECT_TRUE(same(*si.unloadedRadius, *converted.unloadedRadius));
+  EXPECT_TRUE(same(*si.width, *converted.width)) << *converted.width;
+  EXPECT_TRUE(same(*si.verticalStiffness, *converted.verticalStiffness)) << *converted.verticalStiffness;
+  EXPECT_TRUE(same(*si.verticalDamping, *converted.verticalDamping)) << *converted.verticalDamping;
+  for (double Fz : {1500.0, 4000.0, 7000.0})
+    for (double k : {-0.2, 0.0, 0.05})
+      for (double a : {-0.1, 0.0, 0.03}) {
+        const SlipForces x = magicFormula(si.mf, Fz, k, a), y = magicFormula(converted.mf, Fz, k, a);
+        EXPECT_NEAR(x.Fx, y.Fx, 1e-10 * Fz);
+        EXPECT_NEAR(x.Fy, y.Fy, 1e-10 * Fz);
+        EXPECT_NEAR(x.Mz, y.Mz, 1e-10 * Fz);
+      }
+}
+
+// The scaling factors act as the book's lambdas: LKX and LKY scale the slip stiffnesses,
+// LMUX and LMUY the peaks, LFZO the nominal load of the load dependence, LCX the shape (its
+// peak stays at D), LHX the horizontal shift.
+TEST(MagicFormula, ScalingFactorsScaleTheirQuantities) {
+  const MagicFormulaCoefficients base = pacejka2006_205_60R15(1.0);
+  const double Fz = 5200;
+  auto scaled = [&](double MagicFormulaCoefficients::*lambda, double value) {
+    MagicFormulaCoefficients c = base;
+    c.*lambda = value;
+    return c;
+  };
+  EXPECT_NEAR(longitudinalSlipStiffness(scaled(&MagicFormulaCoefficients::LKX, 0.7), Fz), 0.7 * longitudinalSlipStiffness(base, Fz), 1e-9);
+  EXPECT_NEAR(corneringStiffness(scaled(&MagicFormulaCoefficients::LKY, 1.3), Fz), 1.3 * corneringStiffness(base, Fz), 1e-9);
+  // LFZO: the scaled tire at FNOMIN * LFZO is the base tire at FNOMIN, up to the Fz factor.
+  const MagicFormulaCoefficients big = scaled(&MagicFormulaCoefficients::LFZO, 1.25);
+  EXPECT_NEAR(corneringStiffness(big, 1.25 * 4000), 1.25 * corneringStiffness(base, 4000), 1e-8);
+  EXPECT_NEAR(longitudinalSlipStiffness(big, 1.25 * 4000), 1.25 * longitudinalSlipStiffness(base, 4000), 1e-8);
+  // The pure-slip peaks over a fine slip sweep (offsets off, so the peak is D exactly).
+  auto peakFx = [&](const MagicFormulaCoefficients& c) {
+    double m = 0;
+    for (int i = 1; i <= 20000; ++i) m = std::max(m, magicFormula(c, Fz, 1.0 * i / 20000, 0.0, 0.0).Fx);
+    return m;
+  };
+  const double d0 = peakFx(base);
+  EXPECT_NEAR(peakFx(scaled(&MagicFormulaCoefficients::LMUX, 0.6 * base.LMUX)), 0.6 * d0, 1e-6 * d0);
+  EXPECT_NEAR(peakFx(scaled(&MagicFormulaCoefficients::LCX, 0.9)), d0, 1e-6 * d0);
+  // LHX scales the horizontal shift: Fx at kappa = -SHx is SVx (0 for this data set).
+  const MagicFormulaCoefficients shifted = scaled(&MagicFormulaCoefficients::LHX, 3.0);
+  const double dfz = (Fz - 4000.0) / 4000.0, SHx = 3.0 * (base.PHX1 + base.PHX2 * dfz);
+  EXPECT_NEAR(magicFormula(shifted, Fz, -SHx, 0.0).Fx, 0.0, 1e-9);
+  EXPECT_GT(std::abs(magicFormula(base, Fz, -SHx, 0.0).Fx), 1.0);
+}
+
+// An MF 6.1 file at an inflation pressure other than nominal: the pressure terms act (its
+// forces against the independent Python are in magic_formula_matches_independent_python), the
+// vertical stiffness is c_z0 (1 + PFZ1 dpi), and the tire element's inflation_pressure
+// overrides INFLPRES: at NOMPRES the pressure terms vanish.
+TEST(TirFile, InflationPressureOfAnMf61File) {
+  const std::string tir = std::string(ODYN_SOURCE_DIR) + "/tests/data/tires/supplier_mf61.tir";
+  const TirData d = readTirFile(tir);
+  EXPECT_EQ(d.mf.NOMPRES, 220000);
+  EXPECT_EQ(d.mf.INFLPRES, 250000);
+  EXPECT_EQ(d.mf.PKY4, 2.05);
+  EXPECT_NEAR(relativePressure(d.mf), 30000.0 / 220000.0, 1e-15);
+  EXPECT_EQ(d.verticalStiffnessPressureFactor, 0.7098);
+  MagicFormulaCoefficients nominal = d.mf;
+  nominal.INFLPRES = nominal.NOMPRES;
+  EXPECT_GT(std::abs(magicFormula(d.mf, 4000, 0.05, 0.03).Fy - magicFormula(nominal, 4000, 0.05, 0.03).Fy), 10.0);
+  auto tireOf = [&](const std::string& extra) {
+    const std::string model = test::writeTestModel("tire", "pressure",
+        "bodies:\n  - {name: wheel, mass: 19.2, inertia: [0.517, 0.91, 0.517], position: [0, 0, 0.3],\n"
+        "     markers: [{name: hub, point: [0, 0, 0], z_axis: [0, 1, 0], x_axis: [1, 0, 0]}]}\n"
+        "forces: [{name: tire, type: tire, hub: wheel.hub, tir: " + tir + extra + "}]\n");
+    LoadedModel lm = loadModelFile(model);
+    const auto* t = dynamic_cast<const Tire*>(lm.model->forces().front().get());
+    EXPECT_NE(t, nullptr);
+    return t ? t->parameters() : TireParameters{};
+  };
+  const TireParameters atFile = tireOf(""), atNominal = tireOf(", inflation_pressure: 220000");
+  EXPECT_NEAR(atFile.verticalStiffness, 200000 * (1 + 0.7098 * 30000.0 / 220000.0), 1e-9);
+  EXPECT_EQ(atNominal.verticalStiffness, 200000);
+  EXPECT_EQ(atNominal.mf.INFLPRES, 220000);
+  for (double a : {-0.1, 0.02, 0.2}) EXPECT_EQ(magicFormula(atNominal.mf, 4000, 0.05, a).Fy, magicFormula(nominal, 4000, 0.05, a).Fy);
 }

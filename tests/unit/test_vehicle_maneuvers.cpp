@@ -188,7 +188,11 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
     return E + sys.powertrain().potentialEnergy(x.t, x.z, x.modes);
   };
   const double E0 = energy(s);
-  const RunResult r = integratorFor(ida, 1e-8)->run(sys, s, 6.0, 6.0, nullptr, {});
+  // (a) balances exactly, so its residual is the integration error: bounded at rtol 1e-9 (at
+  // 1e-8 PECE's was 0.9e-9 to 1.2e-9 as the tire formula changed, too close to the bound; at
+  // 1e-9 it is 6.5e-11, IDA's 6e-12).
+  const bool halfShafts = std::string(file).find("halfshafts") != std::string::npos;
+  const RunResult r = integratorFor(ida, halfShafts ? 1e-9 : 1e-8)->run(sys, s, 6.0, 6.0, nullptr, {});
   ASSERT_TRUE(r.completed) << r.message;
   ASSERT_EQ(r.events.size(), 1u);  // the clutch locked
   double engine = 0, forces = 0, losses = 0;
@@ -205,7 +209,6 @@ TEST_P(CoupledLaunchEnergy, ClosesToOneHundredThousandthOfTheEngineWork) {
   const double residual = (dE - (engine + forces - losses)) / engine;
   // (b): the 1e-5; the model's own imbalance is 1e-6 (the efficiency acts on the wheel
   // side only, docs/vehicle.md). (a): exact up to the integration, 1e-9.
-  const bool halfShafts = std::string(file).find("halfshafts") != std::string::npos;
   EXPECT_LT(std::abs(residual), halfShafts ? 1e-9 : 5e-6) << "engine " << engine << " J, force work " << forces << " J, losses " << losses
                                       << " J, energy change " << dE << " J";
   std::printf("energy (%s, %s): engine %.1f J, force work %.1f J, losses %.1f J, change %.1f J, residual %.2e\n", file,

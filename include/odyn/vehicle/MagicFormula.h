@@ -1,8 +1,8 @@
 #pragma once
 // Pacejka's Magic Formula (Tyre and Vehicle Dynamics, 2nd ed. 2006, section 4.3.2, the
 // book's equations with camber 0): pure and combined longitudinal and lateral slip, and the
-// aligning moment (pneumatic trail, residual torque and the s Fx arm of combined slip).
-// Camber and turn slip are not included.
+// aligning moment (pneumatic trail, residual torque and the s Fx arm of combined slip), with
+// the scaling factors that act at zero camber. Camber and turn slip are not included.
 namespace odyn {
 
 struct MagicFormulaCoefficients {
@@ -13,17 +13,27 @@ struct MagicFormulaCoefficients {
   // Lateral
   double PCY1 = 1.193, PDY1 = -0.990, PDY2 = 0.145, PEY1 = -1.003, PEY2 = -0.537, PEY3 = -0.083;
   double PKY1 = -14.95, PKY2 = 2.130, PHY1 = 0.003, PHY2 = -0.001, PVY1 = 0.045, PVY2 = -0.024;
+  double PKY4 = 2.0;  ///< MF 6.1: the curvature of K_ya against load (2 in MF 5.2)
+  // Inflation pressure (MF 6.1, 6.2; Besselink et al. 2010): dpi = (INFLPRES - NOMPRES) /
+  // NOMPRES, 0 unless both are given (Pa); the coefficients that act at zero camber.
+  double NOMPRES = 0, INFLPRES = 0;
+  double PPX1 = 0, PPX2 = 0, PPX3 = 0, PPX4 = 0, PPY1 = 0, PPY2 = 0, PPY3 = 0, PPY4 = 0, PPZ1 = 0;
   // Combined slip
-  double RBX1 = 12.35, RBX2 = -10.77, RCX1 = 1.092, RHX1 = 0.007;
-  double RBY1 = 6.461, RBY2 = 4.196, RBY3 = -0.015, RCY1 = 1.081, RHY1 = 0.009;
+  double RBX1 = 12.35, RBX2 = -10.77, RCX1 = 1.092, RHX1 = 0.007, REX1 = 0, REX2 = 0;
+  double RBY1 = 6.461, RBY2 = 4.196, RBY3 = -0.015, RCY1 = 1.081, RHY1 = 0.009, RHY2 = 0, REY1 = 0, REY2 = 0;
   double RVY1 = 0.053, RVY2 = -0.073, RVY4 = 35.44, RVY5 = 1.9, RVY6 = -10.71;
   // Aligning moment
   double QBZ1 = 8.964, QBZ2 = -1.106, QBZ3 = -0.842, QBZ9 = 18.47, QBZ10 = 0, QCZ1 = 1.180;
   double QDZ1 = 0.100, QDZ2 = -0.001, QDZ6 = -0.008, QDZ7 = 0, QEZ1 = -1.609, QEZ2 = -0.359, QEZ3 = 0, QEZ4 = 0.174;
   double QHZ1 = 0.007, QHZ2 = -0.002, SSZ1 = 0.043, SSZ2 = 0.001;
   double UNLOADED_RADIUS = 0.313;  ///< R0 of the data set (m), the moment arm scale
-  // Scaling
-  double LMUX = 1.0, LMUY = 1.0;
+  // Scaling factors (the book's lambdas): nominal load, pure slip (shape, peak, curvature,
+  // stiffness, shifts), combined slip, trail, residual moment and the s arm.
+  double LFZO = 1.0;
+  double LCX = 1.0, LMUX = 1.0, LEX = 1.0, LKX = 1.0, LHX = 1.0, LVX = 1.0;
+  double LCY = 1.0, LMUY = 1.0, LEY = 1.0, LKY = 1.0, LHY = 1.0, LVY = 1.0;
+  double LXAL = 1.0, LYKA = 1.0, LVYKA = 1.0;
+  double LTR = 1.0, LRES = 1.0, LS = 1.0;
 };
 
 /// The 205/60R15 data of Pacejka 2006 Table A3.1 (vehicle.md section 4), friction scaled so
@@ -36,13 +46,16 @@ struct SlipForces {
 };
 
 /// Steady-state forces at load Fz (N, >= 0), longitudinal slip kappa and slip angle alpha
-/// (rad). `offsets` in [0, 1] scales the shifts (SH, SV) that act at zero slip; the tire
+/// (rad, in (-pi/2, pi/2); the formula uses the book's alpha* = tan alpha). The vertical
+/// shifts carry the book's degressive friction scaling 10 L / (1 + 9 L) of LMUX, LMUY (4.E8). `offsets` in [0, 1] scales the shifts (SH, SV) that act at zero slip; the tire
 /// element fades them at standstill. `direction` is sgn(V_cx), the wheel centre's speed along
 /// the contact x axis, which the pneumatic trail and the residual torque carry (the book's
 /// 4.E42 and 4.E47): rolling backwards the trail is ahead of the contact centre (the tire
 /// element passes a value that goes smoothly through 0 at standstill).
 SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kappa, double alpha, double offsets = 1.0,
                         double direction = 1.0);
+/// The relative inflation pressure dpi (0 when NOMPRES or INFLPRES is not given).
+double relativePressure(const MagicFormulaCoefficients& c);
 /// Slip stiffnesses dFx/dkappa and dFy/dalpha at zero slip (N, N/rad).
 double longitudinalSlipStiffness(const MagicFormulaCoefficients& c, double Fz);
 double corneringStiffness(const MagicFormulaCoefficients& c, double Fz);

@@ -60,6 +60,7 @@ class Tire final : public Force, public RollingContact {
     Vec3 normal = Vec3::UnitZ();     ///< road normal there
   };
   Contact contact(const KinematicsView& kin) const;
+  const TireParameters& parameters() const { return p_; }
   /// The hub marker (on the wheel body; z axis = spin axis).
   const Marker& hub() const { return *hub_; }
   /// The wheel's spin for rolling without slip on its loaded radius at `velocity`.

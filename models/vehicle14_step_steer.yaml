@@ -4,7 +4,8 @@
 # 55.5 N m per front wheel balances the straight-line drag and rolling resistance
 # (186 + 161 N at 80 km/h), so the speed stays near 80 km/h; it ramps in over 0.05 s after the
 # static settle (at rest it would only spin the wheels). Steady lateral acceleration
-# about 0.23 g: the linear range, compared with the bicycle model by tools/step_steer_check.py.
+# about 0.22 g: the linear range, compared with the linear bicycle model by the unit tests
+# StepSteer.* (tests/unit/test_vehicle_maneuvers.cpp).
 odyn: 1
 name: vehicle14_step_steer
 gravity: [0, 0, -9.80665]

@@ -38,7 +38,7 @@ set(ODYN_BELOW_models core math elements multibody powertrain vehicle system)
 set(ODYN_BELOW_io core math elements multibody powertrain vehicle system integrators linear)
 set(ODYN_BELOW_modelfile ${ODYN_LAYERS})
 
-set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp core/StopRequest.cpp core/Spelling.cpp)
+set(ODYN_SOURCES_core core/PObject.cpp core/InputFile.cpp core/MarkerRef.cpp core/StopRequest.cpp core/Spelling.cpp core/MarkupEscape.cpp)
 set(ODYN_SOURCES_math math/Rotation.cpp math/ConditionEstimate.cpp math/SparseLu.cpp math/TimeFunction.cpp math/Tables.cpp)
 set(ODYN_SOURCES_elements elements/ElementRegistry.cpp)
 set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody/Force.cpp

@@ -1,3 +1,4 @@
+#include "odyn/core/MarkupEscape.h"
 #include "odyn/fmi/FmuExport.h"
 
 #include <algorithm>
@@ -23,20 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string xmlEscaped(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 // A C identifier from the model's name (the FMU binary's file name and modelIdentifier).
 std::string identifierOf(const std::string& name) {
@@ -107,8 +94,8 @@ fs::path commonRoot(const std::vector<std::string>& files) {
 std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelName) {
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << xmlEscaped(modelName) << "\" guid=\"" << m.guid
-    << "\" description=\"odyn model " << xmlEscaped(modelName) << " (vehicle multibody and powertrain)\""
+    << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << markupEscaped(modelName) << "\" guid=\"" << m.guid
+    << "\" description=\"odyn model " << markupEscaped(modelName) << " (vehicle multibody and powertrain)\""
     << " generationTool=\"odyn " << ODYN_VERSION << "\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n"
     << "  <CoSimulation modelIdentifier=\"" << m.modelIdentifier << "\" needsExecutionTool=\"false\""
     << " canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\""
@@ -120,7 +107,7 @@ std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelNa
     if (!v.unit.empty() && v.unit != "-") units.insert(v.unit);
   if (!units.empty()) {  // the schema wants at least one Unit in UnitDefinitions
     x << "  <UnitDefinitions>\n";
-    for (const std::string& u : units) x << "    <Unit name=\"" << xmlEscaped(u) << "\"/>\n";
+    for (const std::string& u : units) x << "    <Unit name=\"" << markupEscaped(u) << "\"/>\n";
     x << "  </UnitDefinitions>\n";
   }
   x << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"a call failed\"/>\n"
@@ -130,8 +117,8 @@ std::string modelDescriptionXml(const FmuManifest& m, const std::string& modelNa
   std::vector<std::size_t> outputs;
   for (std::size_t k = 0; k < m.variables.size(); ++k) {
     const FmuVariable& v = m.variables[k];
-    const std::string unit = v.unit.empty() || v.unit == "-" ? "" : " unit=\"" + xmlEscaped(v.unit) + "\"";
-    x << "    <ScalarVariable name=\"" << xmlEscaped(v.name) << "\" valueReference=\"" << k << "\"";
+    const std::string unit = v.unit.empty() || v.unit == "-" ? "" : " unit=\"" + markupEscaped(v.unit) + "\"";
+    x << "    <ScalarVariable name=\"" << markupEscaped(v.name) << "\" valueReference=\"" << k << "\"";
     if (v.kind == FmuVariable::Kind::Input)
       x << " causality=\"input\" variability=\"continuous\" description=\"input of the model file\">\n      <Real start=\""
         << exactText(v.start) << "\"" << unit << "/>\n";

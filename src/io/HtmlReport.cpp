@@ -1,5 +1,7 @@
 #include "odyn/io/HtmlReport.h"
 
+#include "odyn/core/MarkupEscape.h"
+
 #include <fnmatch.h>
 
 #include <nlohmann/json.hpp>
@@ -47,7 +49,7 @@ const char* const kStyle = R"css(
 )css";
 
 std::string row(const std::string& key, const std::string& valueHtml) {
-  return "<tr><td>" + htmlEscape(key) + "</td><td>" + valueHtml + "</td></tr>\n";
+  return "<tr><td>" + markupEscaped(key) + "</td><td>" + valueHtml + "</td></tr>\n";
 }
 
 // A summary value as text: numbers to 4 significant digits, whole numbers whole.
@@ -65,7 +67,7 @@ std::string text(const json& j) {
 std::string listHtml(const json& list, const char* cssClass) {
   if (!list.is_array() || list.empty()) return "none";
   std::string s;
-  for (const json& w : list) s += "<div class=\"" + std::string(cssClass) + "\">" + htmlEscape(text(w)) + "</div>";
+  for (const json& w : list) s += "<div class=\"" + std::string(cssClass) + "\">" + markupEscaped(text(w)) + "</div>";
   return s;
 }
 
@@ -83,20 +85,20 @@ std::string summaryTable(const std::string& path) {
   const bool completed = j.value("completed", false), interrupted = j.value("interrupted", false);
   std::string s = "<table class=\"summary\">\n";
   s += row("result", std::string("<span class=\"") + (completed ? "ok\">completed" : interrupted ? "bad\">interrupted" : "bad\">stopped") +
-                         "</span> at t = " + htmlEscape(text(j.value("t_reached", json()))) + " s: " + htmlEscape(text(j.value("termination", json()))));
-  s += row("model", htmlEscape(text(j.value("model", json()))) + " (" + htmlEscape(text(j.value("model_file", json()))) + ")");
-  s += row("overrides", htmlEscape(j.contains("overrides") && !j["overrides"].empty() ? j["overrides"].dump() : "none"));
+                         "</span> at t = " + markupEscaped(text(j.value("t_reached", json()))) + " s: " + markupEscaped(text(j.value("termination", json()))));
+  s += row("model", markupEscaped(text(j.value("model", json()))) + " (" + markupEscaped(text(j.value("model_file", json()))) + ")");
+  s += row("overrides", markupEscaped(j.contains("overrides") && !j["overrides"].empty() ? j["overrides"].dump() : "none"));
   const json settings = j.value("settings", json::object());
-  s += row("integrator", htmlEscape(text(j.value("integrator", json()))) + ", rtol " + htmlEscape(text(settings.value("rtol", json()))) +
-                             ", atol " + htmlEscape(text(settings.value("atol", json()))));
+  s += row("integrator", markupEscaped(text(j.value("integrator", json()))) + ", rtol " + markupEscaped(text(settings.value("rtol", json()))) +
+                             ", atol " + markupEscaped(text(settings.value("atol", json()))));
   const json stats = j.value("statistics", json::object());
-  s += row("cost", htmlEscape(text(stats.value("steps", json()))) + " steps, " + htmlEscape(text(j.value("wall_seconds", json()))) +
-                       " s wall, real-time factor " + htmlEscape(text(j.value("real_time_factor", json()))));
+  s += row("cost", markupEscaped(text(stats.value("steps", json()))) + " steps, " + markupEscaped(text(j.value("wall_seconds", json()))) +
+                       " s wall, real-time factor " + markupEscaped(text(j.value("real_time_factor", json()))));
   s += row("events", std::to_string(j.value("events", json::array()).size()));
   s += row("warnings", listHtml(j.value("warnings", json::array()), "warning"));
   s += row("model warnings", listHtml(j.value("model_warnings", json::array()), "warning"));
-  s += row("odyn", htmlEscape(text(j.value("odyn_version", json()))) + " (" + htmlEscape(text(j.value("git_revision", json()))) + ")");
-  s += row("command", "<code>" + htmlEscape(text(j.value("command_line", json()))) + "</code>");
+  s += row("odyn", markupEscaped(text(j.value("odyn_version", json()))) + " (" + markupEscaped(text(j.value("git_revision", json()))) + ")");
+  s += row("command", "<code>" + markupEscaped(text(j.value("command_line", json()))) + "</code>");
   return s + "</table>\n";
 }
 
@@ -110,17 +112,17 @@ std::string viewSuffix(std::size_t k) {
 
 std::string runSection(const ReportRun& run, std::size_t index, const std::vector<std::string>& patterns) {
   const std::string suffix = viewSuffix(index);
-  std::string s = "<section>\n<h2>" + htmlEscape(run.title) + "</h2>\n" + summaryTable(run.summaryPath);
+  std::string s = "<section>\n<h2>" + markupEscaped(run.title) + "</h2>\n" + summaryTable(run.summaryPath);
   if (!run.glb.empty()) {
     s += "<canvas id=\"odyn-view" + suffix + "\" class=\"odyn-view\" width=\"800\" height=\"450\"></canvas>\n";
     s += "<script type=\"application/octet-stream\" id=\"odyn-glb" + suffix + "\">\n" + base64(run.glb) + "</script>\n";
   } else {
-    s += "<p class=\"note\">No animation: " + htmlEscape(run.animationNote) + "</p>\n";
+    s += "<p class=\"note\">No animation: " + markupEscaped(run.animationNote) + "</p>\n";
   }
   const std::size_t time = run.results.find("time");
   if (time == ResultTable::npos) throw InputError(run.resultsPath, 1, 0, "no 'time' column");
   s += "<p>" + std::to_string(run.results.rows()) + " rows of " + std::to_string(run.results.names.size()) + " channels from <code>" +
-       htmlEscape(run.resultsPath) + "</code>.</p>\n<div class=\"plots\">\n";
+       markupEscaped(run.resultsPath) + "</code>.</p>\n<div class=\"plots\">\n";
   for (const std::size_t k : reportChannels(run.results, patterns))
     s += svgPlot(run.results.columns[time], run.results.columns[k], run.results.names[k], run.results.units[k]) + "\n";
   return s + "</div>\n</section>\n";
@@ -163,7 +165,7 @@ void writeHtmlReport(const std::string& path, const std::vector<ReportRun>& runs
                      const std::string& generator) {
   std::ostringstream page;
   page << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>odyn report</title>\n<style>" << kStyle
-       << "</style></head>\n<body>\n<h1>odyn report</h1>\n<p class=\"note\">" << htmlEscape(generator) << ", " << runs.size()
+       << "</style></head>\n<body>\n<h1>odyn report</h1>\n<p class=\"note\">" << markupEscaped(generator) << ", " << runs.size()
        << " run(s). Angles in rad, rates in rad/s (docs/results.md).</p>\n";
   bool anyAnimation = false;
   for (std::size_t i = 0; i < runs.size(); ++i) {

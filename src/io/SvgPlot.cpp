@@ -1,27 +1,13 @@
 #include "odyn/io/SvgPlot.h"
 
+#include "odyn/core/MarkupEscape.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 namespace odyn {
-
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::vector<double> niceTicks(double lo, double hi, int count) {
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return {lo};
@@ -108,8 +94,8 @@ std::string svgPlot(const std::vector<double>& t, const std::vector<double>& y, 
   }
   std::string s = "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(style.width) + "\" height=\"" +
                   std::to_string(style.height) + "\" viewBox=\"0 0 " + std::to_string(style.width) + " " + std::to_string(style.height) +
-                  "\" role=\"img\"><title>" + htmlEscape(name) + "</title>";
-  s += "<text x=\"" + px(left) + "\" y=\"16\" font-size=\"12\" font-weight=\"bold\">" + htmlEscape(name) + (unit.empty() ? "" : " [" + htmlEscape(unit) + "]") + "</text>";
+                  "\" role=\"img\"><title>" + markupEscaped(name) + "</title>";
+  s += "<text x=\"" + px(left) + "\" y=\"16\" font-size=\"12\" font-weight=\"bold\">" + markupEscaped(name) + (unit.empty() ? "" : " [" + markupEscaped(unit) + "]") + "</text>";
   s += "<rect x=\"" + px(left) + "\" y=\"" + px(top) + "\" width=\"" + px(w) + "\" height=\"" + px(h) + "\" fill=\"#fff\" stroke=\"#999\"/>";
   for (const double v : niceTicks(y0, y1, 5)) {
     const double py = top + h - h * (v - y0) / (y1 - y0);

@@ -20,7 +20,4 @@ std::string svgPlot(const std::vector<double>& t, const std::vector<double>& y, 
 /// Ticks at 1, 2 or 5 times a power of ten covering [lo, hi], about `count` of them.
 std::vector<double> niceTicks(double lo, double hi, int count);
 
-/// Text made safe for HTML and SVG content and attributes.
-std::string htmlEscape(const std::string& text);
-
 }  // namespace odyn

@@ -385,10 +385,50 @@ void writeAnimation(const std::string& path, const Model& model, const PoseRecor
   std::cout << "  animation (" << poses.history().frames() << " frames) in " << path << "\n";
 }
 
+// The model file's maneuvers need their channels written, to the CSV the metrics are read
+// from: checked before the run, so that a run is never spent on metrics it cannot give.
+void checkMetricChannels(const std::vector<ManeuverMetricSpec>& metrics, const ResultWriter& writer, ResultFormat format) {
+  for (const ManeuverMetricSpec& m : metrics) {
+    if (format != ResultFormat::Csv)
+      throw InputError(m.file, m.line, m.column, "metrics '" + m.name + "': maneuver metrics are read from the CSV results (--format csv; --no-metrics skips them)");
+    for (const auto& [role, channel] : m.channels) {
+      const auto& cs = writer.channels();
+      if (std::none_of(cs.begin(), cs.end(), [&](const Channel& c) { return c.name == channel; }))
+        throw InputError(m.file, m.line, m.column, "metrics '" + m.name + "': " + role + " channel '" + channel +
+                                                       "' is not written (not a channel of the model, or left out by --channels; --no-metrics skips the metrics)");
+    }
+  }
+}
+
+// The maneuvers' metrics from the finished run's CSV, into the summary and DIR/MODEL_metrics.csv;
+// false when one could not be computed (said on stderr and in the summary).
+bool reportMetrics(const std::vector<ManeuverMetricSpec>& metrics, const std::string& csvPath, const RunResult& r,
+                   const std::string& metricsPath, RunProvenance& provenance) {
+  if (metrics.empty()) return true;
+  if (!r.completed) {
+    provenance.metricErrors.push_back("maneuver metrics not computed: the run did not complete");
+  } else {
+    const ResultTable table = readResultCsv(csvPath);
+    for (const ManeuverMetricSpec& m : metrics) {
+      try {
+        const std::vector<MetricValue> v = evaluateManeuver(m, table);
+        provenance.metrics.insert(provenance.metrics.end(), v.begin(), v.end());
+      } catch (const std::invalid_argument& e) {
+        provenance.metricErrors.push_back("metrics '" + m.name + "' (" + m.type + "): " + e.what());
+      }
+    }
+    writeMetricsCsv(metricsPath, provenance.metrics);
+    std::cout << "  metrics (" << provenance.metrics.size() << ") in " << metricsPath << "\n";
+  }
+  for (const std::string& e : provenance.metricErrors) std::cerr << "odyn: " << e << "\n";
+  return provenance.metricErrors.empty();
+}
+
 int run(const std::string& name, const std::string& outDir, const std::string& integrator, double tEnd,
         double dt, const IntegratorOptions& opt, bool quiet, bool settle, double initialSpeed,
         std::unique_ptr<Model> model, RunProvenance provenance, const InputSignal* signal = nullptr,
-        const LoadedModel::Inputs& inputs = {}, const std::string& animationPath = "", ResultOptions results = {}) {
+        const LoadedModel::Inputs& inputs = {}, const std::string& animationPath = "", ResultOptions results = {},
+        const std::vector<ManeuverMetricSpec>& metrics = {}) {
   results.modelName = name;
   std::filesystem::create_directories(outDir);
   const std::unique_ptr<Integrator> integ = makeIntegrator(integrator, opt);
@@ -408,6 +448,7 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
     throw UsageError(e.what());
   }
   ResultWriter& writer = *writerOwner;
+  checkMetricChannels(metrics, writer, results.format);
   const bool tty = !quiet && isatty(2);
   if (!quiet) writer.onRow = progressDisplay(tEnd, std::chrono::steady_clock::now(), tty);
   provenance.settled = start.settled;
@@ -426,6 +467,8 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   const std::string summary = outDir + "/" + stem + "_summary.json";
+  writer.flush();
+  const bool metricsOk = reportMetrics(metrics, csvPath, r, outDir + "/" + stem + "_metrics.csv", provenance);
   writeRunSummary(summary, name, integ->name() + (integrator == "ida-dense" ? " (dense)" : ""), opt, tEnd, dt, r, provenance);
   std::cout << (r.completed ? "completed" : "FAILED") << ": " << r.message << "\n"
             << "  " << writer.rows() << " rows in " << csvPath << "\n  summary in " << summary << "\n"
@@ -445,7 +488,7 @@ int run(const std::string& name, const std::string& outDir, const std::string& i
   if (r.warningCount > static_cast<long>(r.warnings.size()))
     std::cout << "  (" << r.warningCount - static_cast<long>(r.warnings.size()) << " more warnings)\n";
   if (stopRequested()) return 128 + (stopSignal() > 0 ? stopSignal() : SIGTERM);
-  return r.completed ? kExitOk : kExitAnalysisFailed;
+  return r.completed && metricsOk ? kExitOk : kExitAnalysisFailed;
 }
 
 
@@ -744,7 +787,7 @@ struct RunArgs {
   std::string out = "out", integrator, inputs, animation, format = "csv", channels;
   std::optional<double> tEnd, dt, rtol, atol, maxStep, initialStep, maxWallTime, fixedStep, jacobianRefresh;
   std::optional<bool> settle;
-  bool quiet = false;
+  bool quiet = false, noMetrics = false;
   std::vector<std::string> commandLine;
 };
 
@@ -790,7 +833,8 @@ int runCommand(const RunArgs& a) {
   provenance.modelWarnings = lm.warnings;
   for (const std::string& w : lm.warnings) std::cout << "warning: " << w << "\n";
   return run(lm.name, a.out, integrator, tEnd, dt, opt, a.quiet, a.settle.value_or(lm.simulation.settle), lm.simulation.initialSpeed,
-             std::move(lm.model), provenance, signal ? &*signal : nullptr, lm.inputs, a.animation, results);
+             std::move(lm.model), provenance, signal ? &*signal : nullptr, lm.inputs, a.animation, results,
+             a.noMetrics ? std::vector<ManeuverMetricSpec>{} : lm.metrics);
 }
 
 // A number option: parsed by optionNumber (finite, the option named in the error).
@@ -865,6 +909,7 @@ struct CommandLine {
     c->add_option("--format", run.format, "csv or hdf5 (csv)");
     c->add_option("--channels", run.channels, "only the channels matching these globs, P,...");
     c->add_flag("--quiet", run.quiet, "no progress display");
+    c->add_flag("--no-metrics", run.noMetrics, "skip the model file's maneuver metrics");
     settleOptions(c, run.settle);
   }
 

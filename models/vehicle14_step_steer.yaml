@@ -26,3 +26,9 @@ simulation:
   output_interval: 0.005
   rtol: 1.0e-6
   atol: 1.0e-6
+# ISO 7401 metrics of the yaw rate and the lateral acceleration against the steer (the
+# kingpin angle of the left front wheel), written to the summary and
+# vehicle14_step_steer_metrics.csv (docs/vehicle.md, "Maneuver metrics").
+metrics:
+  - {name: yaw_rate, type: step_response, input: steer_l.target, output: vehicle.yaw_rate, steady_window: 1.0}
+  - {name: lateral_acceleration, type: step_response, input: steer_l.target, output: vehicle.ay, steady_window: 1.0}

@@ -48,7 +48,7 @@ set(ODYN_SOURCES_multibody multibody/Body.cpp multibody/Constraint.cpp multibody
 set(ODYN_SOURCES_powertrain powertrain/PowertrainElement.cpp powertrain/FrictionCoupling.cpp powertrain/LossyTie.cpp powertrain/Driveline.cpp
     powertrain/LumpedVehicle.cpp powertrain/TorqueConverter.cpp powertrain/DriverAndEngine.cpp
     powertrain/ClutchAndCvt.cpp powertrain/WorkMeter.cpp powertrain/WheelDrive.cpp)
-set(ODYN_SOURCES_vehicle vehicle/MagicFormula.cpp vehicle/Tire.cpp vehicle/VehicleSensor.cpp vehicle/AeroDrag.cpp vehicle/AntiRollBar.cpp
+set(ODYN_SOURCES_vehicle vehicle/MagicFormula.cpp vehicle/Tire.cpp vehicle/VehicleSensor.cpp vehicle/AeroDrag.cpp vehicle/AntiRollBar.cpp vehicle/ManeuverMetrics.cpp
     vehicle/Brake.cpp vehicle/TirFile.cpp)
 set(ODYN_SOURCES_system system/Model.cpp system/Workspace.cpp system/Evaluation.cpp system/DofAnalysis.cpp system/Channels.cpp
     system/AugmentedSystem.cpp system/KinematicAnalysis.cpp system/StaticEquilibrium.cpp system/DynamicSystem.cpp
@@ -66,7 +66,7 @@ if(ODYN_REPORT_PLAYER_JS MATCHES "\\)odyn_player_js")
 endif()
 configure_file(io/report/ReportPlayer.cpp.in ${PROJECT_BINARY_DIR}/generated/ReportPlayer.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/report/player.js)
-set(ODYN_SOURCES_io io/ObjMesh.cpp io/ResultTable.cpp io/SvgPlot.cpp io/HtmlReport.cpp ${PROJECT_BINARY_DIR}/generated/ReportPlayer.cpp io/GltfAnimation.cpp io/ChannelSelection.cpp io/ResultFile.cpp io/Hdf5Writer.cpp io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp io/LinearWriter.cpp)
+set(ODYN_SOURCES_io io/ObjMesh.cpp io/ResultTable.cpp io/SvgPlot.cpp io/HtmlReport.cpp ${PROJECT_BINARY_DIR}/generated/ReportPlayer.cpp io/GltfAnimation.cpp io/ChannelSelection.cpp io/ResultFile.cpp io/Hdf5Writer.cpp io/CsvWriter.cpp io/ResultWriter.cpp io/InputSignal.cpp io/LinearWriter.cpp io/ManeuverReport.cpp)
 
 set(ODYN_LAYER_OBJECTS "")
 foreach(layer IN LISTS ODYN_LAYERS)

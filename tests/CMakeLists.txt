@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(odyn_unit_tests
   unit/test_rotation_and_functions.cpp
+  unit/test_maneuver_metrics.cpp
   unit/test_constraint_jacobians.cpp
   unit/test_force_consistency.cpp
   unit/test_kinematic_analyses.cpp
@@ -88,6 +89,11 @@ set_tests_properties(cli_run_cvt_powertrain_ida PROPERTIES PASS_REGULAR_EXPRESSI
 
 # Model files through the odyn binary, compared with independent reference data
 # (tests/data/*_reference.csv, written by tools/make_reference_data.py from published values).
+# The step steer's ISO 7401 metrics (its model file's metrics: list) against the ranges of
+# docs/vehicle.md, and the summary and metrics CSV agreeing.
+add_test(NAME vehicle14_step_steer_metrics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/check_step_steer_metrics.py $<TARGET_FILE:odyn_cli>
+                 ${PROJECT_SOURCE_DIR}/models/vehicle14_step_steer.yaml ${CMAKE_CURRENT_BINARY_DIR}/model_runs/step_steer_metrics)
 # odyn's Magic Formula against the independent Python implementation (tools/mf_reference.py)
 # on a grid of load, slip and slip angle, for the shipped data and supplier-style files.
 add_executable(odyn_tire_grid tire/tire_grid.cpp)
@@ -222,6 +228,9 @@ function(odyn_expect name rc regex)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 endfunction()
 set(_cvt ${PROJECT_SOURCE_DIR}/models/cvt_powertrain.yaml)
+odyn_expect(cli_metrics_channel_not_written 3
+            "vehicle14_step_steer.yaml:[0-9]+:[0-9]+: metrics 'yaw_rate': input channel 'steer_l.target' is not written"
+            $<TARGET_FILE:odyn_cli> run ${PROJECT_SOURCE_DIR}/models/vehicle14_step_steer.yaml -o out --channels "vehicle.*" --quiet)
 odyn_expect(cli_nonfinite_rate_named 4 "wet_clutch 'clutch' produced a non-finite"
             $<TARGET_FILE:odyn_cli> run ${_cvt} -o out --t-end 0.5 --set clutch.outer_radius=1e300 --quiet)
 odyn_expect(cli_nan_override_is_bad_input 3 "'pedal' must be a finite number"

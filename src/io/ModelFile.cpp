@@ -1200,6 +1200,36 @@ class ModelBuilder {
   std::set<std::string> names;
 };
 
+// The `metrics:` list: each entry a maneuver whose metrics the run reports (ManeuverReport.h).
+std::vector<ManeuverMetricSpec> readMetrics(const Reader& r, const YAML::Node& list, const std::string& path) {
+  std::vector<ManeuverMetricSpec> out;
+  if (!list) return out;
+  if (!list.IsSequence()) r.fail(list, "metrics must be a list of maneuvers ({name, type, and the channels})");
+  const std::vector<std::string> types = {"step_response", "sine_with_dwell"};
+  for (const YAML::Node& e : list) {
+    if (!e.IsMap()) r.fail(e, "metrics: each entry must be a map with name, type and channels");
+    ManeuverMetricSpec m;
+    m.name = r.text(e, "name", "metrics entry");
+    const std::string who = "metrics '" + m.name + "'";
+    m.type = r.text(e, "type", who);
+    if (std::find(types.begin(), types.end(), m.type) == types.end())
+      r.fail(e["type"], who + ": type must be step_response or sine_with_dwell, got '" + m.type + "'" + didYouMean(m.type, types));
+    std::vector<std::string> keys = {"name", "type"};
+    const std::vector<std::string> roles = metricChannelRoles(m.type);
+    keys.insert(keys.end(), roles.begin(), roles.end());
+    if (m.type == "step_response") keys.push_back("steady_window");
+    r.checkKeys(e, who, keys);
+    for (const std::string& role : roles) m.channels.emplace_back(role, r.text(e, role, who));
+    m.steadyWindow = r.number(e, "steady_window", who, m.steadyWindow);
+    if (!(m.steadyWindow > 0)) r.fail(e["steady_window"], who + ": steady_window must be > 0 s");
+    m.file = path;
+    m.line = e.Mark().line + 1;
+    m.column = e.Mark().column + 1;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOverride>& overrides, IncludeSites& sites) {
   YAML::Node root = loadYaml(path);
   Reader r(path);
@@ -1209,7 +1239,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
     Composer(r, &sites).expand(root, path, stack);
   }
   r.checkKeys(root, "model", {"odyn", "name", "gravity", "ground", "bodies", "external_markers", "urdf", "joints",
-                              "drivers", "forces", "sensors", "powertrain", "simulation"});
+                              "drivers", "forces", "sensors", "powertrain", "simulation", "metrics"});
   LoadedModel out;
   out.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(path).stem().string();
   out.model = std::make_unique<Model>();
@@ -1217,6 +1247,7 @@ LoadedModel readModelFile(const std::string& path, const std::vector<ParameterOv
   applyOverrides(root, overrides);
   builder.build(out.simulation);
   out.inputs = r.inputs();
+  out.metrics = readMetrics(r, root["metrics"], path);
   if (const YAML::Node v = root["odyn"]) {
     const int version = r.integer(root, "odyn", "model", kModelFormatVersion);
     if (version < 1) r.fail(v, "model: format version 'odyn' must be 1 or more, got " + v.Scalar());

@@ -135,6 +135,12 @@ void writeRunSummary(const std::string& path, const std::string& modelName,
   j["warning_count"] = r.warningCount;
   j["warnings"] = r.warnings;
   j["model_warnings"] = p.modelWarnings;
+  if (!p.metrics.empty() || !p.metricErrors.empty()) {
+    json metrics = json::object();
+    for (const MetricValue& v : p.metrics) metrics[v.maneuver][v.metric] = {{"value", number(v.value)}, {"unit", v.unit}};
+    j["maneuver_metrics"] = metrics;
+    j["maneuver_metric_errors"] = p.metricErrors;
+  }
   j["redundant_row_switch_count"] = r.rowSwitchCount;
   j["redundant_row_switches"] = r.rowSwitches;
   std::ofstream f(path);

@@ -35,7 +35,7 @@ endif()
 # (its parts and tire file found beside it), and the installed plot tool plots the results.
 set(prefix "${WORK_DIR}/prefix")
 execute_process(COMMAND "${prefix}/bin/odyn" run "${prefix}/share/odyn/models/vehicle14_step_steer.yaml"
-                        -o "${WORK_DIR}/steer" --t-end 0.2 --quiet
+                        -o "${WORK_DIR}/steer" --t-end 0.2 --quiet --no-metrics
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc OR NOT EXISTS "${WORK_DIR}/steer/vehicle14_step_steer.csv")
   message(FATAL_ERROR "the installed odyn could not run the installed car model (${rc}):\n${out}${err}")

@@ -9,7 +9,7 @@ set -euo pipefail
 odyn=$1 model=$2 work=$3 checker=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 stem=$(basename "$model" .yaml)
-common=(--t-end 0.5 --quiet)
+common=(--t-end 0.5 --quiet --no-metrics)  # a 0.5 s run is too short for the step steer's metrics
 "$odyn" run "$model" -o csv "${common[@]}" >/dev/null
 "$odyn" run "$model" -o h5 "${common[@]}" --format hdf5 >/dev/null
 /usr/bin/python3 "$checker" same "csv/$stem.csv" "h5/$stem.h5"
@@ -36,7 +36,7 @@ print(f"selected: {len(cols)} columns equal to the full run's over {len(sel) - 1
 PY
 
 set +e
-"$odyn" run "$model" -o stopped --quiet --format hdf5 --t-end 100 --max-wall-time 1 >stopped.log 2>&1
+"$odyn" run "$model" -o stopped --quiet --no-metrics --format hdf5 --t-end 100 --max-wall-time 1 >stopped.log 2>&1
 rc=$?
 set -e
 if (( rc != 4 )); then echo "FAIL: the wall-time-limited run exited $rc, expected 4"; cat stopped.log; exit 1; fi

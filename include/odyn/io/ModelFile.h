@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "odyn/integrators/Scenario.h"  // defaultTolerance()
+#include "odyn/io/ManeuverReport.h"
 #include "odyn/system/Model.h"
 
 namespace odyn {
@@ -46,6 +47,8 @@ struct LoadedModel {
   /// What is legal but probably wrong: a format version newer than this reader's, the
   /// elements' Model::dataWarnings(). Printed by the CLI and kept in the run summary.
   std::vector<std::string> warnings;
+  /// The maneuvers whose metrics a run reports (the file's `metrics:` list).
+  std::vector<ManeuverMetricSpec> metrics;
 };
 
 /// The model-file format version this reader writes and reads (the top-level key `odyn`).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "odyn/integrators/Integrator.h"
+#include "odyn/io/ManeuverReport.h"
 #include "odyn/io/ResultFile.h"
 #include "odyn/system/Channels.h"
 
@@ -56,6 +57,10 @@ struct RunProvenance {
   double initialSpeed = 0;             ///< m/s, of a rolling start
   /// What the model reader found legal but probably wrong (LoadedModel::warnings).
   std::vector<std::string> modelWarnings;
+  /// The maneuver metrics of the run (ManeuverReport.h), and why those not given could not
+  /// be computed.
+  std::vector<MetricValue> metrics;
+  std::vector<std::string> metricErrors;
 };
 
 /// The model file (absolute when the one as given is not found from here), the overrides,

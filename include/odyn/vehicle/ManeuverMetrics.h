@@ -1,0 +1,48 @@
+#pragma once
+// The metrics of the standard open-loop handling tests, computed from recorded time
+// histories (docs/vehicle.md, "Maneuver metrics"):
+// - ISO 7401 step steer: steady-state gain, response time (from 50 % of the input step to 90 %
+//   of the steady output), rise time (10 % to 90 % of the steady output), peak response time
+//   (50 % input to the output's peak) and overshoot;
+// - sine with dwell (UN R140 / FMVSS 126, ISO 19365): the yaw-rate ratios 1.0 s and 1.75 s
+//   after the completion of steer, against the first yaw-rate peak after the steer changes
+//   sign, and the lateral displacement 1.07 s after the beginning of steer.
+// Crossing times are interpolated linearly between samples. A history that does not show the
+// maneuver (no step, an output that never settles or reaches 90 %, a steer that never
+// reverses) is std::invalid_argument with the reason, never a number.
+#include <string>
+#include <vector>
+
+namespace odyn {
+
+struct StepResponseMetrics {
+  double inputHalfTime = 0;      ///< s, the input crosses 50 % of its step
+  double steadyInput = 0, steadyOutput = 0;  ///< means over the steady window
+  double gain = 0;               ///< steadyOutput / steadyInput (output unit per input unit)
+  double responseTime = 0;       ///< s, inputHalfTime to 90 % of steadyOutput
+  double riseTime = 0;           ///< s, 10 % to 90 % of steadyOutput
+  double peakResponseTime = 0;   ///< s, inputHalfTime to the output's peak
+  double peakOutput = 0;         ///< the output's extreme value in the steady direction
+  double overshoot = 0;          ///< (peakOutput - steadyOutput) / steadyOutput, >= 0
+};
+
+/// The input and output start at their values at t.front() (taken as the zero of each step)
+/// and settle over the last `steadyWindow` seconds of the record.
+StepResponseMetrics stepResponse(const std::vector<double>& t, const std::vector<double>& input,
+                                 const std::vector<double>& output, double steadyWindow);
+
+struct SineWithDwellMetrics {
+  double beginOfSteer = 0;        ///< s, |steer| first exceeds 0.5 % of its largest value
+  double completionOfSteer = 0;   ///< s, the steer's return to zero after its second lobe
+  double peakYawRate = 0;         ///< the first yaw-rate peak after the steer changes sign
+  double yawRateRatio1_00 = 0;    ///< yaw rate at COS + 1.0 s over peakYawRate
+  double yawRateRatio1_75 = 0;    ///< yaw rate at COS + 1.75 s over peakYawRate
+  double lateralDisplacement1_07 = 0;  ///< m, lateral position at BOS + 1.07 s minus at BOS
+};
+
+/// steer: the steering input (any unit); lateralPosition: the position across the initial
+/// heading (m). The record must reach COS + 1.75 s.
+SineWithDwellMetrics sineWithDwell(const std::vector<double>& t, const std::vector<double>& steer,
+                                   const std::vector<double>& yawRate, const std::vector<double>& lateralPosition);
+
+}  // namespace odyn

@@ -1,0 +1,139 @@
+#include "odyn/vehicle/ManeuverMetrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace odyn {
+
+namespace {
+
+void requireRecord(const std::vector<double>& t, const std::vector<const std::vector<double>*>& series) {
+  if (t.size() < 3) throw std::invalid_argument("the record has fewer than 3 samples");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1])) throw std::invalid_argument("the record's times do not increase");
+  for (const auto* s : series) {
+    if (s->size() != t.size()) throw std::invalid_argument("a channel has a different number of samples than time");
+    for (double v : *s)
+      if (!std::isfinite(v)) throw std::invalid_argument("a channel holds a non-finite value");
+  }
+}
+
+// The first time at or after `from` where x reaches `level` (crossing from below when `rising`),
+// interpolated between samples; NaN when it never does.
+double firstCrossing(const std::vector<double>& t, const std::vector<double>& x, double level, double from, bool rising) {
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (t[k] < from) continue;
+    const double a = x[k - 1] - level, b = x[k] - level;
+    const bool crosses = rising ? (a < 0 && b >= 0) : (a > 0 && b <= 0);
+    if (crosses) {
+      const double s = a / (a - b), tc = t[k - 1] + s * (t[k] - t[k - 1]);
+      if (tc >= from) return tc;
+    }
+  }
+  return std::nan("");
+}
+
+double valueAt(const std::vector<double>& t, const std::vector<double>& x, double tq) {
+  if (tq < t.front() || tq > t.back()) throw std::invalid_argument("the record ends before the time a metric needs");
+  const auto it = std::upper_bound(t.begin(), t.end(), tq);
+  const std::size_t k = it == t.end() ? t.size() - 1 : static_cast<std::size_t>(it - t.begin());
+  if (k == 0) return x.front();
+  const double s = (tq - t[k - 1]) / (t[k] - t[k - 1]);
+  return x[k - 1] + s * (x[k] - x[k - 1]);
+}
+
+double windowMean(const std::vector<double>& t, const std::vector<double>& x, double from) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from) sum += x[k], ++n;
+  if (n == 0) throw std::invalid_argument("the steady window holds no sample");
+  return sum / n;
+}
+
+}  // namespace
+
+StepResponseMetrics stepResponse(const std::vector<double>& t, const std::vector<double>& input,
+                                 const std::vector<double>& output, double steadyWindow) {
+  requireRecord(t, {&input, &output});
+  if (!(steadyWindow > 0) || !(steadyWindow < t.back() - t.front()))
+    throw std::invalid_argument("the steady window must be positive and shorter than the record");
+  const double from = t.back() - steadyWindow;
+  StepResponseMetrics m;
+  // Each signal relative to its start: the step's zero.
+  std::vector<double> u(input), y(output);
+  for (double& v : u) v -= input.front();
+  for (double& v : y) v -= output.front();
+  m.steadyInput = windowMean(t, u, from);
+  m.steadyOutput = windowMean(t, y, from);
+  if (m.steadyInput == 0) throw std::invalid_argument("the input has no step (its steady value equals its start)");
+  if (m.steadyOutput == 0) throw std::invalid_argument("the output does not respond (its steady value equals its start)");
+  // Work in the steady direction of each, so rising crossings serve both signs.
+  const double su = m.steadyInput > 0 ? 1.0 : -1.0, sy = m.steadyOutput > 0 ? 1.0 : -1.0;
+  for (double& v : u) v *= su;
+  for (double& v : y) v *= sy;
+  const double U = su * m.steadyInput, Y = sy * m.steadyOutput;
+  // Settled: the output stays within 5 % of its mean over the window.
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from && std::abs(y[k] - Y) > 0.05 * Y)
+      throw std::invalid_argument("the output has not settled in the steady window (it varies by more than 5 %)");
+  m.gain = m.steadyOutput / m.steadyInput;
+  m.inputHalfTime = firstCrossing(t, u, 0.5 * U, t.front(), true);
+  const double t10 = firstCrossing(t, y, 0.1 * Y, t.front(), true), t90 = firstCrossing(t, y, 0.9 * Y, t.front(), true);
+  if (std::isnan(m.inputHalfTime)) throw std::invalid_argument("the input never reaches 50 % of its step");
+  if (std::isnan(t10) || std::isnan(t90)) throw std::invalid_argument("the output never reaches 90 % of its steady value");
+  m.responseTime = t90 - m.inputHalfTime;
+  m.riseTime = t90 - t10;
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (y[k] > y[peak]) peak = k;
+  m.peakOutput = sy * y[peak] + output.front();
+  m.peakResponseTime = t[peak] - m.inputHalfTime;
+  m.overshoot = std::max(0.0, (y[peak] - Y) / Y);
+  m.steadyOutput += output.front();
+  m.steadyInput += input.front();
+  return m;
+}
+
+SineWithDwellMetrics sineWithDwell(const std::vector<double>& t, const std::vector<double>& steer,
+                                   const std::vector<double>& yawRate, const std::vector<double>& lateralPosition) {
+  requireRecord(t, {&steer, &yawRate, &lateralPosition});
+  double amplitude = 0;
+  for (double v : steer) amplitude = std::max(amplitude, std::abs(v));
+  if (amplitude == 0) throw std::invalid_argument("the steer is zero throughout");
+  SineWithDwellMetrics m;
+  std::size_t bos = 0;
+  while (bos < t.size() && std::abs(steer[bos]) <= 0.005 * amplitude) ++bos;
+  m.beginOfSteer = t[bos];
+  // The first lobe's sign, then the reversal (steer changes sign) and the completion: the
+  // return to zero from the second lobe.
+  const double first = steer[bos] > 0 ? 1.0 : -1.0;
+  std::vector<double> s(steer);
+  for (double& v : s) v *= first;
+  const double reversal = firstCrossing(t, s, 0.0, m.beginOfSteer, false);
+  if (std::isnan(reversal)) throw std::invalid_argument("the steer never changes sign");
+  const double completion = firstCrossing(t, s, 0.0, reversal + 1e-9 * (t.back() - t.front()), true);
+  if (std::isnan(completion)) throw std::invalid_argument("the steer never returns to zero after its second lobe");
+  m.completionOfSteer = completion;
+  // The first yaw-rate peak after the reversal, in the second lobe's direction (-first).
+  double best = 0;
+  bool found = false;
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k] < reversal) continue;
+    const double a = -first * yawRate[k - 1], b = -first * yawRate[k], c = -first * yawRate[k + 1];
+    if (b > 0 && b >= a && b > c) {
+      best = yawRate[k];
+      found = true;
+      break;
+    }
+  }
+  if (!found) throw std::invalid_argument("the yaw rate has no peak after the steer reverses");
+  m.peakYawRate = best;
+  m.yawRateRatio1_00 = valueAt(t, yawRate, completion + 1.0) / best;
+  m.yawRateRatio1_75 = valueAt(t, yawRate, completion + 1.75) / best;
+  m.lateralDisplacement1_07 = valueAt(t, lateralPosition, m.beginOfSteer + 1.07) - valueAt(t, lateralPosition, m.beginOfSteer);
+  return m;
+}
+
+}  // namespace odyn

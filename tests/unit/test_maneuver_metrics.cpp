@@ -1,0 +1,135 @@
+// The ISO 7401 step-response and sine-with-dwell metrics on histories with closed-form
+// answers: first- and second-order step responses (response time tau ln 10, rise time
+// tau ln 9; overshoot exp(-zeta pi / sqrt(1 - zeta^2)) at pi / omega_d), and a sine with dwell
+// of the UN R140 shape whose yaw rate is an analytic function.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "odyn/vehicle/ManeuverMetrics.h"
+
+using namespace odyn;
+
+namespace {
+
+struct Record {
+  std::vector<double> t, u, y;
+};
+
+// A unit input step at t0 (sampled every dt), output G (1 - e^{-(t - t0)/tau}).
+Record firstOrder(double G, double tau, double sign) {
+  Record r;
+  const double dt = 1e-5, t0 = 1.0;
+  for (int k = 0; k <= 600000; ++k) {
+    const double t = k * dt;
+    r.t.push_back(t);
+    r.u.push_back(t >= t0 ? sign : 0.0);
+    r.y.push_back(t >= t0 ? sign * G * (1 - std::exp(-(t - t0) / tau)) : 0.0);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(StepResponse, FirstOrderLagHasTheClosedFormTimes) {
+  const double G = 0.12, tau = 0.2, dt = 1e-5;
+  for (double sign : {1.0, -1.0}) {
+    const Record r = firstOrder(G, tau, sign);
+    const StepResponseMetrics m = stepResponse(r.t, r.u, r.y, 1.0);
+    EXPECT_NEAR(m.inputHalfTime, 1.0 - dt / 2, 1e-12);
+    EXPECT_NEAR(m.gain, G, 1e-9);
+    EXPECT_NEAR(m.steadyOutput, sign * G, 1e-9);
+    EXPECT_NEAR(m.responseTime, tau * std::log(10.0), 2 * dt);
+    EXPECT_NEAR(m.riseTime, tau * std::log(9.0), 2 * dt);
+    EXPECT_LT(m.overshoot, 1e-8);  // the window mean sits below the final value by e^{-20}
+  }
+}
+
+TEST(StepResponse, SecondOrderOvershootAndPeakTime) {
+  const double G = 2.5, zeta = 0.4, wn = 10.0, wd = wn * std::sqrt(1 - zeta * zeta), dt = 1e-5, t0 = 0.5;
+  Record r;
+  for (int k = 0; k <= 800000; ++k) {  // to 8 s: the oscillation left in the window is e^{-26}
+    const double t = k * dt, s = t - t0;
+    r.t.push_back(t);
+    r.u.push_back(t >= t0 ? 1.0 : 0.0);
+    r.y.push_back(t >= t0 ? G * (1 - std::exp(-zeta * wn * s) * (std::cos(wd * s) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * s)))
+                          : 0.0);
+  }
+  const StepResponseMetrics m = stepResponse(r.t, r.u, r.y, 1.0);
+  EXPECT_NEAR(m.overshoot, std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 1e-8);
+  EXPECT_NEAR(m.peakResponseTime, M_PI / wd, 2 * dt);
+  EXPECT_NEAR(m.peakOutput, G * (1 + m.overshoot), 1e-8);
+  EXPECT_NEAR(m.gain, G, 1e-7);
+}
+
+TEST(StepResponse, RecordsThatShowNoStepAreErrors) {
+  Record r = firstOrder(1.0, 0.2, 1.0);
+  auto message = [](const Record& x, double window) {
+    try {
+      stepResponse(x.t, x.u, x.y, window);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  Record flat = r;
+  for (double& v : flat.u) v = 0.0;
+  EXPECT_NE(message(flat, 1.0).find("no step"), std::string::npos);
+  Record swinging = r;
+  for (std::size_t k = 0; k < swinging.t.size(); ++k) swinging.y[k] += 0.3 * std::sin(20 * swinging.t[k]);
+  EXPECT_NE(message(swinging, 1.0).find("has not settled"), std::string::npos);
+  EXPECT_NE(message(r, 10.0).find("steady window"), std::string::npos);
+  Record bad = r;
+  bad.y[100] = std::nan("");
+  EXPECT_NE(message(bad, 1.0).find("non-finite"), std::string::npos);
+}
+
+// UN R140's steer: A sin(2 pi f tau) for 3/4 of a period, a 0.5 s dwell at -A, the last
+// quarter; f = 0.7 Hz from t0 = 1 s. Reversal at tau = 1/(2f), completion at 1/f + 0.5. The
+// yaw rate: a lobe before the reversal and an opposite one after it, Gaussian, so its peak
+// after the reversal and its values at COS + 1.0, + 1.75 s are known; the lateral position is
+// linear, 2 m/s.
+TEST(SineWithDwell, RatiosAndDisplacementOfAnAnalyticHistory) {
+  const double A = 0.1, f = 0.7, t0 = 1.0, w = 2 * M_PI * f, dwellStart = 0.75 / f, dt = 1e-5;
+  auto steer = [&](double t) {
+    const double s = t - t0;
+    if (s < 0 || s > 1 / f + 0.5) return 0.0;
+    if (s <= dwellStart) return A * std::sin(w * s);
+    if (s <= dwellStart + 0.5) return -A;
+    return A * std::sin(w * (s - 0.5));
+  };
+  auto yaw = [&](double t) {
+    return 0.3 * std::exp(-std::pow((t - (t0 + 0.4)) / 0.15, 2)) - 0.5 * std::exp(-std::pow((t - (t0 + 1.5)) / 0.6, 2));
+  };
+  std::vector<double> t, d, r, y;
+  for (int k = 0; k <= 600000; ++k) {
+    const double tk = k * dt;
+    t.push_back(tk);
+    d.push_back(steer(tk));
+    r.push_back(yaw(tk));
+    y.push_back(2.0 * tk);
+  }
+  const SineWithDwellMetrics m = sineWithDwell(t, d, r, y);
+  EXPECT_NEAR(m.beginOfSteer, t0 + std::asin(0.005) / w, dt);
+  const double cos = t0 + 1 / f + 0.5;
+  EXPECT_NEAR(m.completionOfSteer, cos, dt);  // the crossing between samples: within one
+  // The peak after the reversal by golden-section search on the analytic yaw rate.
+  double a = t0 + 0.5 / f, b = t0 + 3.0;
+  for (int i = 0; i < 200; ++i) {
+    const double c = b - 0.618034 * (b - a), e = a + 0.618034 * (b - a);
+    if (yaw(c) < yaw(e)) b = e;
+    else a = c;
+  }
+  const double peak = yaw(0.5 * (a + b));
+  EXPECT_NEAR(m.peakYawRate, peak, 1e-7);
+  // |d yaw / dt| < 1.2 rad/s^2 there: a COS within dt moves the ratios by < 3e-5.
+  EXPECT_NEAR(m.yawRateRatio1_00, yaw(cos + 1.0) / peak, 3e-5);
+  EXPECT_NEAR(m.yawRateRatio1_75, yaw(cos + 1.75) / peak, 3e-5);
+  EXPECT_NEAR(m.lateralDisplacement1_07, 2.14, 1e-9);
+  // A record ending before COS + 1.75 s cannot give the ratio.
+  const std::vector<double> tShort(t.begin(), t.begin() + 350000), dShort(d.begin(), d.begin() + 350000),
+      rShort(r.begin(), r.begin() + 350000), yShort(y.begin(), y.begin() + 350000);
+  EXPECT_THROW(sineWithDwell(tShort, dShort, rShort, yShort), std::invalid_argument);
+}

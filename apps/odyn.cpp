@@ -408,8 +408,14 @@ bool reportMetrics(const std::vector<ManeuverMetricSpec>& metrics, const std::st
   if (!r.completed) {
     provenance.metricErrors.push_back("maneuver metrics not computed: the run did not complete");
   } else {
-    const ResultTable table = readResultCsv(csvPath);
+    ResultTable table;
+    try {
+      table = readResultCsv(csvPath);
+    } catch (const InputError& e) {
+      provenance.metricErrors.push_back(std::string("maneuver metrics not computed: ") + e.what());
+    }
     for (const ManeuverMetricSpec& m : metrics) {
+      if (table.rows() == 0) break;
       try {
         const std::vector<MetricValue> v = evaluateManeuver(m, table);
         provenance.metrics.insert(provenance.metrics.end(), v.begin(), v.end());

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -45,21 +46,30 @@ Vec3 toVec(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 
 // urdfdom 3.0 passes some texts of the file to printf as the format of its error messages
 // (a value that is not a number: "0%n" wrote through a null pointer; found by
-// tests/fuzz/fuzz_urdf), so a '%' outside comments is refused before urdfdom sees the file.
+// tests/fuzz/fuzz_urdf), so no '%' may reach it: none in the text, comments included (a
+// comment opener inside an attribute value would hide one from a scan that skipped
+// comments), and no character reference that TinyXML decodes to one (&#37;, &#x25;).
 void requireNoPercentSign(const std::string& path, const std::string& text) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i < text.size(); ++i, ++column) {
-    if (text.compare(i, 4, "<!--") == 0) {
-      const std::size_t end = text.find("-->", i + 4);
-      const std::size_t stop = end == std::string::npos ? text.size() : end + 3;
-      for (; i + 1 < stop; ++i, ++column)
-        if (text[i] == '\n') ++line, column = 0;
-      continue;
+    bool percent = text[i] == '%';
+    if (text.compare(i, 2, "&#") == 0) {
+      const bool hex = i + 2 < text.size() && (text[i + 2] == 'x' || text[i + 2] == 'X');
+      std::size_t k = i + (hex ? 3 : 2);
+      unsigned long value = 0;
+      while (k < text.size() && std::isxdigit(static_cast<unsigned char>(text[k])) && value < 0x110000) {
+        if (!hex && !std::isdigit(static_cast<unsigned char>(text[k]))) break;
+        value = value * (hex ? 16 : 10) + static_cast<unsigned long>(std::isdigit(static_cast<unsigned char>(text[k]))
+                                                                         ? text[k] - '0'
+                                                                         : std::tolower(static_cast<unsigned char>(text[k])) - 'a' + 10);
+        ++k;
+      }
+      percent = value == '%';
     }
-    if (text[i] == '%')
+    if (percent)
       throw InputError(path, line, column,
-                       "a '%' in a URDF file (outside comments) is refused: urdfdom would print it as a format; "
-                       "write a mesh path's %20 as a space");
+                       "a '%' in a URDF file (also in a comment or as &#37;) is refused: urdfdom would print it as a "
+                       "format; write a mesh path's %20 as a space");
     if (text[i] == '\n') ++line, column = 0;
   }
 }

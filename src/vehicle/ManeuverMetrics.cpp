@@ -85,12 +85,21 @@ StepResponseMetrics stepResponse(const std::vector<double>& t, const std::vector
   if (std::isnan(t10) || std::isnan(t90)) throw std::invalid_argument("the output never reaches 90 % of its steady value");
   m.responseTime = t90 - m.inputHalfTime;
   m.riseTime = t90 - t10;
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (y[k] > y[peak]) peak = k;
-  m.peakOutput = sy * y[peak] + output.front();
-  m.peakResponseTime = t[peak] - m.inputHalfTime;
-  m.overshoot = std::max(0.0, (y[peak] - Y) / Y);
+  // The first peak: the first local maximum above the steady value after the 90 % crossing
+  // (ISO 7401's peak response time); none when the output approaches without overshoot.
+  m.peakOutput = m.steadyOutput;
+  m.peakResponseTime = std::nan("");
+  m.overshoot = 0;
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k] < t90 || !(y[k] > Y)) continue;
+    if (y[k] >= y[k - 1] && y[k] > y[k + 1]) {
+      m.peakOutput = sy * y[k];
+      m.peakResponseTime = t[k] - m.inputHalfTime;
+      m.overshoot = (y[k] - Y) / Y;
+      break;
+    }
+  }
+  m.peakOutput += output.front();
   m.steadyOutput += output.front();
   m.steadyInput += input.front();
   return m;

@@ -45,7 +45,12 @@ void Tire::initialize() {
     fail("friction scaling LMUX, LMUY (and road_mu) must be >= 0, got " + std::to_string(p_.mf.LMUX) + ", " +
          std::to_string(p_.mf.LMUY));
   if (!std::isfinite(p_.roadHeight)) fail("road height must be finite");
-  if (p_.mf.NOMPRES > 0 && !(p_.mf.INFLPRES > 0)) fail("inflation pressure must be positive (Pa)");
+  if (p_.mf.NOMPRES > 0 && !(p_.mf.INFLPRES > 0))
+    fail("the inflation pressure must be given (INFLPRES or inflation_pressure) and positive, Pa");
+  // Scalings the formula divides by or takes as a load: zero or negative gives no tire.
+  if (!(p_.mf.LFZO > 0) || !(p_.mf.LCX > 0) || !(p_.mf.LCY > 0))
+    fail("scaling factors LFZO, LCX, LCY must be > 0, got " + std::to_string(p_.mf.LFZO) + ", " + std::to_string(p_.mf.LCX) +
+         ", " + std::to_string(p_.mf.LCY));
 }
 
 Tire::Contact Tire::contact(const KinematicsView& kin) const {
@@ -179,6 +184,7 @@ void registerTireKinds(ElementRegistry& r) {
              if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
              if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
            } else {
+             if (in.has("inflation_pressure")) in.fail("inflation_pressure", in.who() + ": inflation_pressure needs a TIR file with NOMPRES and pressure terms");
              p.mf = pacejka2006_205_60R15(in.number("road_mu"));
            }
            // Given keys override the TIR file; absent ones keep its values.

@@ -154,22 +154,33 @@ TEST(UrdfLimits, UrdfEndingInsideAMultiByteCharacterIsAnInputError) {
 }
 
 // urdfdom 3.0 prints some texts of the file as a printf format: "0%n" in an origin wrote
-// through a null pointer (tests/fuzz/fuzz_urdf). A '%' outside comments is an input error
-// naming its line and column; inside a comment it is harmless and allowed.
-TEST(UrdfLimits, PercentSignOutsideCommentsIsAnInputError) {
+// through a null pointer (tests/fuzz/fuzz_urdf). A '%' anywhere, comments included (an
+// attribute value "<!--" would hide one from a comment-skipping scan), and the character
+// references TinyXML decodes to '%' are input errors naming the line and column.
+TEST(UrdfLimits, PercentSignIsAnInputErrorInEveryForm) {
   const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n";
   const std::string link =
       "  <link name=\"a\"><inertial><origin xyz=\"0 0 0\"/><mass value=\"1\"/>"
       "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n</robot>\n";
   Model ok;
-  addUrdf(ok, writeBytes("percent_in_comment.urdf", head + "  <!-- 100% steel,\n 5%n -->\n" + link), UrdfPlacement{});
+  addUrdf(ok, writeBytes("no_percent.urdf", head + "  <!-- steel &#38; &#x26; -->\n" + link), UrdfPlacement{});
   EXPECT_EQ(ok.numBodies(), 1);
-  Model m;
-  try {
-    addUrdf(m, writeBytes("percent_format.urdf", head + "  <!-- a -->\n  <link name=\"b\"><inertial><origin xyz=\"0 0 0%n\"/>"), UrdfPlacement{});
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":4:46:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'%'"), std::string::npos) << e.what();
+  const std::pair<std::string, std::string> cases[] = {
+      {"  <!-- a -->\n  <link name=\"b\"><inertial><origin xyz=\"0 0 0%n\"/>", ":4:46:"},
+      {"  <link name=\"b\"><inertial><origin xyz=\"0 0 0&#37;n\"/>", ":3:46:"},
+      {"  <link name=\"b\"><inertial><origin xyz=\"0 0 0&#x25;n\"/>", ":3:46:"},
+      {"  <link name=\"b\"><inertial><origin xyz=\"0 0 0&#X0025;n\"/>", ":3:46:"},
+      {"  <a b=\"<!--\"/><origin xyz=\"0 0 0%n\"/><!-- -->", ":3:34:"},
+      {"  <!-- 100% -->\n", ":3:11:"}};
+  int k = 0;
+  for (const auto& [body, where] : cases) {
+    Model m;
+    try {
+      addUrdf(m, writeBytes("percent_" + std::to_string(k++) + ".urdf", head + body + link), UrdfPlacement{});
+      ADD_FAILURE() << "accepted: " << body;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what() << " (expected " << where << ")";
+      EXPECT_NE(std::string(e.what()).find("'%'"), std::string::npos) << e.what();
+    }
   }
 }

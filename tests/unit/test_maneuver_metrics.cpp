@@ -43,7 +43,11 @@ TEST(StepResponse, FirstOrderLagHasTheClosedFormTimes) {
     EXPECT_NEAR(m.steadyOutput, sign * G, 1e-9);
     EXPECT_NEAR(m.responseTime, tau * std::log(10.0), 2 * dt);
     EXPECT_NEAR(m.riseTime, tau * std::log(9.0), 2 * dt);
-    EXPECT_LT(m.overshoot, 1e-8);  // the window mean sits below the final value by e^{-20}
+    // The window mean sits below the final value by e^{-20}, but a monotone approach has no
+    // first peak: no overshoot and no peak response time.
+    EXPECT_EQ(m.overshoot, 0.0);
+    EXPECT_TRUE(std::isnan(m.peakResponseTime));
+    EXPECT_EQ(m.peakOutput, m.steadyOutput);
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Degrees of freedom and redundant constraints: the rank of Phi_q from a sparse QR, the
-// redundant rows (when there are any) by Gram-Schmidt over its rows.
+// redundant rows (when there are any) by a column-pivoted QR of its unit rows.
 #include <string>
 #include <vector>
 

@@ -21,8 +21,10 @@ struct StepResponseMetrics {
   double gain = 0;               ///< steadyOutput / steadyInput (output unit per input unit)
   double responseTime = 0;       ///< s, inputHalfTime to 90 % of steadyOutput
   double riseTime = 0;           ///< s, 10 % to 90 % of steadyOutput
-  double peakResponseTime = 0;   ///< s, inputHalfTime to the output's peak
-  double peakOutput = 0;         ///< the output's extreme value in the steady direction
+  /// s, inputHalfTime to the output's first peak above its steady value after the 90 %
+  /// crossing; NaN (reported as none) when the output has no overshoot.
+  double peakResponseTime = 0;
+  double peakOutput = 0;         ///< that peak's value; the steady output when there is none
   double overshoot = 0;          ///< (peakOutput - steadyOutput) / steadyOutput, >= 0
 };
 

@@ -42,7 +42,9 @@ RowBasis pivotedRowBasis(const Mat& J, double tolerance) {
   while (r < std::min<int>(static_cast<int>(U.rows()), m) && std::abs(R(r, r)) > tolerance) ++r;
   const auto& perm = qr.colsPermutation().indices();
   for (int k = 0; k < m; ++k) (k < r ? b.kept : b.dependent).push_back(nonzero[static_cast<std::size_t>(perm[k])]);
-  b.coefficients = R.topLeftCorner(r, r).triangularView<Eigen::Upper>().solve(R.block(0, r, r, m - r));
+  // (Eigen's triangular solve with an empty side reads through a null pointer: UBSan.)
+  b.coefficients = Mat::Zero(r, m - r);
+  if (r > 0 && m > r) b.coefficients = R.topLeftCorner(r, r).triangularView<Eigen::Upper>().solve(R.block(0, r, r, m - r));
   return b;
 }
 

@@ -391,7 +391,9 @@ void checkMetricChannels(const std::vector<ManeuverMetricSpec>& metrics, const R
   for (const ManeuverMetricSpec& m : metrics) {
     if (format != ResultFormat::Csv)
       throw InputError(m.file, m.line, m.column, "metrics '" + m.name + "': maneuver metrics are read from the CSV results (--format csv; --no-metrics skips them)");
-    for (const auto& [role, channel] : m.channels) {
+    for (const auto& roleAndChannel : m.channels) {
+      const std::string& role = roleAndChannel.first;
+      const std::string& channel = roleAndChannel.second;  // a plain name: clang 14 cannot capture a binding
       const auto& cs = writer.channels();
       if (std::none_of(cs.begin(), cs.end(), [&](const Channel& c) { return c.name == channel; }))
         throw InputError(m.file, m.line, m.column, "metrics '" + m.name + "': " + role + " channel '" + channel +

@@ -123,13 +123,16 @@ add_test(NAME magic_formula_matches_independent_python
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tire/check_magic_formula.py $<TARGET_FILE:odyn_tire_grid> 1e-9
                  ${PROJECT_SOURCE_DIR}/models/tires/pacejka2006_205_60R15.tir
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/all_scalings.tir
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/supplier_mf61.tir)
-# The same with camber (1280 points: gamma -0.1 to 0.05 rad), MF 5.2 and MF 6.1 families.
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/supplier_mf61.tir
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/pac2002_camber.tir)
+# The same with camber (1280 points: gamma -0.1 to 0.05 rad), MF 5.2 and MF 6.1 families,
+# with the overturning and rolling resistance moments (My at Vx = 20 m/s).
 add_test(NAME magic_formula_camber_matches_independent_python
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tire/check_magic_formula.py $<TARGET_FILE:odyn_tire_grid> 1e-9 --camber
                  ${PROJECT_SOURCE_DIR}/models/tires/pacejka2006_205_60R15.tir
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/all_scalings.tir
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/supplier_mf61.tir)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/supplier_mf61.tir
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/tires/pac2002_camber.tir)
 add_executable(odyn_compare ${PROJECT_SOURCE_DIR}/tools/compare_csv.cpp)
 target_link_libraries(odyn_compare PRIVATE odyn_warnings)
 function(odyn_model_regression name model reference channels)

@@ -39,6 +39,7 @@ class PeceRun {
         stepper_(AdamsStepper::Options{opt.rtol, opt.atol, opt.maxStep, AdamsStepper::kMaxOrder}),
         ode_(sys, part_, st_), q_(ode_.q), qd_(ode_.qd), z_(ode_.z), lastFailure_(ode_.lastFailure) {
     y_.resize(2 * nq_ + nz_);
+    singularSeen_ = sys.singularSolves();
     rhs_ = [this](double t, const Vec& y, Vec& f) { return evaluate(t, y, f); };
     stepper_.setAcceptanceCheck([this](const Vec& yc) { return dependentError(yc); });
   }
@@ -90,8 +91,11 @@ class PeceRun {
   std::string& lastFailure_;  // why the last evaluation failed (ode_'s), for the final message
   std::vector<double> gPrev_, gNow_;
   std::unique_ptr<OutputSchedule> schedule_;
-  long rejectedBefore_ = 0, overridesSeen_ = 0;
+  long rejectedBefore_ = 0, overridesSeen_ = 0, singularSeen_ = 0;
   double lastSwitchTime_ = -INFINITY;
+  bool keptRowsLostRank();
+  bool betterRowsAtRepartition();
+  std::string rowsAndPartition();
 };
 
 // f(t, y) for y = [q; qdot; z]: the partitioned ODE's.
@@ -131,7 +135,9 @@ void PeceRun::start() {
   sys_.qdotFromV(state_.q, state_.v, qd0);
   y_.segment(nq_, nq_) = qd0;
   y_.tail(nz_) = state_.z;
-  if (!rhs_(state_.t, y_, f_)) throw AnalysisError(atTime(state_.t) + "cannot evaluate the initial accelerations");
+  if (!rhs_(state_.t, y_, f_))
+    throw AnalysisError(atTime(state_.t) + "cannot evaluate the initial accelerations" +
+                        (lastFailure_.empty() ? std::string() : " (" + lastFailure_ + ")"));
   if (!stepper_.start(state_.t, y_, f_, opt_.initialStep, rhs_))
     throw AnalysisError(atTime(state_.t) + "the starting step could not be evaluated");
 }
@@ -180,6 +186,55 @@ std::string PeceRun::stepFailed(AdamsStepper::Status status, bool& goOn) {
                                     (lastFailure_.empty() ? std::string() : " (last evaluation failure: " + lastFailure_ + ")")
                               : "no step size gave an evaluable state (last: " + lastFailure_ + ")";
   return part_.diagnose(state_.t, state_.q, why);
+}
+
+// The last step solved eq. 7 at a singular configuration (minimum norm). At a true singular
+// pose (a crank's dead centre) every choice of rows is singular for an instant, but the kept
+// rows of an overconstrained loop that moves can lose rank while the full Jacobian keeps it,
+// and minimum-norm solves would then let the state drift off the constraints: rows chosen
+// anew when clearly better conditioned (reselectRows). True: restart with them.
+bool PeceRun::keptRowsLostRank() {
+  const long singular = sys_.singularSolves();
+  if (singular == singularSeen_) return false;
+  singularSeen_ = singular;
+  std::string dropped;
+  if (!(state_.t > lastSwitchTime_) || !sys_.reselectRows(state_.t, state_.q, &dropped)) return false;
+  lastSwitchTime_ = state_.t;
+  run_.result().switchedRows(atTime(state_.t) + "redundant rows chosen anew after the kept ones lost rank, dropped: " +
+                             dropped);
+  return true;
+}
+
+// Before that happens: where the partition is chosen anew (the pose has moved on), the rows
+// too, when a fresh choice is clearly better (the redundant direction of a revolute's
+// position rows turns from global x to y as a car yaws through 90 deg). True: restart.
+bool PeceRun::betterRowsAtRepartition() {
+  // The row choice changes far more slowly than the partition (once in a quarter turn of yaw
+  // against some ten repartitions per second of a car): looked at every 8th repartition.
+  if (st_.repartitions % 8 != 0) return false;
+  std::string dropped;
+  if (!(state_.t > lastSwitchTime_) || !sys_.switchToBetterRows(state_.t, state_.q, &dropped)) return false;
+  lastSwitchTime_ = state_.t;
+  run_.result().switchedRows(atTime(state_.t) + "redundant rows chosen anew, better conditioned at this pose, dropped: " +
+                             dropped);
+  return true;
+}
+
+// After an accepted step without an event: a restart with new rows, or a new partition when
+// due. "" or why the run stops.
+std::string PeceRun::rowsAndPartition() {
+  if (keptRowsLostRank()) return restart();
+  resetEventValues();
+  if (!part_.needRepartition()) return "";
+  ++st_.repartitions;
+  if (betterRowsAtRepartition()) return restart();
+  try {
+    part_.choose(state_.t, state_.q);
+  } catch (const AnalysisError& e) {
+    return e.what();
+  }
+  stepper_.setErrorMask(part_.errorMask(nz_));
+  return "";
 }
 
 // The stepper's final E projected the accepted point into q, qd: keep that, check the
@@ -351,16 +406,7 @@ RunResult PeceRun::run(double outputInterval, OutputSink* sink) {
       if (failed = restart(); !failed.empty()) return run_.finish(failed);
       continue;
     }
-    resetEventValues();
-    if (part_.needRepartition()) {
-      ++st_.repartitions;
-      try {
-        part_.choose(state_.t, state_.q);
-      } catch (const AnalysisError& e) {
-        return run_.finish(e.what());
-      }
-      stepper_.setErrorMask(part_.errorMask(nz_));
-    }
+    if (failed = rowsAndPartition(); !failed.empty()) return run_.finish(failed);
   }
   st_.rejectedSteps = rejectedBefore_ + stepper_.rejections();
   return run_.finish("");

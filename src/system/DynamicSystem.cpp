@@ -251,6 +251,19 @@ DofReport DynamicSystem::selectIndependentRows(double t, const Vec& q) {
   updateKinematics(model_, q, zeroVelocities(), ws_);
   evaluateConstraints(model_, t, ws_);
   DofReport r = analyzeDof(model_, ws_);
+  // A loop's redundancy is exact only on the constraints: the state's drift off them (1e-8
+  // after a long run) makes a redundant row independent at that size, above the analysis'
+  // 1e-9, and a choice that keeps it is nearly singular. The redundancy found at the first
+  // choice (a consistent start) persists while the loop moves, so a choice that finds fewer
+  // dependent rows looks again at 1e-6, and takes that if it does not exceed the first count.
+  const auto found = static_cast<int>(r.redundant.size());
+  if (firstRedundancy_ < 0) {
+    firstRedundancy_ = found;
+  } else if (found < firstRedundancy_) {
+    DofReport loose = analyzeDof(model_, ws_, 1e-6);
+    if (static_cast<int>(loose.redundant.size()) <= firstRedundancy_) r = std::move(loose);
+    else r = analyzeDof(model_, ws_);
+  }
   eventCache_.valid = false;
   if (nv() > 0) solver_->analyzePattern(model_, ws_);
   rhs_.resize(nv() + nc());
@@ -283,6 +296,32 @@ bool DynamicSystem::reselectRows(double t, const Vec& q, std::string* dropped) {
     useRows(before);
     return false;
   }
+  if (dropped) {
+    dropped->clear();
+    for (const auto& e : r.redundant) *dropped += (dropped->empty() ? "" : ", ") + e.equation + " of " + e.element;
+  }
+  return true;
+}
+
+bool DynamicSystem::switchToBetterRows(double t, const Vec& q, std::string* dropped) {
+  if (nv() == 0 || firstRedundancy_ <= 0) return false;
+  const std::vector<char> before = ws_.activeRow;
+  updateKinematics(model_, q, zeroVelocities(), ws_);
+  evaluateConstraints(model_, t, ws_);
+  eventCache_.valid = false;  // the workspace now holds (t, q) at rest
+  const DofReport r = analyzeDof(model_, ws_);  // sets the active rows: the solver is re-prepared below if they changed
+  // Not near a singular pose, where a fresh choice finds more dependent rows than the start's.
+  if (ws_.activeRow == before || static_cast<int>(r.redundant.size()) != firstRedundancy_) {
+    ws_.setActiveRows(before);
+    return false;
+  }
+  const std::vector<char> fresh = ws_.activeRow;
+  const double freshIndependence = weakestActiveEquation(model_, ws_).independence;
+  ws_.setActiveRows(before);  // the solver keeps its preparation for these
+  // Hysteresis: near the pose where two choices are equally good (45 deg of yaw for a
+  // revolute's x and y rows) the choice would flip back and forth.
+  if (!(freshIndependence > 2 * weakestActiveEquation(model_, ws_).independence)) return false;
+  useRows(fresh);
   if (dropped) {
     dropped->clear();
     for (const auto& e : r.redundant) *dropped += (dropped->empty() ? "" : ", ") + e.equation + " of " + e.element;

@@ -161,4 +161,26 @@ SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kap
   return out;
 }
 
+double overturningMoment(const MagicFormulaCoefficients& c, double Fz, double Fy, double gamma) {
+  if (!(Fz > 0)) return 0.0;
+  const double R0 = c.UNLOADED_RADIUS, fz = Fz / c.FNOMIN, fy = Fy / c.FNOMIN, g = gamma;
+  const double dpi = relativePressure(c);
+  const double inner = c.QSX1 * c.LVMX - c.QSX2 * g * (1 + c.PPMX1 * dpi) - c.QSX12 * g * std::abs(g) + c.QSX3 * fy +
+                       c.QSX4 * std::cos(c.QSX5 * std::atan(std::pow(c.QSX6 * fz, 2))) *
+                           std::sin(c.QSX7 * g + c.QSX8 * std::atan(c.QSX9 * fy)) +
+                       c.QSX10 * std::atan(c.QSX11 * fz) * g;
+  return R0 * Fz * c.LMX * inner + R0 * Fy * c.LMX * (c.QSX13 + c.QSX14 * std::abs(g));
+}
+
+double rollingResistanceMoment(const MagicFormulaCoefficients& c, double Fz, double Fx, double gamma, double Vx) {
+  if (!(Fz > 0)) return 0.0;
+  const double R0 = c.UNLOADED_RADIUS, V0 = c.LONGVL > 0 ? c.LONGVL : 16.7, vr = Vx / V0;
+  const double base = c.QSY1 + c.QSY2 * Fx / c.FNOMIN + c.QSY3 * std::abs(vr) + c.QSY4 * std::pow(vr, 4);
+  if (!c.mf61) return -R0 * Fz * c.LMY * base;
+  const double fz = Fz / c.FNOMIN;
+  const double pressureRatio = c.NOMPRES > 0 && c.INFLPRES > 0 ? c.INFLPRES / c.NOMPRES : 1.0;
+  return -R0 * c.FNOMIN * c.LMY * (base + (c.QSY5 + c.QSY6 * fz) * gamma * gamma) * std::pow(fz, c.QSY7) *
+         std::pow(pressureRatio, c.QSY8);
+}
+
 }  // namespace odyn

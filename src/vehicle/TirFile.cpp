@@ -20,9 +20,9 @@ std::string trim(const std::string& s) {
 }
 
 // Coefficients that multiply the camber angle (or its square) only and that odyn's formula
-// does not read: no effect at zero camber (the overturning moment's PPMX1; QDZ5 is in
-// neither MF 5.2 nor MF 6.1's residual torque).
-const std::set<std::string> kCamberOnly = {"QDZ5", "PPMX1"};
+// does not read: no effect at zero camber (QDZ5 is in neither MF 5.2 nor MF 6.1's residual
+// torque).
+const std::set<std::string> kCamberOnly = {"QDZ5"};
 // Sections whose entries are Magic Formula coefficients.
 const std::set<std::string> kCoefficientSections = {"LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
                                                     "ALIGNING_COEFFICIENTS", "OVERTURNING_COEFFICIENTS",
@@ -56,9 +56,17 @@ std::map<std::string, double*> coefficientFields(MagicFormulaCoefficients& c) {
       {"PPY5", &c.PPY5}, {"RVY3", &c.RVY3}, {"RBY4", &c.RBY4}, {"QBZ4", &c.QBZ4}, {"QBZ5", &c.QBZ5}, {"QBZ6", &c.QBZ6},
       {"QDZ3", &c.QDZ3}, {"QDZ4", &c.QDZ4}, {"QDZ8", &c.QDZ8}, {"QDZ9", &c.QDZ9}, {"QDZ10", &c.QDZ10}, {"QDZ11", &c.QDZ11},
       {"QEZ5", &c.QEZ5}, {"QHZ3", &c.QHZ3}, {"QHZ4", &c.QHZ4}, {"SSZ3", &c.SSZ3}, {"SSZ4", &c.SSZ4}, {"PPZ2", &c.PPZ2},
-      {"LGAX", &c.LGAX}, {"LGAY", &c.LGAY}, {"LGAZ", &c.LGAZ}, {"LKYC", &c.LKYC}, {"LKZC", &c.LKZC}};
+      {"LGAX", &c.LGAX}, {"LGAY", &c.LGAY}, {"LGAZ", &c.LGAZ}, {"LKYC", &c.LKYC}, {"LKZC", &c.LKZC},
+      // overturning and rolling resistance moments
+      {"QSX1", &c.QSX1}, {"QSX2", &c.QSX2}, {"QSX3", &c.QSX3}, {"QSX4", &c.QSX4}, {"QSX5", &c.QSX5}, {"QSX6", &c.QSX6},
+      {"QSX7", &c.QSX7}, {"QSX8", &c.QSX8}, {"QSX9", &c.QSX9}, {"QSX10", &c.QSX10}, {"QSX11", &c.QSX11},
+      {"QSX12", &c.QSX12}, {"QSX13", &c.QSX13}, {"QSX14", &c.QSX14}, {"PPMX1", &c.PPMX1}, {"QSY1", &c.QSY1},
+      {"QSY2", &c.QSY2}, {"QSY3", &c.QSY3}, {"QSY4", &c.QSY4}, {"QSY5", &c.QSY5}, {"QSY6", &c.QSY6}, {"QSY7", &c.QSY7},
+      {"QSY8", &c.QSY8}, {"LMX", &c.LMX}, {"LVMX", &c.LVMX}, {"LMY", &c.LMY}, {"LONGVL", &c.LONGVL}};
   for (auto& [k, p] : fields) *p = k.front() == 'L' ? 1.0 : 0.0;
   c.PKY4 = 2.0;  // MF 5.2 files do not give it
+  c.QSY7 = 1.0;  // M_y proportional to the load unless the file says otherwise
+  c.LONGVL = 0.0;  // none: the formula takes the MF tools' 16.7 m/s
   return fields;
 }
 
@@ -77,9 +85,7 @@ void storeValue(const LineRef& at, const std::string& section, const std::string
                 double value, std::map<std::string, double*>& fields, TirData& out) {
   if (key == "VERTICAL_STIFFNESS") { out.verticalStiffness = value; return; }
   if (key == "VERTICAL_DAMPING") { out.verticalDamping = value; return; }
-  if (key == "QSY1") { out.rollingResistance = value; return; }
   if (key == "WIDTH") { out.width = value; return; }
-  if (key == "LMY") { out.rollingResistanceScale = value; return; }
   if (key == "PFZ1") { out.verticalStiffnessPressureFactor = value; return; }
   if (key == "UNLOADED_RADIUS") out.unloadedRadius = value;
   if (key == "FITTYP") {  // which equations: MF 5.x / PAC2002 (5, 6, 21) or MF 6.1 / 6.2 (61, 62)
@@ -99,13 +105,13 @@ void storeValue(const LineRef& at, const std::string& section, const std::string
   if (section == "SCALING_COEFFICIENTS") {
     if (value != 1.0)
       throw InputError(at.path, at.line, at.column, "scaling factor " + key + " = " + text +
-                                                        " is not supported: odyn models no overturning moment, turn slip or "
+                                                        " is not supported: odyn models no turn slip or "
                                                         "speed-dependent friction, so it must be 1");
     return;
   }
   if (value != 0.0)
     throw InputError(at.path, at.line, at.column, "coefficient " + key + " = " + text +
-                                          " is not supported by odyn's Magic Formula (zero camber, no turn slip, no overturning or rolling moment beyond QSY1)");
+                                          " is not supported by odyn's Magic Formula (no turn slip)");
 }
 
 // [UNITS]: the factor of each unit name to SI, by quantity (names as MF-Tool and ADAMS
@@ -148,6 +154,7 @@ void convertToSi(const Units& u, TirData& out) {
   if (out.verticalDamping) *out.verticalDamping *= u.force * u.time / u.length;
   out.mf.NOMPRES *= u.force / (u.length * u.length);
   out.mf.INFLPRES *= u.force / (u.length * u.length);
+  out.mf.LONGVL *= u.length / u.time;
 }
 
 }  // namespace
@@ -215,7 +222,6 @@ TirData readTirFile(const std::string& path) {
     storeValue({path, lineNo, col0}, section, key, text, value, fields, out);
   }
   convertToSi(units, out);
-  if (out.rollingResistance) *out.rollingResistance *= out.rollingResistanceScale;
   if (!(c.FNOMIN > 0)) throw InputError(path, 0, 0, "FNOMIN must be given and positive");
   if (!(c.UNLOADED_RADIUS > 0)) throw InputError(path, 0, 0, "UNLOADED_RADIUS must be given and positive");
   if (!(c.PDX1 != 0 && c.PDY1 != 0 && c.PCX1 != 0 && c.PCY1 != 0 && c.PKX1 != 0 && c.PKY1 != 0))

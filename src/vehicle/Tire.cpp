@@ -40,7 +40,7 @@ void Tire::initialize() {
   if (!(p_.lowSpeed > 0)) fail("low-speed threshold must be positive");
   if (!(p_.mf.FNOMIN > 0)) fail("FNOMIN must be positive");
   // A negative friction or rolling resistance would feed energy in (issue 18: accepted).
-  if (!(p_.rollingResistance >= 0)) fail("rolling resistance must be >= 0, got " + std::to_string(p_.rollingResistance));
+  if (!(p_.mf.QSY1 >= 0)) fail("rolling resistance (QSY1) must be >= 0, got " + std::to_string(p_.mf.QSY1));
   if (!(p_.mf.LMUX >= 0) || !(p_.mf.LMUY >= 0))
     fail("friction scaling LMUX, LMUY (and road_mu) must be >= 0, got " + std::to_string(p_.mf.LMUX) + ", " +
          std::to_string(p_.mf.LMUY));
@@ -86,13 +86,20 @@ Tire::Contact Tire::contact(const KinematicsView& kin) const {
   const double Vref = std::max(std::abs(Vcx), p_.lowSpeed);
   c.kappa = -Vsx / Vref;
   c.alpha = std::atan(Vcy / Vref);
+  // Inclination (ISO): the wheel plane turned about the contact x axis, sin(gamma) = the
+  // tire's left-pointing spin axis along the road normal (the top leaning right is positive).
+  const Vec3 left = p_.spinAxisRight ? Vec3(-a) : a;
+  c.gamma = std::asin(std::clamp(left.dot(n), -1.0, 1.0));
   const double fade = std::min(1.0, std::abs(Vcx) / p_.lowSpeed);
-  const double sideSign = p_.mirrored ? -1.0 : 1.0;
+  const double sideSign = p_.mirrored ? -1.0 : 1.0;  // mirrored data: alpha, gamma, Fy, Mz, Mx change sign
   const double direction = std::clamp(Vcx / p_.lowSpeed, -1.0, 1.0);
-  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade, direction);
+  const double gammaData = sideSign * c.gamma;
+  const SlipForces f = magicFormula(p_.mf, c.Fz, c.kappa, sideSign * c.alpha, fade * fade, direction, gammaData);
   c.Fx = f.Fx;
   c.Fy = sideSign * f.Fy;
   c.Mz = sideSign * f.Mz;
+  c.Mx = sideSign * overturningMoment(p_.mf, c.Fz, f.Fy, gammaData);
+  c.My = rollingResistanceMoment(p_.mf, c.Fz, f.Fx, gammaData, Vcx);
   return c;
 }
 
@@ -104,10 +111,12 @@ void Tire::addForces(const KinematicsView& kin, double, ForceAccumulator& acc) c
   const Vec3 xc = forward(a, n), yc = n.cross(xc);
   const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
   acc.addForceAtPoint(w, w.A.transpose() * (c.point - w.r), F);
-  acc.addTorqueGlobal(w, c.Mz * n);  // aligning moment about the road normal
-  // Rolling resistance opposes the spin about the axle.
+  acc.addTorqueGlobal(w, c.Mz * n);   // aligning moment about the road normal
+  acc.addTorqueGlobal(w, c.Mx * xc);  // overturning moment about the contact x axis
+  // Rolling resistance (M_y < 0 rolling forwards) opposes the spin about the axle, smoothed
+  // through zero spin.
   const double spin = (w.omegaGlobal()).dot(a);
-  acc.addTorqueGlobal(w, -p_.rollingResistance * c.Fz * c.rho * std::tanh(spin / 0.5) * a);
+  acc.addTorqueGlobal(w, c.My * std::tanh(spin / 0.5) * a);
 }
 
 std::optional<std::pair<const Body*, Vec3>> Tire::rollingSpin(const KinematicsView& kin, const Vec3& velocity) const {
@@ -150,7 +159,7 @@ void registerTireKinds(ElementRegistry& r) {
           {"width", KeyType::Number, "m", defaultText(d.width), std::string("the tread width, drawn in animations only") + fromTir},
           {"vertical_stiffness", KeyType::Number, "N/m", defaultText(d.verticalStiffness), fromTir + 2},
           {"vertical_damping", KeyType::Number, "N s/m", defaultText(d.verticalDamping), fromTir + 2},
-          {"rolling_resistance", KeyType::Number, "", defaultText(d.rollingResistance), std::string("coefficient") + fromTir},
+          {"rolling_resistance", KeyType::Number, "", defaultText(d.mf.QSY1), std::string("the coefficient QSY1 (times LMY)") + fromTir},
           {"inflation_pressure", KeyType::Number, "Pa", "none", "the tire pressure, overriding the TIR file INFLPRES (needs its NOMPRES)"},
           {"road_mu", KeyType::Number, "", "0.85", "peak friction at FNOMIN: sets LMUX, LMUY (a TIR file's own LMUX, LMUY must then be 1)"},
           {"low_speed", KeyType::Number, "m/s", defaultText(d.lowSpeed), "the slip reference speed floor; forces fade in below it"},
@@ -192,7 +201,6 @@ void registerTireKinds(ElementRegistry& r) {
              if (data.verticalStiffness)
                p.verticalStiffness = *data.verticalStiffness * (1 + data.verticalStiffnessPressureFactor * relativePressure(p.mf));
              if (data.verticalDamping) p.verticalDamping = *data.verticalDamping;
-             if (data.rollingResistance) p.rollingResistance = *data.rollingResistance;
            } else {
              if (in.has("inflation_pressure")) in.fail("inflation_pressure", in.who() + ": inflation_pressure needs a TIR file with NOMPRES and pressure terms");
              p.mf = pacejka2006_205_60R15(in.number("road_mu"));
@@ -202,7 +210,7 @@ void registerTireKinds(ElementRegistry& r) {
            if (in.has("width")) p.width = in.number("width");
            if (in.has("vertical_stiffness")) p.verticalStiffness = in.number("vertical_stiffness");
            if (in.has("vertical_damping")) p.verticalDamping = in.number("vertical_damping");
-           if (in.has("rolling_resistance")) p.rollingResistance = in.number("rolling_resistance");
+           if (in.has("rolling_resistance")) p.mf.QSY1 = in.number("rolling_resistance");
            p.lowSpeed = in.number("low_speed");
            p.roadHeight = in.number("road_height");
            if (in.has("road_profile")) p.roadProfile = in.profile("road_profile");

@@ -1,6 +1,7 @@
 // odyn_tire_grid FILE.tir [--camber]: odyn's Magic Formula forces over the grid of
 // tools/mf_reference.py --grid (--grid-camber), the independent implementation, as CSV
-// Fz,kappa,alpha[,gamma],Fx,Fy,Mz with round-trip precision. tests/tire/check_magic_formula.py
+// Fz,kappa,alpha,Fx,Fy,Mz (or, with camber, Fz,kappa,alpha,gamma,Fx,Fy,Mz,Mx,My with My at
+// Vx = 20 m/s as the reference's grid) with round-trip precision. tests/tire/check_magic_formula.py
 // compares the two.
 #include <cstdio>
 #include <cstring>
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
   }
   try {
     const odyn::TirData d = odyn::readTirFile(argv[1]);
-    std::printf(camber ? "Fz,kappa,alpha,gamma,Fx,Fy,Mz\n" : "Fz,kappa,alpha,Fx,Fy,Mz\n");
+    std::printf(camber ? "Fz,kappa,alpha,gamma,Fx,Fy,Mz,Mx,My\n" : "Fz,kappa,alpha,Fx,Fy,Mz\n");
     for (double f : {0.3, 0.7, 1.0, 1.5, 2.0})
       for (double kappa : {-0.3, -0.1, -0.02, 0.0, 0.01, 0.05, 0.15, 0.5})
         for (double alpha : {-0.25, -0.08, -0.01, 0.0, 0.005, 0.04, 0.12, 0.3}) {
@@ -29,7 +30,10 @@ int main(int argc, char** argv) {
           }
           for (double gamma : {-0.1, -0.04, 0.0, 0.05}) {
             const odyn::SlipForces s = odyn::magicFormula(d.mf, Fz, kappa, alpha, 1.0, 1.0, gamma);
-            std::printf("%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", Fz, kappa, alpha, gamma, s.Fx, s.Fy, s.Mz);
+            const double Mx = odyn::overturningMoment(d.mf, Fz, s.Fy, gamma);
+            const double My = odyn::rollingResistanceMoment(d.mf, Fz, s.Fx, gamma, 20.0);
+            std::printf("%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", Fz, kappa, alpha, gamma, s.Fx, s.Fy,
+                        s.Mz, Mx, My);
           }
         }
   } catch (const std::exception& e) {

@@ -219,7 +219,7 @@ TEST(TirFile, TheShippedFileIsTheBooksDataSet) {
   EXPECT_EQ(d.verticalStiffness.value_or(0), 200e3);
   EXPECT_EQ(d.verticalDamping.value_or(0), 300);
   EXPECT_EQ(d.unloadedRadius.value_or(0), 0.313);
-  EXPECT_NEAR(d.rollingResistance.value_or(0), 0.01144053, 1e-15);
+  EXPECT_NEAR(d.mf.QSY1, 0.01144053, 1e-15);
 }
 
 TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
@@ -238,7 +238,7 @@ TEST(TirFile, RejectsWhatOdynsFormulaDoesNotModelWithFileAndLine) {
   EXPECT_NE(message("turn.tir", "PHY1 = 0\n[TURNSLIP_COEFFICIENTS]\nPDXP1 = 0.4\n[ALIGNING_COEFFICIENTS]\nQDZ10 = 0\nQBZ8 = 1.5\n")
                 .find("turn.tir:18:1: coefficient QBZ8 = 1.5 is not supported"),
             std::string::npos);
-  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\nLMX = 0.8\n").find("scale.tir:15:1: scaling factor LMX"),
+  EXPECT_NE(message("scale.tir", "[SCALING_COEFFICIENTS]\nLKX = 0.8\nLMX = 0.8\nLMUV = 0.8\n").find("scale.tir:16:1: scaling factor LMUV"),
             std::string::npos);
   EXPECT_NE(message("unit.tir", "[UNITS]\nLENGTH = 'furlong'\n").find("unit.tir:14:10: unknown LENGTH unit 'furlong'"),
             std::string::npos);
@@ -385,4 +385,64 @@ TEST(TirFile, InflationPressureOfAnMf61File) {
   EXPECT_EQ(atNominal.verticalStiffness, 200000);
   EXPECT_EQ(atNominal.mf.INFLPRES, 220000);
   for (double a : {-0.1, 0.02, 0.2}) EXPECT_EQ(magicFormula(atNominal.mf, 4000, 0.05, a).Fy, magicFormula(nominal, 4000, 0.05, a).Fy);
+}
+
+// Camber from the wheel's pose: a wheel whose axle is tilted by gamma about the forward axis
+// (ISO inclination, the top leaning to the right for gamma > 0) reads that inclination and
+// gets the formula's forces and moments at it; the camber thrust pushes towards the lean; the
+// element applies the overturning moment about the contact x axis and the rolling resistance
+// moment about the axle; a right tire with the mirrored pose gets the mirrored loads.
+TEST(TireElement, CamberComesFromTheWheelPoseAndTheMomentsAct) {
+  TireParameters tp;
+  tp.mf = readTirFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/tires/supplier_mf61.tir").mf;
+  const double rho = 0.320, v = 20.0, vy = 0.4;
+  double thrustAtZero = 0;
+  for (double gamma : {0.0, -0.05, 0.03, 0.08}) {
+    const Vec3 axle(0, std::cos(gamma), std::sin(gamma));
+    // The centre's height that puts the road at rho along the wheel plane: rho cos(gamma).
+    WheelOnRoad w(rho * std::cos(gamma), Vec3(v, vy, 0), Vec3(v / rho * axle), tp, 0.0, axle);
+    const auto c = w.contact();
+    ASSERT_TRUE(c.inContact);
+    EXPECT_NEAR(c.gamma, gamma, 1e-12);
+    EXPECT_NEAR(c.rho, rho, 1e-12);
+    const SlipForces f = magicFormula(tp.mf, c.Fz, c.kappa, c.alpha, 1.0, 1.0, gamma);
+    EXPECT_NEAR(c.Fx, f.Fx, 1e-9 * std::abs(f.Fx) + 1e-9);
+    EXPECT_NEAR(c.Fy, f.Fy, 1e-9 * std::abs(f.Fy));
+    EXPECT_NEAR(c.Mz, f.Mz, 1e-9 * std::abs(f.Mz));
+    const Vec3 xc = axle.cross(Vec3::UnitZ()).normalized();
+    EXPECT_NEAR(c.Mx, overturningMoment(tp.mf, c.Fz, f.Fy, gamma), 1e-12 * c.Fz);
+    EXPECT_NEAR(c.My, rollingResistanceMoment(tp.mf, c.Fz, f.Fx, gamma, Vec3(v, vy, 0).dot(xc)), 1e-12 * c.Fz);
+    EXPECT_LT(c.My, 0.0);
+    if (gamma == 0.0) thrustAtZero = c.Fy;
+    if (gamma > 0) {
+      EXPECT_LT(c.Fy, thrustAtZero - 50 * gamma / 0.03);  // towards the lean, the right
+    }
+    if (gamma < 0) {
+      EXPECT_GT(c.Fy, thrustAtZero + 50);
+    }
+    // The wheel body is unrotated (only its hub marker is tilted): Q's rotational part is
+    // the moment about the centre in global axes.
+    const Vec Q = w.Q();
+    const Vec3 n = Vec3::UnitZ(), yc = n.cross(xc), C(0, 0, rho * std::cos(gamma));
+    const Vec3 F = c.Fx * xc + c.Fy * yc + c.Fz * n;
+    const double spin = v / rho;
+    // Q carries the gyroscopic moment -omega x J omega as well.
+    const Vec3 omega = spin * axle, Jomega = Vec3(0.517, 0.91, 0.517).cwiseProduct(omega);
+    const Vec3 M = (c.point - C).cross(F) + c.Mz * n + c.Mx * xc + c.My * std::tanh(spin / 0.5) * axle -
+                   omega.cross(Jomega);
+    EXPECT_LT((Q.head<3>() - F).norm(), 1e-9 * F.norm());
+    EXPECT_LT((Q.tail<3>() - M).norm(), 1e-9 * F.norm()) << Q.tail<3>().transpose() << " vs " << M.transpose();
+    // The right tire in the mirrored pose and motion: the mirrored loads.
+    TireParameters right = tp;
+    right.mirrored = true;
+    const Vec3 axleR(0, std::cos(gamma), -std::sin(gamma));
+    WheelOnRoad r(rho * std::cos(gamma), Vec3(v, -vy, 0), Vec3(v / rho * axleR), right, 0.0, axleR);
+    const auto cr = r.contact();
+    EXPECT_NEAR(cr.gamma, -gamma, 1e-12);
+    EXPECT_NEAR(cr.Fx, c.Fx, 1e-9 * std::abs(c.Fx) + 1e-9);
+    EXPECT_NEAR(cr.Fy, -c.Fy, 1e-9 * std::abs(c.Fy));
+    EXPECT_NEAR(cr.Mz, -c.Mz, 1e-9 * std::abs(c.Mz));
+    EXPECT_NEAR(cr.Mx, -c.Mx, 1e-9 * std::abs(c.Mx) + 1e-12);
+    EXPECT_NEAR(cr.My, c.My, 1e-9 * std::abs(c.My));
+  }
 }

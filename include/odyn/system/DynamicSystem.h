@@ -70,6 +70,11 @@ class DynamicSystem {
   /// Chooses the rows anew at (t, q); true when the kept set changed (an overconstrained
   /// loop whose redundant rows moved with the pose). `dropped` gets the dropped equations.
   bool reselectRows(double t, const Vec& q, std::string* dropped = nullptr);
+  /// For a model with redundant rows, at a point where its loops have moved on: a fresh
+  /// choice of rows replaces the kept one when its weakest row is more than twice as
+  /// independent (the redundant direction of a revolute's position rows turns with the
+  /// vehicle's yaw). True when the rows changed; `dropped` gets the dropped equations.
+  bool switchToBetterRows(double t, const Vec& q, std::string* dropped = nullptr);
   /// The independence of the weakest row of a fresh choice of rows at (t, q) (1: none is
   /// weak); the active rows are left as they were.
   double freshChoiceIndependence(double t, const Vec& q);
@@ -116,6 +121,7 @@ class DynamicSystem {
   /// How many eq. 7 solves met a singular augmented matrix and were done with the
   /// minimum-norm multipliers instead (singular configurations; SingularAccelerations.h).
   long singularSolves() const { return singularSolves_; }
+
   /// Below this reciprocal condition of eq. 7's matrix the minimum-norm solve is used.
   static constexpr double kSingularRcond = 1e-14;
 
@@ -154,6 +160,7 @@ class DynamicSystem {
   void buildPositionPattern(SparseMat& Gt);
   bool holdsPositionPattern(const SparseMat& Gt) const;
   long singularSolves_ = 0;
+  int firstRedundancy_ = -1;  ///< redundant rows of the first choice (selectIndependentRows)
   Vec rhs_, Jv_;
   // Zero velocities for the position-level evaluations (kept, so they do not allocate).
   mutable Vec zeroV_;

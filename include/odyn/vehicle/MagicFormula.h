@@ -3,7 +3,8 @@
 // 2012 and Besselink, Schmeitz and Pacejka 2010 for MF 6.1): pure and combined longitudinal
 // and lateral slip, and the aligning moment (pneumatic trail, residual torque and the s Fx arm
 // of combined slip), with the scaling factors and with camber, in the MF 5.2 / PAC2002 or the
-// MF 6.1 form (`mf61`, from the file's FITTYP). Turn slip, Mx and My are not included.
+// MF 6.1 form (`mf61`, from the file's FITTYP); the overturning and rolling-resistance
+// moments (4.E69, 4.E70). Turn slip is not included.
 namespace odyn {
 
 struct MagicFormulaCoefficients {
@@ -37,6 +38,14 @@ struct MagicFormulaCoefficients {
   double QBZ4 = 0, QBZ5 = 0, QBZ6 = 0, QDZ3 = 0, QDZ4 = 0, QDZ8 = 0, QDZ9 = 0, QDZ10 = 0, QDZ11 = 0, QEZ5 = 0;
   double QHZ3 = 0, QHZ4 = 0, SSZ3 = 0, SSZ4 = 0, PPZ2 = 0;
   double LGAX = 1.0, LGAY = 1.0, LGAZ = 1.0, LKYC = 1.0, LKZC = 1.0;
+  // Overturning moment (4.E69; MF 5.2 has QSX1-QSX3) and rolling resistance moment (4.E70;
+  // MF 5.2 has QSY1-QSY4). QSY1 is the rolling resistance coefficient f_r; QSY7 = 1 keeps
+  // M_y proportional to the load when a file does not give it. LONGVL: the reference speed V0.
+  double QSX1 = 0, QSX2 = 0, QSX3 = 0, QSX4 = 0, QSX5 = 0, QSX6 = 0, QSX7 = 0, QSX8 = 0, QSX9 = 0, QSX10 = 0,
+         QSX11 = 0, QSX12 = 0, QSX13 = 0, QSX14 = 0, PPMX1 = 0;
+  double QSY1 = 0.01144053, QSY2 = 0, QSY3 = 0, QSY4 = 0, QSY5 = 0, QSY6 = 0, QSY7 = 1, QSY8 = 0;
+  double LMX = 1.0, LVMX = 1.0, LMY = 1.0;
+  double LONGVL = 16.7;  ///< m/s
   // Scaling factors (the book's lambdas): nominal load, pure slip (shape, peak, curvature,
   // stiffness, shifts), combined slip, trail, residual moment and the s arm.
   double LFZO = 1.0;
@@ -67,6 +76,16 @@ SlipForces magicFormula(const MagicFormulaCoefficients& c, double Fz, double kap
                         double direction = 1.0, double gamma = 0.0);
 /// The relative inflation pressure dpi (0 when NOMPRES or INFLPRES is not given).
 double relativePressure(const MagicFormulaCoefficients& c);
+/// The overturning moment M_x about the contact x axis (N m, ISO: positive turns the wheel's
+/// top to its right) at load Fz, lateral force Fy (the combined one) and inclination gamma
+/// (4.E69 with the 2010 paper's QSX4-QSX14 and PPMX1; Fz0 = FNOMIN unscaled).
+double overturningMoment(const MagicFormulaCoefficients& c, double Fz, double Fy, double gamma);
+/// The rolling resistance moment M_y about the wheel's left-pointing spin axis (N m; negative
+/// for a tire rolling forwards) at load Fz, longitudinal force Fx (combined), inclination
+/// gamma and wheel-centre speed Vx (m/s): MF 5.2 -R0 Fz LMY {QSY1 + QSY2 Fx/Fz0 + QSY3 |Vx/V0|
+/// + QSY4 (Vx/V0)^4}; MF 6.1 with Fz0 in front, the camber terms QSY5, QSY6 and the load and
+/// pressure exponents QSY7, QSY8 (4.E70, 2010 paper A48).
+double rollingResistanceMoment(const MagicFormulaCoefficients& c, double Fz, double Fx, double gamma, double Vx);
 /// Slip stiffnesses dFx/dkappa and dFy/dalpha at zero slip (N, N/rad).
 double longitudinalSlipStiffness(const MagicFormulaCoefficients& c, double Fz);
 double corneringStiffness(const MagicFormulaCoefficients& c, double Fz, double gamma = 0.0);

@@ -5,8 +5,10 @@
 // centre to the road in the wheel plane), zero when the tire leaves the road. In-plane:
 // Magic Formula forces from the slip of the contact point (kappa = -V_sx / V_ref,
 // alpha = atan(V_cy / V_ref), V_ref = max(|V_cx|, lowSpeed)), so slip stays finite at rest;
-// the zero-slip shifts fade in below lowSpeed. Rolling resistance: a torque f_r Fz rho
-// opposing the spin (smoothed through zero spin).
+// the zero-slip shifts fade in below lowSpeed. Inclination gamma from the wheel's pose against
+// the road normal. Moments: the aligning moment about the normal, the overturning moment
+// about the contact x axis, and the rolling resistance moment M_y (QSY1 = f_r ...) opposing
+// the spin (smoothed through zero spin).
 #include <algorithm>
 
 #include "odyn/math/TimeFunction.h"
@@ -22,7 +24,6 @@ struct TireParameters {
   double width = 0.205;              ///< m, drawn only (the contact is a point)
   double verticalStiffness = 200e3;  ///< N/m
   double verticalDamping = 300;      ///< N s/m
-  double rollingResistance = 0.01144053;
   double lowSpeed = 1.0;             ///< m/s
   double roadHeight = 0.0;           ///< m, a flat road's height
   /// Road height h(x) above roadHeight along global x (a table, a bump); null: flat.
@@ -55,7 +56,9 @@ class Tire final : public Force, public RollingContact {
     double deflection = 0, rho = 0;  ///< m
     double Fz = 0, Fx = 0, Fy = 0;   ///< N, in the contact frame (x forward, y left, z up)
     double Mz = 0;                   ///< aligning moment about the road normal, N m
+    double Mx = 0, My = 0;           ///< overturning (about contact x) and rolling resistance (N m)
     double kappa = 0, alpha = 0;     ///< -, rad
+    double gamma = 0;                ///< inclination, rad (ISO: the top leaning to the right)
     Vec3 point = Vec3::Zero();       ///< contact point, global
     Vec3 normal = Vec3::UnitZ();     ///< road normal there
   };
@@ -65,18 +68,18 @@ class Tire final : public Force, public RollingContact {
   const Marker& hub() const { return *hub_; }
   /// The wheel's spin for rolling without slip on its loaded radius at `velocity`.
   std::optional<std::pair<const Body*, Vec3>> rollingSpin(const KinematicsView& kin, const Vec3& velocity) const override;
-  int numChannels() const override { return 7; }
+  int numChannels() const override { return 10; }
   std::string channelName(int k) const override {
-    static const char* const n[] = {"Fx", "Fy", "Fz", "Mz", "slip_ratio", "slip_angle", "deflection"};
+    static const char* const n[] = {"Fx", "Fy", "Fz", "Mz", "slip_ratio", "slip_angle", "deflection", "camber", "Mx", "My"};
     return n[k];
   }
   std::string channelUnit(int k) const override {
-    static const char* const u[] = {"N", "N", "N", "N m", "-", "rad", "m"};
+    static const char* const u[] = {"N", "N", "N", "N m", "-", "rad", "m", "rad", "N m", "N m"};
     return u[k];
   }
   double channelValue(const KinematicsView& kin, double, int k) const override {
     const Contact c = contact(kin);
-    const double v[] = {c.Fx, c.Fy, c.Fz, c.Mz, c.kappa, c.alpha, std::max(c.deflection, 0.0)};
+    const double v[] = {c.Fx, c.Fy, c.Fz, c.Mz, c.kappa, c.alpha, std::max(c.deflection, 0.0), c.gamma, c.Mx, c.My};
     return v[k];
   }
 

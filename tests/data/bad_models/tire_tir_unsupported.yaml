@@ -1,4 +1,4 @@
-# expect: tire_tir_unsupported.yaml:7:71: tire .tire.: .*unsupported.tir:15:1: coefficient QSX1 = 0.01 is not supported
+# expect: tire_tir_unsupported.yaml:7:71: tire .tire.: .*unsupported.tir:15:1: coefficient QBZ8 = 0.01 is not supported
 bodies:
   - name: wheel
     mass: 19.2

@@ -91,10 +91,11 @@ class PeceRun {
   std::string& lastFailure_;  // why the last evaluation failed (ode_'s), for the final message
   std::vector<double> gPrev_, gNow_;
   std::unique_ptr<OutputSchedule> schedule_;
-  long rejectedBefore_ = 0, overridesSeen_ = 0, singularSeen_ = 0;
+  long rejectedBefore_ = 0, overridesSeen_ = 0, singularSeen_ = 0, rejectedAtRowCheck_ = 0;
+  double rcondAtChoice_ = 0;  // eq. 7's rcond where the rows were chosen
   double lastSwitchTime_ = -INFINITY;
   bool keptRowsLostRank();
-  bool betterRowsAtRepartition();
+  bool betterRows(bool repartitioned);
   std::string rowsAndPartition();
 };
 
@@ -138,6 +139,7 @@ void PeceRun::start() {
   if (!rhs_(state_.t, y_, f_))
     throw AnalysisError(atTime(state_.t) + "cannot evaluate the initial accelerations" +
                         (lastFailure_.empty() ? std::string() : " (" + lastFailure_ + ")"));
+  rcondAtChoice_ = sys_.eq7Rcond();
   if (!stepper_.start(state_.t, y_, f_, opt_.initialStep, rhs_))
     throw AnalysisError(atTime(state_.t) + "the starting step could not be evaluated");
 }
@@ -205,15 +207,23 @@ bool PeceRun::keptRowsLostRank() {
   return true;
 }
 
-// Before that happens: where the partition is chosen anew (the pose has moved on), the rows
-// too, when a fresh choice is clearly better (the redundant direction of a revolute's
-// position rows turns from global x to y as a car yaws through 90 deg). True: restart.
-bool PeceRun::betterRowsAtRepartition() {
-  // The row choice changes far more slowly than the partition (once in a quarter turn of yaw
-  // against some ten repartitions per second of a car): looked at every 8th repartition.
-  if (st_.repartitions % 8 != 0) return false;
+// Before that happens: the rows too are chosen anew when a fresh choice is clearly better
+// (the redundant direction of a revolute's position rows turns from global x to y as a car
+// yaws through 90 deg). Looked at when eq. 7's conditioning has fallen tenfold since the rows
+// were chosen (its rcond comes with every factorization, so the test costs nothing), and then
+// where the pose has moved on (every 8th repartition) or after every 20 rejected steps (the
+// weakening rows amplify the projection's error). True: restart.
+bool PeceRun::betterRows(bool repartitioned) {
+  const double rc = sys_.eq7Rcond();
+  if (!(rc < 0.1 * rcondAtChoice_)) return false;
+  const long rejected = stepper_.rejections();
+  if (!(repartitioned && st_.repartitions % 8 == 0) && rejected < rejectedAtRowCheck_ + 20) return false;
+  rejectedAtRowCheck_ = rejected;
   std::string dropped;
-  if (!(state_.t > lastSwitchTime_) || !sys_.switchToBetterRows(state_.t, state_.q, &dropped)) return false;
+  if (!(state_.t > lastSwitchTime_) || !sys_.switchToBetterRows(state_.t, state_.q, &dropped)) {
+    rcondAtChoice_ = 3 * rc;  // looked at again after a further threefold fall
+    return false;
+  }
   lastSwitchTime_ = state_.t;
   run_.result().switchedRows(atTime(state_.t) + "redundant rows chosen anew, better conditioned at this pose, dropped: " +
                              dropped);
@@ -224,10 +234,11 @@ bool PeceRun::betterRowsAtRepartition() {
 // due. "" or why the run stops.
 std::string PeceRun::rowsAndPartition() {
   if (keptRowsLostRank()) return restart();
+  const bool repartition = part_.needRepartition();
+  if (repartition) ++st_.repartitions;
+  if (betterRows(repartition)) return restart();
   resetEventValues();
-  if (!part_.needRepartition()) return "";
-  ++st_.repartitions;
-  if (betterRowsAtRepartition()) return restart();
+  if (!repartition) return "";
   try {
     part_.choose(state_.t, state_.q);
   } catch (const AnalysisError& e) {

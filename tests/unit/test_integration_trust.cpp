@@ -527,3 +527,32 @@ TEST(Overconstrained, BennettLinkageSwingsConservingEnergy) {
     }
   }
 }
+
+// The redundant rows of a loop that moves: a four-bar on a turntable yawing at 1 rad/s. The
+// revolute position row first dropped (along the hinge axis, global x) becomes independent a
+// quarter turn later while its neighbour along y becomes the redundant one; PECE keeps rows
+// that are well conditioned by choosing them anew where a fresh choice is clearly better
+// (the handling car turning through 90 deg of yaw failed on minimum-norm solves before).
+// Each switch must come between 45 and 90 deg past the last axis alignment (the hysteresis
+// holds the old choice up to twice the conditioning), alternating y, x, y.
+TEST(RowsOfAMovingLoop, FollowTheLoopThroughThreeQuarterTurnsOfYaw) {
+  LoadedModel lm = loadModelFile(std::string(ODYN_SOURCE_DIR) + "/tests/data/yawing_four_bar.yaml");
+  IntegratorOptions o;
+  o.rtol = o.atol = 1e-8;
+  DynamicSystem sys(*lm.model, LinearAlgebra::Sparse);
+  State s = lm.model->initialState();
+  const RunResult r = PeceIntegrator(o).run(sys, s, 5.0, 0.1, nullptr, {});
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.stats.singularSolves, 0);
+  EXPECT_LT(r.stats.maxPositionViolation, 1e-9);
+  ASSERT_EQ(r.rowSwitches.size(), 3u);
+  const char* axis[] = {"spherical y of rD", "spherical x of rD", "spherical y of rD"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string& w = r.rowSwitches[static_cast<std::size_t>(k)];
+    EXPECT_NE(w.find(axis[k]), std::string::npos) << w;
+    const double t = std::stod(w.substr(w.find("t = ") + 4));  // yaw = t (rad)
+    const double past = t - k * std::numbers::pi / 2;
+    EXPECT_GT(past, std::numbers::pi / 4) << w;
+    EXPECT_LT(past, std::numbers::pi / 2) << w;
+  }
+}

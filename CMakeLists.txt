@@ -58,7 +58,24 @@ add_subdirectory(src)
 if(ODYN_BUILD_APPS)
   add_subdirectory(apps)
 endif()
-if(ODYN_PYTHON)
+# The Python tests (tests/python) load the extension module built here, beside the library
+# the rest of the suite uses, rather than building everything a second time through
+# `pip install .`: in a test build without sanitizers, when pybind11 and the headers of the
+# interpreter the tests run under (python3 on PATH, as tests/python/run_python_tests.sh) are
+# there, the module and the package's sources go to build/.../python-package/odyn.
+set(ODYN_PYTHON_IN_TREE OFF)
+if(NOT ODYN_PYTHON AND NOT SKBUILD AND ODYN_BUILD_TESTS AND NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
+  find_program(ODYN_TEST_PYTHON NAMES python3)
+  if(ODYN_TEST_PYTHON)
+    set(Python_EXECUTABLE ${ODYN_TEST_PYTHON})
+    find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.10 CONFIG QUIET)
+    if(Python_FOUND AND pybind11_FOUND)
+      set(ODYN_PYTHON_IN_TREE ON)
+    endif()
+  endif()
+endif()
+if(ODYN_PYTHON OR ODYN_PYTHON_IN_TREE)
   add_subdirectory(src/python)
 endif()
 if(ODYN_FUZZ)

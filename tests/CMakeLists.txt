@@ -403,16 +403,31 @@ odyn_expect(cli_linearize_bad_grid 2 "--bode needs 0 < FMIN < FMAX"
 odyn_expect(cli_linearize_at_time 0 "at t = 0.5 s of a run.*2 mechanism DOF"
             $<TARGET_FILE:odyn_cli> linearize ${PROJECT_SOURCE_DIR}/models/quarter_car_linear.yaml --at 0.5 -o out)
 
-# The Python package (issue 14): pip install of this tree into a virtual environment of the
-# build tree (PyPI: scikit-build-core, pytest, pandas, Dask, pyarrow; the C++ built once in
-# build/python), then pytest: runs against the CLI's CSV, overrides, channels, errors,
-# snapshots, studies on a Dask LocalCluster. Not under the sanitizers (the module is loaded
+# The Python package (issue 14): a virtual environment of the build tree (PyPI: pytest,
+# pandas, Dask, pyarrow), then pytest: runs against the CLI's CSV, overrides, channels,
+# errors, snapshots, studies on a Dask LocalCluster. It imports the module this build makes
+# (ODYN_PYTHON_IN_TREE, the top CMakeLists.txt), or else installs the tree with pip (the C++
+# then built a second time, in build/python). Not under the sanitizers (the module is loaded
 # into Python).
 if(NOT ODYN_SANITIZE AND NOT ODYN_FUZZ)
+  if(ODYN_PYTHON_IN_TREE)
+    set(_python_package ${CMAKE_BINARY_DIR}/python-package ${Python_EXECUTABLE})
+  else()
+    set(_python_package)
+  endif()
   add_test(NAME python_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_python_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                   $<TARGET_FILE:odyn_cli>)
+                   $<TARGET_FILE:odyn_cli> ${_python_package})
   set_tests_properties(python_package PROPERTIES LABELS python TIMEOUT 2400)
+  # What a user does, `pip install .` (the C++ built again by scikit-build-core, about four
+  # minutes on two cores), then the same tests: label packaging, which tools/run-tests.sh
+  # leaves out to keep CI within its time; run it with `ctest --preset release -L packaging`.
+  if(ODYN_PYTHON_IN_TREE)
+    add_test(NAME python_package_pip_install
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_python_tests.sh ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_BINARY_DIR}/pip-install $<TARGET_FILE:odyn_cli>)
+    set_tests_properties(python_package_pip_install PROPERTIES LABELS "python;packaging" TIMEOUT 2400)
+  endif()
 endif()
 
 # Whole-car regressions that take minutes under the sanitizers; their code paths are covered

@@ -13,7 +13,7 @@ for preset in release asan; do
   if [[ $preset == asan ]]; then
     ctest --preset "$preset" -j2 -LE slow  # the whole-car regressions run in release only
   else
-    ctest --preset "$preset" -j2
+    ctest --preset "$preset" -j2 -LE packaging  # `pip install .` builds the C++ again: on demand
   fi
 done
 echo "=== fuzz: libFuzzer targets, fixed seed and run count (docs/reliability.md)"

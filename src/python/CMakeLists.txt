@@ -7,3 +7,11 @@ pybind11_add_module(_odyn bindings.cpp)
 target_link_libraries(_odyn PRIVATE odyn odyn_modelfile odyn_warnings)
 target_compile_definitions(_odyn PRIVATE ODYN_PY_VERSION="${PROJECT_VERSION}")
 install(TARGETS _odyn LIBRARY DESTINATION odyn)
+if(ODYN_PYTHON_IN_TREE)
+  # The package as the Python tests import it (PYTHONPATH=python-package): its sources
+  # copied beside the module after each build of it.
+  set(_pkg ${CMAKE_BINARY_DIR}/python-package/odyn)
+  set_target_properties(_odyn PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/odyn/*.py)
+  add_custom_command(TARGET _odyn POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_sources} ${_pkg})
+endif()

@@ -28,7 +28,9 @@ void ClutchActuator::resolveReferences(const ElementDirectory& model) {
 void ClutchActuator::initialize() {
   if (!(p_.timeConstant > 0)) fail("time constant must be positive");
   if (!(p_.maxPressure > 0)) fail("maximum pressure must be positive, got " + std::to_string(p_.maxPressure) + " Pa");
+  if (!(p_.engageStartRpm >= 0)) fail("engagement start speed must be >= 0 rpm");
   if (!(p_.engageFullRpm > p_.engageStartRpm)) fail("full-engagement speed must exceed the start speed");
+  if (!(p_.unlatchRpm >= 0)) fail("unlatch speed must be >= 0 rpm (0: never)");
   // Every element has resolved its references by now: the clutch must read this pressure.
   if (clutch_->pressureSource() != this)
     fail("clutch '" + clutchName_ + "' does not take its pressure from this actuator (give it actuator: " + name() + ")");
@@ -39,6 +41,14 @@ double ClutchActuator::command(const PowertrainContext& ctx) const {
   return p_.maxPressure * std::clamp(s, 0.0, 1.0);
 }
 void ClutchActuator::onCouplingLocked(std::vector<int>& modes) const { modes[static_cast<std::size_t>(modeOffset())] = 1; }
+double ClutchActuator::switchingFunction(const PowertrainContext& ctx, int) const {
+  if (ctx.mode(modeOffset()) != 1) return 1.0;
+  return ctx.state(engineSpeed_) / kRadPerSecPerRpm - p_.unlatchRpm;
+}
+std::string ClutchActuator::handleEvent(const PowertrainContext&, int, std::vector<int>& modes) const {
+  modes[static_cast<std::size_t>(modeOffset())] = 0;
+  return "unlatched: the engine below " + std::to_string(p_.unlatchRpm) + " rpm, the command follows its speed again";
+}
 void ClutchActuator::computeRates(const PowertrainContext& ctx, RateAccumulator& f) const {
   f.add(stateIndex(0), (command(ctx) - pressure(ctx)) / p_.timeConstant);
 }
@@ -239,11 +249,18 @@ void registerClutchKinds(ElementRegistry& r) {
          {{"engine", KeyType::Element, "", "", ""},
           {"clutch", KeyType::Element, "", "", ""},
           {"time_constant", KeyType::Number, "s", defaultText(ap.timeConstant), ""},
-          {"max_pressure", KeyType::Number, "Pa", defaultText(ap.maxPressure), ""}},
+          {"max_pressure", KeyType::Number, "Pa", defaultText(ap.maxPressure), ""},
+          {"engage_start_rpm", KeyType::Number, "rpm", defaultText(ap.engageStartRpm), "N_0: the command starts to rise"},
+          {"engage_full_rpm", KeyType::Number, "rpm", defaultText(ap.engageFullRpm), "N_1: full pressure"},
+          {"unlatch_rpm", KeyType::Number, "rpm", defaultText(ap.unlatchRpm),
+           "the latch after lock-up lets go below this engine speed (0: never)"}},
          [](const ElementInput& in) {
            ClutchActuatorParameters p;
            p.timeConstant = in.number("time_constant");
            p.maxPressure = in.number("max_pressure");
+           p.engageStartRpm = in.number("engage_start_rpm");
+           p.engageFullRpm = in.number("engage_full_rpm");
+           p.unlatchRpm = in.number("unlatch_rpm");
            return makeElement<ClutchActuator>(in.name(), p, in.text("engine"), in.text("clutch"));
          }});
   const WetClutchParameters cp;

@@ -16,6 +16,8 @@
 #include "odyn/powertrain/Cvt.h"
 #include "odyn/powertrain/Driver.h"
 #include "odyn/powertrain/Engine.h"
+#include "odyn/io/ModelFile.h"
+#include "TestFiles.h"
 
 using namespace odyn;
 
@@ -364,4 +366,56 @@ TEST(PowertrainValidation, BadParametersNameTheElementAndParameter) {
             std::string::npos);
   EXPECT_EQ(buildError([](Model& m) { m.add<TorqueSource>("t", "nowhere", constant(1)); }),
             "torque_source 't': refers to shaft 'nowhere', which does not exist");
+}
+
+// The clutch actuator's latch lets go when a car braking to a stop drags the engine below
+// unlatch_rpm through the locked clutch: the pressure command follows the engine speed again
+// (zero below N_0), the clutch breaks away and the engine returns to its idle speed. With the
+// latch kept (unlatch_rpm 0), the same stop drags the engine down to a stall.
+TEST(Powertrain, BrakingToAStopUnlatchesTheClutchAndTheEngineIdles) {
+  auto modelText = [](const char* unlatch) {
+    return std::string("odyn: 1\nname: stop\npowertrain:\n"
+        "  - {name: driver, type: driver, pedal: {table: {t: [0, 8, 8.3], value: [1, 1, 0], interpolation: linear}},\n"
+        "     brake: {table: {t: [0, 8.3, 8.6], value: [0, 0, 0.4], interpolation: linear}}}\n"
+        "  - {name: throttle, type: throttle, driver: driver, engine: engine, time_constant: 0.15}\n"
+        "  - {name: engine, type: engine, throttle: throttle, inertia: 0.0984, torque_time_constant: 0.1}\n"
+        "  - {name: clutch_actuator, type: clutch_actuator, engine: engine, clutch: clutch, unlatch_rpm: ") + unlatch + "}\n"
+        "  - {name: clutch, type: wet_clutch, input: engine, output: cvt, output_port: primary, actuator: clutch_actuator}\n"
+        "  - {name: tcu, type: ratio_controller, driver: driver, clutch: clutch, variator: cvt, min_ratio: 0.442, max_ratio: 2.455}\n"
+        "  - {name: cvt, type: cvt_variator, controller: tcu, time_constant: 0.8, efficiency: 0.90, min_ratio: 0.442, max_ratio: 2.455}\n"
+        "  - {name: final_drive, type: final_drive, input: cvt, input_port: secondary, wheels: vehicle, ratio: 3.611, efficiency: 0.97}\n"
+        "  - {name: vehicle, type: lumped_vehicle, driver: driver, mass: 1310.84, drag_coefficient: 0.36, frontal_area: 1.8,\n"
+        "     rolling_resistance: 0.01144053, tire_radius: 0.286, wheel_inertia: 0.91, road_mu: 0.85}\n";
+  };
+  for (const char* unlatch : {"1000", "0"}) {
+    LoadedModel lm = loadModelFile(test::writeTestModel("powertrain", std::string("stop_") + unlatch, modelText(unlatch)));
+    const Model& m = *lm.model;
+    const auto& eng = element<Engine>(m, "engine");
+    const auto& veh = element<LumpedVehicle>(m, "vehicle");
+    DynamicSystem sys(m, LinearAlgebra::Sparse);
+    State s = m.initialState();
+    Recorder rec;
+    const RunResult r = integrator(0, 1e-8)->run(sys, s, 20.0, 0.01, &rec, {});
+    ASSERT_TRUE(r.completed) << r.message;
+    const double rpm = 30 / std::numbers::pi;
+    double minRpmAfterBrake = 1e9, speedAtBrake = 0;
+    for (const State& x : rec.states) {
+      if (std::abs(x.t - 8.3) < 0.005) speedAtBrake = x.z[veh.stateIndex(0)];
+      if (x.t > 8.3) minRpmAfterBrake = std::min(minRpmAfterBrake, x.z[eng.stateIndex(0)] * rpm);
+    }
+    EXPECT_GT(speedAtBrake, 15.0) << unlatch;  // the launch locked the clutch and got going
+    EXPECT_LT(std::abs(s.z[veh.stateIndex(0)]), 0.05) << unlatch;  // stopped
+    bool unlatched = false;
+    for (const auto& e : r.events) unlatched = unlatched || e.name.find("clutch_actuator") != std::string::npos;
+    if (std::string(unlatch) == "1000") {
+      EXPECT_TRUE(unlatched);
+      // The pressure's 0.2 s lag lets the engine dip (to 370 rpm at 10.0 s, when the clutch
+      // breaks away) before the idle control brings it back.
+      EXPECT_GT(minRpmAfterBrake, 300.0);
+      EXPECT_NEAR(s.z[eng.stateIndex(0)] * rpm, 750.0, 50.0);  // back at idle
+    } else {
+      EXPECT_FALSE(unlatched);
+      EXPECT_LT(minRpmAfterBrake, 100.0);  // stalled: 8 rpm, the car held creeping by the engine
+    }
+  }
 }

@@ -11,10 +11,15 @@ struct ClutchActuatorParameters {
   double maxPressure = 8e5;     ///< Pa (Table 2)
   double engageStartRpm = 1000; ///< N_0
   double engageFullRpm = 3000;  ///< N_1
+  /// The latch lets go when the engine, dragged down by a slowing car through the locked
+  /// clutch, falls below this speed (rpm; 0: never).
+  double unlatchRpm = 1000;
 };
 
 /// P' = (P_cmd - P) / tau, P_cmd = P_max sat01((N_e - N_0)/(N_1 - N_0)), latched to P_max
-/// after the clutch first locks.
+/// after the clutch locks, until the engine speed falls below unlatchRpm (an event): the
+/// command then follows the engine speed again, so a car braking to a stop opens its clutch
+/// and the engine returns to idle instead of stalling.
 class ClutchActuator final : public PowertrainElement, public PressureSource {
  public:
   ClutchActuator(std::string name, ClutchActuatorParameters p, std::string engine, std::string clutch);
@@ -30,6 +35,10 @@ class ClutchActuator final : public PowertrainElement, public PressureSource {
   /// Latches full pressure: the clutch stays applied once it has locked.
   void onCouplingLocked(std::vector<int>& modes) const override;
   double command(const PowertrainContext& ctx) const;
+  /// Latched: the engine speed above unlatchRpm (rpm), else 1.
+  int numSwitchingFunctions() const override { return p_.unlatchRpm > 0 ? 1 : 0; }
+  double switchingFunction(const PowertrainContext& ctx, int) const override;
+  std::string handleEvent(const PowertrainContext& ctx, int, std::vector<int>& modes) const override;
 
  private:
   ClutchActuatorParameters p_;

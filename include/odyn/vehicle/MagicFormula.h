@@ -68,7 +68,7 @@ struct SlipForces {
 /// (rad, in (-pi/2, pi/2); the formula uses the book's alpha* = tan alpha). The vertical
 /// shifts carry the book's degressive friction scaling 10 L / (1 + 9 L) of LMUX, LMUY (4.E8). `offsets` in [0, 1] scales the shifts (SH, SV) that act at zero slip; the tire
 /// element fades them at standstill. `gamma` is the inclination angle (rad, ISO: the top of
-/// the wheel leaning to the tire's left). `direction` is sgn(V_cx), the wheel centre's speed along
+/// the wheel leaning to the tire's right, a rotation about the contact x axis, as Tire computes it). `direction` is sgn(V_cx), the wheel centre's speed along
 /// the contact x axis, which the pneumatic trail and the residual torque carry (the book's
 /// 4.E42 and 4.E47): rolling backwards the trail is ahead of the contact centre (the tire
 /// element passes a value that goes smoothly through 0 at standstill).
